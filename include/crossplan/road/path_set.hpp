@@ -1,0 +1,72 @@
+#pragma once
+// The set of paths through an intersection area and how they interact (paper § Topology
+// Discretization; DESIGN.md § road). Built from a SUMO .net.xml by road::build_path_set, or by
+// hand in tests. Plain data: the model reads it, nothing mutates it after construction.
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "crossplan/geometry/path.hpp"
+
+namespace crossplan::road {
+
+// One way through the area without lane changes: incoming lane tail + internal lanes (and, in a
+// multi-node area such as a roundabout, the lanes between its nodes) + outgoing lane head.
+struct RoadPath {
+  std::string id;                  // unique in the set, e.g. "E2_0>E5_0" (entry lane > exit lane)
+  std::string from_edge;           // edge entering the area
+  std::string to_edge;             // edge leaving the area
+  std::vector<std::string> lanes;  // SUMO lane ids in driving order (internal lanes start with ':')
+  geometry::Path centreline;       // arc length p = 0 at the start of the run-in
+  double speed_limit_mps = 0.0;    // the lowest lane speed along the path inside the area
+  double area_entry_m = 0.0;       // arc length where the path enters the area (first junction)
+  double area_exit_m = 0.0;        // arc length where it leaves the area (last junction)
+};
+
+enum class ConflictKind {
+  kCross,  // the paths cross: a zone both occupy briefly, then they diverge again
+  kMerge,  // the paths join and continue on common lanes (zone = the merge area + common part)
+  kShare,  // the paths start on common lanes and split later (zone = the common part)
+};
+
+// Who must yield in a conflict zone (from SUMO's <request> bits / connection state).
+enum class Priority {
+  kA,     // path a has priority, b yields
+  kB,     // path b has priority, a yields
+  kNone,  // neither (shared lanes: order on the lane decides; or equal rank)
+};
+
+// A zone two paths both occupy, as arc-length intervals on each: [a_from_m, a_to_m] on path a
+// and [b_from_m, b_to_m] on path b. Indices into PathSet::paths, a < b.
+struct Conflict {
+  int a = 0;
+  int b = 0;
+  ConflictKind kind = ConflictKind::kCross;
+  double a_from_m = 0.0;
+  double a_to_m = 0.0;
+  double b_from_m = 0.0;
+  double b_to_m = 0.0;
+  Priority priority = Priority::kNone;
+};
+
+struct PathSet {
+  std::vector<std::string> junctions;  // the area: SUMO junction ids
+  std::vector<RoadPath> paths;
+  std::vector<Conflict> conflicts;
+  // q(μ), one per path (paper § Observation Model): the prior weight of path μ among paths that
+  // overlap where a vehicle is observed. Definition and derivation: road/overlap.hpp.
+  std::vector<double> overlap_coefficient;
+
+  // Index of the path with this id, or -1.
+  int index_of(std::string_view id) const {
+    for (size_t i = 0; i < paths.size(); ++i) {
+      if (paths[i].id == id) {
+        return static_cast<int>(i);
+      }
+    }
+    return -1;
+  }
+};
+
+}  // namespace crossplan::road
