@@ -1,0 +1,89 @@
+#pragma once
+// The World port (DESIGN.md § Modules): the simulator as crossplan sees it. Value snapshots in
+// crossplan's units and frames: SUMO net coordinates (m), centres (not SUMO's front bumper),
+// mathematical headings (rad, CCW from +x; SUMO's navigation degrees are converted here), m/s.
+// This is the only virtual boundary of crossplan. Implementations: make_libsumo_world().
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "crossplan/core/vec2.hpp"
+
+namespace crossplan::sumo {
+
+// One vehicle at the end of the last step.
+struct VehicleSnapshot {
+  std::string id;
+  core::Vec2 centre_m = core::Vec2::Zero();  // world frame; centre of the box, NOT the front bumper
+  double heading_rad = 0.0;                  // math: CCW from +x
+  double speed_mps = 0.0;
+  double length_m = 0.0;
+  double width_m = 0.0;
+  std::string lane_id;  // may be an internal lane (":J_k_0")
+};
+
+// A collision SUMO registered during the last step (--collision.action warn: reported every step
+// while the shapes overlap).
+struct CollisionReport {
+  std::string collider;
+  std::string victim;
+  std::string type;     // SUMO's type: "collision" (same lane), "junction", "frontal", ...
+  double time_s = 0.0;  // simulation time after the step in which it was registered
+};
+
+struct WorldOptions {
+  std::filesystem::path sumocfg;        // the .sumocfg to load
+  double step_length_s = 0.1;           // SUMO --step-length
+  std::uint64_t seed = 0;               // SUMO --seed
+  std::vector<std::string> extra_args;  // appended after crossplan's own SUMO options
+};
+
+class World {
+ public:
+  virtual ~World();
+
+  // Loads the configuration with crossplan's options (step length, seed, junction collision
+  // check with mingap factor 0 and action warn, no teleports, ballistic update). Throws
+  // core::Error carrying SUMO's message when SUMO cannot load it. A running simulation is closed
+  // first. After start, time_s() is the begin time and no step has been made.
+  virtual void start(const WorldOptions& options) = 0;
+  // One SUMO step of step_length_s().
+  virtual void step() = 0;
+  virtual double time_s() const = 0;
+  virtual double step_length_s() const = 0;
+
+  // Every vehicle in the net (including those on internal lanes), in SUMO's id order.
+  virtual std::vector<VehicleSnapshot> vehicles() const = 0;
+  // The vehicle, or nullopt when it is not (or no longer) in the net.
+  virtual std::optional<VehicleSnapshot> vehicle(const std::string& id) const = 0;
+
+  // Events of the last step.
+  virtual std::vector<CollisionReport> collisions() const = 0;
+  virtual std::vector<std::string> teleported() const = 0;  // started teleporting
+  virtual std::vector<std::string> arrived() const = 0;     // left the net (or were removed)
+
+  // The edges of the vehicle's route. Throws core::Error naming an unknown id.
+  virtual std::vector<std::string> route_edges(const std::string& id) const = 0;
+  // Hands the vehicle's longitudinal control to crossplan: speed mode 32 (SUMO checks nothing),
+  // lane-change mode 0. Throws core::Error naming an unknown id.
+  virtual void take_control(const std::string& id) = 0;
+  // The speed the vehicle drives in the next step (persists until changed). Throws core::Error
+  // naming an unknown id or for a negative speed.
+  virtual void set_speed(const std::string& id, double speed_mps) = 0;
+  // SUMO's acceleration of the vehicle in the last step (m/s²). Throws core::Error naming an
+  // unknown id.
+  virtual double acceleration_mps2(const std::string& id) const = 0;
+
+  // Ends the simulation; start() may be called again afterwards. Safe to call twice.
+  virtual void close() = 0;
+};
+
+// The embedded libsumo implementation (default). libsumo is one simulation per process: create at
+// most one running World of this kind at a time.
+std::unique_ptr<World> make_libsumo_world();
+
+}  // namespace crossplan::sumo
