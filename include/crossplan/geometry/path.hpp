@@ -5,6 +5,7 @@
 // length and resampled on a uniform arc-length grid so evaluation is O(1). World frame: SUMO net
 // coordinates (m); headings CCW from +x.
 
+#include <cstddef>
 #include <vector>
 
 #include "crossplan/core/vec2.hpp"
@@ -32,7 +33,7 @@ class Path {
   double heading_rad(double p) const;
   // κ(p): signed curvature (1/m), positive when turning left (CCW).
   double curvature(double p) const;
-  // ε(x, y): the globally closest point of the path (ties: the smallest p).
+  // ε(x, y): the globally closest point of the path (to well below 1 mm; exact ties: any of them).
   Projection project(const core::Vec2& xy) const;
 
   // The input polyline after dropping consecutive duplicates.
@@ -47,10 +48,13 @@ class Path {
     double curvature = 0.0;
   };
   // Sample index and fraction in [0, 1] for arc length p.
-  void locate(double p, size_t& index, double& fraction) const;
+  void locate(double p, std::size_t& index, double& fraction) const;
 
   std::vector<core::Vec2> polyline_;
   std::vector<Sample> samples_;  // at p = i * step_m_, i = 0..n-1, last one at p = length_
+  // Projection blocks: bounding circle of samples [16 b, 16 b + 16].
+  std::vector<core::Vec2> block_centre_;
+  std::vector<double> block_radius_;
   double length_ = 0.0;
   double step_m_ = 0.0;
   double inv_step_ = 0.0;

@@ -3,6 +3,7 @@
 // zero second derivative at both ends. Outside [knots.front(), knots.back()] it continues
 // linearly (the end tangents), so evaluation never explodes.
 
+#include <cstddef>
 #include <vector>
 
 namespace crossplan::geometry {
@@ -21,7 +22,7 @@ class CubicSpline {
 
  private:
   // Index i of the interval [knots_[i], knots_[i+1]] containing t (clamped to the ends).
-  size_t interval(double t) const;
+  std::size_t interval(double t) const;
 
   std::vector<double> knots_;
   std::vector<double> values_;
