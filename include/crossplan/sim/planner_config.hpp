@@ -1,0 +1,46 @@
+#pragma once
+// The planner's settings (`planner.*` keys of scenario.ini and `--set`), paper Table 1 defaults.
+// Plain data; parsing from text and validation live beside it so that every front end (command
+// line, scenario file, tests) reports bad values the same way.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace crossplan::sim {
+
+enum class PlannerKind {
+  kAbt,       // the POMDP planner (default)
+  kConstant,  // baseline: acceleration 0, i.e. the ego holds its start speed
+};
+
+struct PlannerConfig {
+  double dt_s = 0.5;                  // planning period Δt (s); a multiple of the SUMO step
+  int horizon = 5;                    // N
+  int episodes = 3000;                // n_ep per planning step
+  int particles = 300;                // n_par
+  double ucb_c = 20000.0;             // c
+  double discount = 1.0;              // γ
+  std::optional<std::uint64_t> seed;  // solver seed; unset = the run's seed
+  PlannerKind kind = PlannerKind::kAbt;
+  double deadline_ms = 0.0;  // wall-time budget per planning step; 0 = episodes only
+};
+
+// Sets one key given without its "planner." prefix (e.g. "episodes", "1000"). Throws core::Error
+// naming "planner.<key>" for an unknown key or a value that does not parse or is impossible;
+// config is then unchanged.
+void apply_planner_setting(PlannerConfig& config, const std::string& key, const std::string& value);
+
+// Checks the whole configuration; sumo_step_s is the SUMO step Δt must be a multiple of.
+// Throws core::Error naming the key at fault.
+void validate(const PlannerConfig& config, double sumo_step_s);
+
+// The effective settings as ("planner.<key>", text) pairs in a fixed order; the seed is written
+// only when set. Re-applying them reproduces the configuration.
+std::vector<std::pair<std::string, std::string>> settings_of(const PlannerConfig& config);
+
+std::string to_string(PlannerKind kind);
+
+}  // namespace crossplan::sim

@@ -1,0 +1,102 @@
+#pragma once
+// The files a run writes into its output directory (issue 5 § Command):
+//   summary.json    the run's figures (RunSummary), written at the end
+//   status.json     {"status": "running" | "done", "time_s", "planning_steps"}, rewritten every
+//                   planning step, so a killed run shows how far it got
+//   trajectory.csv  long format, one row per vehicle per planning step, flushed every step:
+//                     time_s,id,role,x_m,y_m,heading_rad,speed_mps,action_mps2,reward,intentions
+//                   role is "ego" or "other". Ego rows carry the action applied from time_s on
+//                   and the reward r of that planning step (normalized reward = dt_s * Σ reward);
+//                   other rows carry the ego's belief of that vehicle's intention as
+//                   "<path id>=<probability>" items joined by ';' (empty when not tracked).
+//                   The run's final state is one more ego row with empty action and reward.
+//   config.ini      the effective configuration ([scenario], [run], [planner], [model])
+//   paths.json      the area's paths (sampled centrelines) for plotting
+// JSON and status files are replaced atomically (write to a temporary, then rename).
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "crossplan/road/path_set.hpp"
+
+namespace crossplan::sim {
+
+enum class Outcome { kGoal, kCrash, kTimeout, kEgoLost };
+std::string to_string(Outcome outcome);
+
+struct RunSummary {
+  std::string scenario;
+  std::uint64_t seed = 0;
+  double dt_s = 0.0;
+  Outcome outcome = Outcome::kTimeout;
+  bool crashed = false;     // our box-overlap check
+  int sumo_collisions = 0;  // distinct SUMO collision pairs involving the ego
+  bool reached_goal = false;
+  std::optional<double> time_to_goal_s;  // from control start; null unless the goal was reached
+  double normalized_reward = 0.0;        // Δt Σ r
+  std::optional<double> min_gap_m;       // null when no other vehicle was ever present
+  int foe_hard_brakes = 0;
+  double max_foe_decel_mps2 = 0.0;
+  double min_ego_speed_mps = 0.0;
+  int planning_steps = 0;
+  double planning_ms_median = 0.0;
+  double planning_ms_p95 = 0.0;
+  double planning_ms_max = 0.0;
+  double realtime_factor = 0.0;  // planning time / controlled simulated time
+  double peak_rss_mb = 0.0;
+};
+
+// Exactly the keys of issue 5, in its order.
+nlohmann::ordered_json to_json(const RunSummary& summary);
+
+// Writes text to path atomically (path.tmp, then rename). Throws core::Error naming the path.
+void write_file_atomically(const std::filesystem::path& path, const std::string& text);
+
+void write_summary(const std::filesystem::path& path, const RunSummary& summary);
+void write_status(const std::filesystem::path& path, const std::string& status, double time_s,
+                  int planning_steps);
+
+// settings: ("section.key", value) pairs; sections appear in the order of their first key.
+void write_config_ini(const std::filesystem::path& path,
+                      const std::vector<std::pair<std::string, std::string>>& settings);
+
+// The paths' centrelines sampled every step_m, plus which one the ego drives.
+void write_paths_json(const std::filesystem::path& path, const road::PathSet& paths, int ego_path,
+                      double step_m = 1.0);
+
+struct TrajectoryRow {
+  double time_s = 0.0;
+  std::string id;
+  bool ego = false;
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double heading_rad = 0.0;
+  double speed_mps = 0.0;
+  std::optional<double> action_mps2;                       // ego only
+  std::optional<double> reward;                            // ego only
+  std::vector<std::pair<std::string, double>> intentions;  // others: (path id, probability)
+};
+
+// trajectory.csv writer; rows become visible on disk at every flush().
+class TrajectoryWriter {
+ public:
+  // Creates (truncates) the file and writes the header. Throws core::Error naming the path.
+  explicit TrajectoryWriter(const std::filesystem::path& path);
+  void write(const TrajectoryRow& row);
+  void flush();
+
+  static const char* header();
+
+ private:
+  std::filesystem::path path_;
+  std::ofstream out_;
+};
+
+}  // namespace crossplan::sim

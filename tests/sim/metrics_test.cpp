@@ -1,0 +1,72 @@
+#include "crossplan/sim/metrics.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace crossplan::sim {
+namespace {
+
+geometry::OrientedBox box_at(double x, double y, double heading_rad = 0.0) {
+  return {core::Vec2(x, y), heading_rad, 4.0, 2.0};
+}
+
+TEST(Quantile, MatchesHandComputedOrderStatistics) {
+  EXPECT_DOUBLE_EQ(quantile({3.0}, 0.5), 3.0);
+  EXPECT_DOUBLE_EQ(quantile({4.0, 1.0, 3.0, 2.0}, 0.5), 2.5);
+  // type 7: position q (n - 1) = 0.95 * 19 = 18.05 over 1..20 -> 19.05
+  std::vector<double> v;
+  for (int i = 20; i >= 1; --i) {
+    v.push_back(i);
+  }
+  EXPECT_NEAR(quantile(v, 0.95), 19.05, 1e-12);
+  EXPECT_DOUBLE_EQ(quantile(v, 1.0), 20.0);
+  EXPECT_DOUBLE_EQ(quantile(v, 0.0), 1.0);
+}
+
+TEST(TimingStats, SummarizesSamples) {
+  const TimingStats stats = timing_stats({5.0, 1.0, 3.0});
+  EXPECT_DOUBLE_EQ(stats.median_ms, 3.0);
+  EXPECT_DOUBLE_EQ(stats.max_ms, 5.0);
+  EXPECT_DOUBLE_EQ(stats.total_ms, 9.0);
+  const TimingStats empty = timing_stats({});
+  EXPECT_EQ(empty.median_ms, 0.0);
+  EXPECT_EQ(empty.total_ms, 0.0);
+}
+
+TEST(SafetyMetrics, MinGapIsTheBoxDistance) {
+  SafetyMetrics metrics;
+  EXPECT_TRUE(std::isinf(metrics.min_gap_m()));
+  // Ego 4 x 2 at the origin; a parallel box 10 m ahead: gap between bumpers 10 - 4 = 6 m.
+  metrics.observe(box_at(0, 0), 5.0, {{"a", box_at(10, 0), 0.0, true}});
+  EXPECT_NEAR(metrics.min_gap_m(), 6.0, 1e-9);
+  // Side by side 3 m apart (centre to centre): gap 3 - 2 = 1 m.
+  metrics.observe(box_at(0, 0), 4.0, {{"b", box_at(0, 3), 0.0, false}});
+  EXPECT_NEAR(metrics.min_gap_m(), 1.0, 1e-9);
+  metrics.observe(box_at(0, 0), 6.0, {{"c", box_at(1, 0), 0.0, false}});
+  EXPECT_DOUBLE_EQ(metrics.min_gap_m(), 0.0);
+  EXPECT_DOUBLE_EQ(metrics.min_ego_speed_mps(), 4.0);
+}
+
+TEST(SafetyMetrics, HardBrakesCountDistinctNearbyAreaVehicles) {
+  SafetyMetrics metrics;
+  const auto ego = box_at(0, 0);
+  metrics.observe(ego, 5.0,
+                  {{"near", box_at(20, 0), -3.5, true},
+                   {"far", box_at(40, 0), -6.0, true},       // beyond 30 m
+                   {"outside", box_at(10, 0), -6.0, false},  // not in the area
+                   {"gentle", box_at(10, 5), -2.9, true}});
+  metrics.observe(ego, 5.0, {{"near", box_at(20, 0), -4.0, true}});
+  EXPECT_EQ(metrics.foe_hard_brakes(), 1);
+  EXPECT_EQ(metrics.hard_brakers().count("near"), 1u);
+  EXPECT_DOUBLE_EQ(metrics.max_foe_decel_mps2(), 4.0);
+}
+
+TEST(PeakRss, IsPositiveAndPlausible) {
+  const double mb = peak_rss_mb();
+  EXPECT_GT(mb, 1.0);
+  EXPECT_LT(mb, 24.0 * 1024.0);
+}
+
+}  // namespace
+}  // namespace crossplan::sim

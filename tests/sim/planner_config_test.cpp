@@ -1,0 +1,125 @@
+#include "crossplan/sim/planner_config.hpp"
+
+#include <gtest/gtest.h>
+
+#include "crossplan/core/error.hpp"
+#include "crossplan/sim/text.hpp"
+
+namespace crossplan::sim {
+namespace {
+
+// The message of the core::Error thrown by f, or "" when none is thrown.
+template <class F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const core::Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(PlannerConfig, DefaultsAreTable1) {
+  const PlannerConfig config;
+  EXPECT_EQ(config.horizon, 5);
+  EXPECT_EQ(config.episodes, 3000);
+  EXPECT_EQ(config.particles, 300);
+  EXPECT_DOUBLE_EQ(config.ucb_c, 20000.0);
+  EXPECT_DOUBLE_EQ(config.discount, 1.0);
+  EXPECT_DOUBLE_EQ(config.dt_s, 0.5);
+  EXPECT_EQ(config.kind, PlannerKind::kAbt);
+  EXPECT_NO_THROW(validate(config, 0.1));
+}
+
+TEST(PlannerConfig, AppliesEveryKey) {
+  PlannerConfig config;
+  apply_planner_setting(config, "dt_s", "0.25");
+  apply_planner_setting(config, "horizon", "7");
+  apply_planner_setting(config, "episodes", " 10000 ");
+  apply_planner_setting(config, "particles", "2000");
+  apply_planner_setting(config, "ucb_c", "1e4");
+  apply_planner_setting(config, "discount", "0.95");
+  apply_planner_setting(config, "seed", "42");
+  apply_planner_setting(config, "kind", "constant");
+  apply_planner_setting(config, "deadline_ms", "50");
+  EXPECT_DOUBLE_EQ(config.dt_s, 0.25);
+  EXPECT_EQ(config.horizon, 7);
+  EXPECT_EQ(config.episodes, 10000);
+  EXPECT_EQ(config.particles, 2000);
+  EXPECT_DOUBLE_EQ(config.ucb_c, 10000.0);
+  EXPECT_DOUBLE_EQ(config.discount, 0.95);
+  ASSERT_TRUE(config.seed.has_value());
+  EXPECT_EQ(*config.seed, 42u);
+  EXPECT_EQ(config.kind, PlannerKind::kConstant);
+  EXPECT_DOUBLE_EQ(config.deadline_ms, 50.0);
+}
+
+TEST(PlannerConfig, SettingsRoundTrip) {
+  PlannerConfig config;
+  apply_planner_setting(config, "dt_s", "0.3");
+  apply_planner_setting(config, "seed", "9");
+  apply_planner_setting(config, "kind", "constant");
+  PlannerConfig copy;
+  for (const auto& [key, value] : settings_of(config)) {
+    ASSERT_EQ(key.rfind("planner.", 0), 0u) << key;
+    apply_planner_setting(copy, key.substr(8), value);
+  }
+  EXPECT_EQ(settings_of(copy), settings_of(config));
+  EXPECT_DOUBLE_EQ(copy.dt_s, 0.3);
+}
+
+TEST(PlannerConfig, UnknownKeyIsNamed) {
+  PlannerConfig config;
+  const std::string message = error_of([&] { apply_planner_setting(config, "episode", "3"); });
+  EXPECT_NE(message.find("planner.episode"), std::string::npos) << message;
+  EXPECT_NE(message.find("unknown"), std::string::npos) << message;
+}
+
+TEST(PlannerConfig, MalformedAndImpossibleValuesAreNamed) {
+  PlannerConfig config;
+  for (const auto& [key, value] :
+       std::vector<std::pair<std::string, std::string>>{{"episodes", "many"},
+                                                        {"episodes", "3000x"},
+                                                        {"episodes", "0"},
+                                                        {"horizon", "-1"},
+                                                        {"particles", "1.5"},
+                                                        {"dt_s", "0"},
+                                                        {"dt_s", ""},
+                                                        {"discount", "1.5"},
+                                                        {"ucb_c", "-1"},
+                                                        {"kind", "greedy"},
+                                                        {"seed", "-3"},
+                                                        {"deadline_ms", "nan"}}) {
+    const std::string message = error_of([&] { apply_planner_setting(config, key, value); });
+    EXPECT_NE(message.find("planner." + key), std::string::npos) << key << "=" << value;
+  }
+  EXPECT_EQ(config.episodes, 3000);  // untouched by the failed parses
+}
+
+TEST(PlannerConfig, PeriodMustBeAMultipleOfTheSumoStep) {
+  PlannerConfig config;
+  config.dt_s = 0.25;
+  EXPECT_NO_THROW(validate(config, 0.05));
+  const std::string message = error_of([&] { validate(config, 0.1); });
+  EXPECT_NE(message.find("planner.dt_s"), std::string::npos) << message;
+  EXPECT_NE(message.find("multiple"), std::string::npos) << message;
+  config.dt_s = 0.05;
+  EXPECT_FALSE(error_of([&] { validate(config, 0.1); }).empty());  // shorter than a step
+  config.dt_s = 0.3;  // 0.3 / 0.1 is 2.9999999999999996 in binary
+  EXPECT_NO_THROW(validate(config, 0.1));
+}
+
+TEST(Text, StrictNumbers) {
+  EXPECT_DOUBLE_EQ(parse_double("+2.5", "k"), 2.5);
+  EXPECT_DOUBLE_EQ(parse_double(" -1e-2\t", "k"), -0.01);
+  EXPECT_EQ(parse_int("12", "k"), 12);
+  EXPECT_THROW(parse_int("12.0", "k"), core::Error);
+  EXPECT_THROW(parse_double("1,5", "k"), core::Error);
+  EXPECT_THROW(parse_double("inf", "k"), core::Error);
+  EXPECT_THROW(parse_uint64("", "k"), core::Error);
+  EXPECT_EQ(parse_double(format_double(0.1 + 0.2), "k"), 0.1 + 0.2);
+  EXPECT_EQ(trim("  a b \r\n"), "a b");
+}
+
+}  // namespace
+}  // namespace crossplan::sim
