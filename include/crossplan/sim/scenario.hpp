@@ -1,0 +1,47 @@
+#pragma once
+// A bundled or user scenario: sumo_scenarios/<name>/scenario.ini plus the SUMO files it names.
+//
+//   [scenario]
+//   sumocfg = roundabout.sumocfg   ; relative to this file (required)
+//   ego = ego                      ; vehicle id in the route files that the planner drives
+//   (required) junctions = J1,J2              ; the area; empty or absent = road::default_area on
+//   the ego route ego_speed_mps = 8              ; the ego's speed when it enters the simulation
+//   (default 8) end_s = 60                     ; simulated time limit (default 60) [planner] ; any
+//   other section: keys kept verbatim as "section.key" episodes = 1000 [model] r_crash = 1e6
+//
+// `;` starts a comment anywhere on a line. Unknown keys in [scenario] are rejected (named); keys of
+// other sections are validated by whoever consumes them (sim::apply_planner_setting, ...).
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace crossplan::sim {
+
+struct ScenarioSpec {
+  std::string name;                // the scenario directory's name, e.g. "roundabout"
+  std::filesystem::path dir;       // directory holding scenario.ini (absolute)
+  std::filesystem::path ini_file;  // the scenario.ini itself (absolute)
+  std::filesystem::path sumocfg;   // absolute
+  std::filesystem::path net_file;  // from the sumocfg's <net-file>, absolute
+  std::vector<std::filesystem::path> route_files;  // from <route-files>, absolute, in order
+  std::string ego;                                 // vehicle id of the ego
+  std::vector<std::string> junctions;  // area junction ids; empty = default area on the ego route
+  double ego_speed_mps = 8.0;
+  double end_s = 60.0;
+  // Every key of the other sections as "section.key" -> value (trimmed), e.g. "planner.episodes".
+  std::map<std::string, std::string> settings;
+};
+
+// dir_or_ini: a scenario directory (reads <dir>/scenario.ini) or an .ini file. Throws core::Error
+// naming the file/key at fault: missing or malformed ini, unknown [scenario] key, missing
+// sumocfg/ego, a sumocfg without net-file, a file that does not exist, a bad number.
+ScenarioSpec read_scenario(const std::filesystem::path& dir_or_ini);
+
+// The edges of the ego's route: <vehicle id=ego> with a nested <route edges=...> or a route="id"
+// reference to a <route id=... edges=...> in any of the route files. Throws core::Error when the
+// ego or its route is not found (naming the ego and the route files).
+std::vector<std::string> ego_route_edges(const ScenarioSpec& spec);
+
+}  // namespace crossplan::sim
