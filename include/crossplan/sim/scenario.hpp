@@ -1,16 +1,15 @@
 #pragma once
 // A bundled or user scenario: sumo_scenarios/<name>/scenario.ini plus the SUMO files it names.
-//
-//   [scenario]
-//   sumocfg = roundabout.sumocfg   ; relative to this file (required)
-//   ego = ego                      ; vehicle id in the route files that the planner drives
-//   (required) junctions = J1,J2              ; the area; empty or absent = road::default_area on
-//   the ego route ego_speed_mps = 8              ; the ego's speed when it enters the simulation
-//   (default 8) end_s = 60                     ; simulated time limit (default 60) [planner] ; any
-//   other section: keys kept verbatim as "section.key" episodes = 1000 [model] r_crash = 1e6
-//
-// `;` starts a comment anywhere on a line. Unknown keys in [scenario] are rejected (named); keys of
-// other sections are validated by whoever consumes them (sim::apply_planner_setting, ...).
+// Keys of [scenario] (`;` starts a comment anywhere on a line; paths relative to the ini file):
+//   sumocfg        required: the .sumocfg (its net-file and route-files are read from it)
+//   ego            required: vehicle id in the route files that the planner drives
+//   junctions      comma-separated area junction ids; empty/absent = road::default_area on the
+//                  ego route
+//   ego_speed_mps  the ego's speed when it enters the simulation (default 8)
+//   end_s          simulated time limit (default 60)
+// Any other section ([planner], [model], ...): keys kept verbatim as "section.key" = value.
+// Unknown keys in [scenario] are rejected (named); keys of other sections are validated by
+// whoever consumes them (sim::apply_planner_setting, ...).
 
 #include <filesystem>
 #include <map>
