@@ -61,9 +61,9 @@ concept HasHeuristic = requires(const M& m, const typename M::State& s, core::Rn
 };
 
 template <class M>
-concept HasParticleGenerator =
-    requires(const M& m, Action a, const typename M::Observation& o, core::Rng& rng) {
-      { m.generate_particle(a, o, rng) } -> std::same_as<std::optional<typename M::State>>;
-    };
+concept HasParticleGenerator = requires(const M& m, Action a, const typename M::Observation& o,
+                                        core::Rng& rng) {
+  { m.generate_particle(a, o, rng) } -> std::same_as<std::optional<typename M::State>>;
+};
 
 }  // namespace crossplan::pomdp

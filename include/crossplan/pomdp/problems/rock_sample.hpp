@@ -1,0 +1,212 @@
+#pragma once
+// RockSample(7,8) (Smith & Simmons 2004), the standard layout, a benchmark/test problem for
+// AbtSolver; not part of the pomdp library proper.
+//
+// A rover on a 7x7 grid (x east, y north) starts at (0,3); 8 rocks at fixed cells are good or bad
+// (uniform, independent). Actions: north, east, south, west, sample, check rock i. Moving east
+// from x = 6 exits the grid: +10, terminal. Sampling on a rock: +10 if good, -10 if bad; the rock
+// becomes bad. Checking rock i returns good/bad, correct with probability (1 + η)/2,
+// η = 2^(-d/20) for the Euclidean distance d to the rock. γ = 0.95.
+//
+// Legal actions (is_legal): moves that stay on the grid (or exit east), sample only on an
+// unsampled rock, check only unsampled rocks. The state also carries what the rover has learnt
+// (log-likelihood ratio of each rock's checks, sampled flags): a function of the action-
+// observation history, hence equal in all particles of one belief node (as in POMCP's
+// RockSample). The leaf heuristic uses only that knowledge to decide and the true rocks to score:
+// it is the discounted return of the policy "repeatedly walk to the nearest unsampled rock
+// believed good (log-likelihood ratio > 0), sample it; then walk east to the exit".
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <vector>
+
+#include "crossplan/core/rng.hpp"
+#include "crossplan/pomdp/model.hpp"
+
+namespace crossplan::pomdp::problems {
+
+class RockSample {
+ public:
+  static constexpr int kSize = 7;
+  static constexpr int kRocks = 8;
+  enum ActionId : Action { kNorth = 0, kEast = 1, kSouth = 2, kWest = 3, kSample = 4, kCheck0 = 5 };
+  enum Sensed : int { kNone = 0, kGood = 1, kBad = 2 };
+
+  struct State {
+    std::int8_t x = 0;
+    std::int8_t y = 3;
+    std::uint8_t good = 0;                 // bit i: rock i is good (hidden)
+    std::uint8_t sampled = 0;              // bit i: rock i was sampled (known)
+    std::array<float, kRocks> evidence{};  // log P(checks | good) / P(checks | bad) (known)
+    bool operator==(const State&) const = default;
+  };
+  using Observation = int;     // Sensed
+  using ObservationKey = int;  // the same
+
+  RockSample() {
+    rock_at_.fill(-1);
+    for (int i = 0; i < kRocks; ++i) {
+      rock_at_[cell(kRockX[i], kRockY[i])] = i;
+    }
+    double g = 1.0;
+    for (double& p : pow_discount_) {
+      p = g;
+      g *= discount();
+    }
+    for (int x = 0; x < kSize; ++x) {
+      for (int y = 0; y < kSize; ++y) {
+        for (int i = 0; i < kRocks; ++i) {
+          const double d = std::hypot(x - kRockX[i], y - kRockY[i]);
+          const double eta = std::exp2(-d / kHalfEfficiencyDistance);
+          Sensor& s = sensor_[cell(x, y)][i];
+          s.p_correct = 0.5 * (1.0 + eta);
+          s.evidence = d == 0.0 ? kCertain : static_cast<float>(std::log((1 + eta) / (1 - eta)));
+        }
+      }
+    }
+  }
+
+  int num_actions() const { return kCheck0 + kRocks; }
+  static constexpr int rock_x(int i) { return kRockX[i]; }
+  static constexpr int rock_y(int i) { return kRockY[i]; }
+  static constexpr double discount() { return 0.95; }
+
+  State sample_initial_state(core::Rng& rng) const {
+    State s;
+    s.good = static_cast<std::uint8_t>(rng.next() & 0xFF);
+    return s;
+  }
+
+  // The rover knows its start and nothing about the rocks: the prior.
+  std::vector<State> initial_belief(const State& /*truth*/, int n, core::Rng& rng) const {
+    std::vector<State> out;
+    for (int i = 0; i < n; ++i) {
+      out.push_back(sample_initial_state(rng));
+    }
+    return out;
+  }
+
+  bool is_legal(const State& s, Action a) const {
+    switch (a) {
+      case kNorth:
+        return s.y < kSize - 1;
+      case kEast:
+        return true;
+      case kSouth:
+        return s.y > 0;
+      case kWest:
+        return s.x > 0;
+      case kSample: {
+        const int r = rock_at_[cell(s.x, s.y)];
+        return r >= 0 && !(s.sampled >> r & 1);
+      }
+      default:
+        return !(s.sampled >> (a - kCheck0) & 1);
+    }
+  }
+
+  StepResult<State, Observation> step(const State& s, Action a, core::Rng& rng) const {
+    StepResult<State, Observation> out{s, kNone, 0.0, false};
+    State& n = out.next_state;
+    switch (a) {
+      case kNorth:
+        n.y = static_cast<std::int8_t>(std::min(n.y + 1, kSize - 1));
+        break;
+      case kEast:
+        if (n.x == kSize - 1) {
+          out.reward = kExitReward;
+          out.terminal = true;
+        } else {
+          ++n.x;
+        }
+        break;
+      case kSouth:
+        n.y = static_cast<std::int8_t>(std::max(n.y - 1, 0));
+        break;
+      case kWest:
+        n.x = static_cast<std::int8_t>(std::max(n.x - 1, 0));
+        break;
+      case kSample: {
+        const int r = rock_at_[cell(n.x, n.y)];
+        if (r < 0 || (n.sampled >> r & 1)) {
+          out.reward = -kRockReward;  // an illegal sample: nothing there
+          break;
+        }
+        out.reward = (n.good >> r & 1) ? kRockReward : -kRockReward;
+        n.good = static_cast<std::uint8_t>(n.good & ~(1u << r));
+        n.sampled = static_cast<std::uint8_t>(n.sampled | (1u << r));
+        break;
+      }
+      default: {
+        const int r = a - kCheck0;
+        const Sensor& sensor = sensor_[cell(n.x, n.y)][r];
+        const bool good = n.good >> r & 1;
+        const bool says_good = rng.bernoulli(sensor.p_correct) ? good : !good;
+        out.observation = says_good ? kGood : kBad;
+        n.evidence[r] += says_good ? sensor.evidence : -sensor.evidence;
+        break;
+      }
+    }
+    return out;
+  }
+
+  ObservationKey observation_key(Observation o) const { return o; }
+
+  // Discounted return of the knowledge-based greedy policy described at the top.
+  double heuristic_value(const State& s, core::Rng& /*rng*/) const {
+    int x = s.x;
+    int y = s.y;
+    unsigned todo = 0;
+    for (int i = 0; i < kRocks; ++i) {
+      if (!(s.sampled >> i & 1) && s.evidence[i] > 0.0f) {
+        todo |= 1u << i;
+      }
+    }
+    double value = 0.0;
+    double g = 1.0;  // γ^t at the current time t
+    while (todo != 0) {
+      int best = -1;
+      int best_d = 0;
+      for (int i = 0; i < kRocks; ++i) {
+        if (todo >> i & 1) {
+          const int d = std::abs(x - kRockX[i]) + std::abs(y - kRockY[i]);
+          if (best < 0 || d < best_d) {
+            best = i;
+            best_d = d;
+          }
+        }
+      }
+      g *= pow_discount_[static_cast<std::size_t>(best_d)];
+      value += g * ((s.good >> best & 1) ? kRockReward : -kRockReward);
+      g *= discount();
+      x = kRockX[best];
+      y = kRockY[best];
+      todo &= ~(1u << best);
+    }
+    // kSize - x moves east, the last one exits.
+    return value + g * pow_discount_[static_cast<std::size_t>(kSize - 1 - x)] * kExitReward;
+  }
+
+ private:
+  static constexpr int kRockX[kRocks] = {2, 0, 3, 6, 2, 3, 5, 1};
+  static constexpr int kRockY[kRocks] = {0, 1, 1, 3, 4, 4, 5, 6};
+  static constexpr double kHalfEfficiencyDistance = 20.0;
+  static constexpr double kRockReward = 10.0;
+  static constexpr double kExitReward = 10.0;
+  static constexpr float kCertain = 1e6f;
+
+  struct Sensor {
+    double p_correct = 0.5;
+    float evidence = 0.0f;  // log-likelihood ratio of one "good" reading
+  };
+
+  static constexpr int cell(int x, int y) { return x * kSize + y; }
+
+  std::array<int, kSize * kSize> rock_at_{};      // rock index per cell, -1 = none
+  std::array<double, 4 * kSize> pow_discount_{};  // γ^k
+  std::array<std::array<Sensor, kRocks>, kSize * kSize> sensor_{};
+};
+
+}  // namespace crossplan::pomdp::problems

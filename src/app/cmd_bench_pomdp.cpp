@@ -1,0 +1,264 @@
+// `crossplan bench-pomdp`: AbtSolver on Tiger, RockSample(7,8) or Tag (issue 3): R independent
+// simulated runs with N episodes per planning step; mean discounted return, its standard error,
+// planning time per step and episodes per second.
+#include <algorithm>
+#include <boost/program_options.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "command.hpp"
+#include "crossplan/core/error.hpp"
+#include "crossplan/core/rng.hpp"
+#include "crossplan/pomdp/abt_solver.hpp"
+#include "crossplan/pomdp/problems/rock_sample.hpp"
+#include "crossplan/pomdp/problems/simulate.hpp"
+#include "crossplan/pomdp/problems/tag.hpp"
+#include "crossplan/pomdp/problems/tiger.hpp"
+
+namespace crossplan::app {
+namespace {
+
+namespace po = boost::program_options;
+using pomdp::EpisodeMode;
+using pomdp::SolverConfig;
+
+// Per-problem solver defaults (tuned on short runs; see README § POMDP solver).
+struct ProblemDefaults {
+  EpisodeMode mode;
+  int horizon;
+  double ucb_c;
+  int particles;
+  int max_steps;
+};
+
+ProblemDefaults defaults_for(const std::string& problem) {
+  if (problem == "tiger") {
+    return {EpisodeMode::kFullDepth, 5, 200.0, 1000, 50};
+  }
+  if (problem == "rocksample") {
+    return {EpisodeMode::kNodeExpansion, 100, 20.0, 1000, 100};
+  }
+  if (problem == "tag") {
+    return {EpisodeMode::kNodeExpansion, 100, 20.0, 1000, 100};
+  }
+  throw core::Error("--problem '" + problem + "': expected tiger, rocksample or tag");
+}
+
+EpisodeMode parse_mode(const std::string& text) {
+  if (text == "full-depth") {
+    return EpisodeMode::kFullDepth;
+  }
+  if (text == "node-expansion") {
+    return EpisodeMode::kNodeExpansion;
+  }
+  throw core::Error("--mode '" + text + "': expected full-depth or node-expansion");
+}
+
+struct Summary {
+  std::vector<double> returns;
+  std::vector<double> step_ms;
+  long long episodes = 0;
+  long long steps = 0;
+  int terminal_runs = 0;
+  int empty_belief_runs = 0;
+};
+
+template <class Problem>
+Summary run_all(const Problem& problem, const SolverConfig& config, int runs, int max_steps,
+                std::uint64_t seed, bool progress) {
+  Summary summary;
+  core::Rng master(seed);
+  auto last_report = std::chrono::steady_clock::now();
+  for (int r = 0; r < runs; ++r) {
+    core::Rng world = master.split();
+    SolverConfig run_config = config;
+    run_config.seed = master.next();
+    const auto run = pomdp::problems::simulate_run(problem, run_config, max_steps, world);
+    summary.returns.push_back(run.discounted_return);
+    summary.step_ms.insert(summary.step_ms.end(), run.plan_ms.begin(), run.plan_ms.end());
+    summary.episodes += run.episodes;
+    summary.steps += run.steps;
+    summary.terminal_runs += run.terminal ? 1 : 0;
+    summary.empty_belief_runs += run.belief_empty ? 1 : 0;
+    const auto now = std::chrono::steady_clock::now();
+    if (progress && (now - last_report > std::chrono::seconds(2) || r + 1 == runs)) {
+      double mean = 0.0;
+      for (double v : summary.returns) {
+        mean += v;
+      }
+      std::cerr << "bench-pomdp: run " << r + 1 << "/" << runs << ", mean discounted return "
+                << mean / static_cast<double>(summary.returns.size()) << "\n";
+      last_report = now;
+    }
+  }
+  return summary;
+}
+
+double mean_of(const std::vector<double>& v) {
+  double sum = 0.0;
+  for (double x : v) {
+    sum += x;
+  }
+  return v.empty() ? 0.0 : sum / static_cast<double>(v.size());
+}
+
+double median_of(std::vector<double> v) {
+  if (v.empty()) {
+    return 0.0;
+  }
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  if (v.size() % 2 == 1) {
+    return *mid;
+  }
+  return 0.5 * (*mid + *std::max_element(v.begin(), mid));
+}
+
+int run_bench_pomdp(const std::vector<std::string>& args) {
+  std::string problem_name;
+  int episodes = 10000;
+  int runs = 100;
+  std::uint64_t seed = 1;
+  int max_steps = 0;
+  std::string format = "text";
+  std::string mode_text;
+  int horizon = 0;
+  double ucb_c = -1.0;
+  int particles = 0;
+  bool quiet = false;
+
+  po::options_description options("crossplan bench-pomdp options");
+  options.add_options()("help,h", "show this help")("problem", po::value(&problem_name)->required(),
+                                                    "tiger | rocksample | tag")(
+      "episodes", po::value(&episodes)->default_value(episodes), "episodes per planning step")(
+      "runs", po::value(&runs)->default_value(runs), "independent simulated runs")(
+      "seed", po::value(&seed)->default_value(seed), "master seed (runs derive theirs from it)")(
+      "max-steps", po::value(&max_steps),
+      "steps per run (default: tiger 50, rocksample 100, tag 100)")(
+      "format", po::value(&format)->default_value(format), "text | json")(
+      "mode", po::value(&mode_text), "full-depth | node-expansion (default: per problem)")(
+      "horizon", po::value(&horizon), "depth limit N (default: per problem)")(
+      "ucb-c", po::value(&ucb_c), "UCB constant c (default: per problem)")(
+      "particles", po::value(&particles), "n_par (default: 1000)")("quiet", po::bool_switch(&quiet),
+                                                                   "no progress lines on stderr");
+  po::variables_map vm;
+  po::store(po::command_line_parser(args).options(options).run(), vm);
+  if (vm.count("help")) {
+    std::cout << "usage: crossplan bench-pomdp --problem tiger|rocksample|tag [options]\n"
+              << options;
+    return 0;
+  }
+  po::notify(vm);
+
+  const ProblemDefaults defaults = defaults_for(problem_name);
+  if (runs < 1) {
+    throw core::Error("--runs " + std::to_string(runs) + ": must be >= 1");
+  }
+  if (episodes < 1) {
+    throw core::Error("--episodes " + std::to_string(episodes) + ": must be >= 1");
+  }
+  if (format != "text" && format != "json") {
+    throw core::Error("--format '" + format + "': expected text or json");
+  }
+  if (!vm.count("max-steps")) {
+    max_steps = defaults.max_steps;
+  } else if (max_steps < 1) {
+    throw core::Error("--max-steps " + std::to_string(max_steps) + ": must be >= 1");
+  }
+  SolverConfig config;
+  config.episodes_per_step = episodes;
+  config.mode = mode_text.empty() ? defaults.mode : parse_mode(mode_text);
+  config.horizon = vm.count("horizon") ? horizon : defaults.horizon;
+  config.ucb_c = vm.count("ucb-c") ? ucb_c : defaults.ucb_c;
+  config.particles = vm.count("particles") ? particles : defaults.particles;
+  try {
+    pomdp::validate(config);
+  } catch (const core::Error& e) {
+    throw core::Error(std::string("solver options: ") + e.what());
+  }
+
+  Summary summary;
+  double discount = 1.0;
+  const bool progress = !quiet && runs > 1;
+  if (problem_name == "tiger") {
+    const pomdp::problems::Tiger problem;
+    config.discount = discount = problem.discount();
+    summary = run_all(problem, config, runs, max_steps, seed, progress);
+  } else if (problem_name == "rocksample") {
+    const pomdp::problems::RockSample problem;
+    config.discount = discount = problem.discount();
+    summary = run_all(problem, config, runs, max_steps, seed, progress);
+  } else {
+    const pomdp::problems::Tag problem;
+    config.discount = discount = problem.discount();
+    summary = run_all(problem, config, runs, max_steps, seed, progress);
+  }
+
+  const double mean = mean_of(summary.returns);
+  double variance = 0.0;
+  for (double v : summary.returns) {
+    variance += (v - mean) * (v - mean);
+  }
+  const double stderr_value =
+      runs > 1 ? std::sqrt(variance / static_cast<double>(runs - 1) / static_cast<double>(runs))
+               : 0.0;
+  double total_ms = 0.0;
+  for (double ms : summary.step_ms) {
+    total_ms += ms;
+  }
+  const double ms_per_step = mean_of(summary.step_ms);
+  const double median_ms = median_of(summary.step_ms);
+  const double episodes_per_second =
+      total_ms > 0.0 ? static_cast<double>(summary.episodes) / (total_ms / 1000.0) : 0.0;
+
+  if (format == "json") {
+    nlohmann::json out;
+    out["problem"] = problem_name;
+    out["runs"] = runs;
+    out["episodes_per_step"] = episodes;
+    out["mean_discounted_return"] = mean;
+    out["stderr"] = stderr_value;
+    out["ms_per_step"] = ms_per_step;
+    out["median_ms_per_step"] = median_ms;
+    out["episodes_per_second"] = episodes_per_second;
+    out["seed"] = seed;
+    out["max_steps"] = max_steps;
+    out["mean_steps"] = static_cast<double>(summary.steps) / runs;
+    out["terminal_runs"] = summary.terminal_runs;
+    out["empty_belief_runs"] = summary.empty_belief_runs;
+    out["solver"] = {{"mode", pomdp::to_string(config.mode)},
+                     {"horizon", config.horizon},
+                     {"ucb_c", config.ucb_c},
+                     {"particles", config.particles},
+                     {"discount", discount},
+                     {"replenish_attempts", config.replenish_attempts}};
+    std::cout << out.dump(2) << "\n";
+  } else {
+    std::cout << std::fixed << std::setprecision(3) << "problem                 " << problem_name
+              << "\nruns                    " << runs << "\nepisodes per step       " << episodes
+              << "\nsolver                  " << pomdp::to_string(config.mode) << ", N "
+              << config.horizon << ", c " << config.ucb_c << ", n_par " << config.particles
+              << ", gamma " << discount << "\nmean discounted return  " << mean << " +- "
+              << stderr_value << " (stderr)\nmean steps per run      "
+              << static_cast<double>(summary.steps) / runs << " (max " << max_steps << ", "
+              << summary.terminal_runs << " runs terminal, " << summary.empty_belief_runs
+              << " stopped on an empty belief)\nms per step             " << ms_per_step
+              << " mean, " << median_ms << " median\nepisodes per second     "
+              << std::setprecision(0) << episodes_per_second << "\n";
+  }
+  return 0;
+}
+
+const CommandRegistration kRegistration("bench-pomdp",
+                                        "benchmark the ABT solver on Tiger, RockSample, Tag",
+                                        run_bench_pomdp);
+
+}  // namespace
+}  // namespace crossplan::app
