@@ -1,0 +1,90 @@
+#pragma once
+// The particle filter over the other vehicles' states (paper eq. 1; DESIGN.md § Data flow).
+//
+// n_par joint particles (IntersectionModel::State). Each tracked vehicle has its own weights: one
+// update propagates every joint particle with the model's dynamics (the ego at its previous state
+// with the acceleration it applied), then, per vehicle, multiplies its weights by the Gaussian
+// likelihood of its measurement and resamples that vehicle's slot (systematic) when its effective
+// sample size falls below ess_threshold * n_par. Per-vehicle weights keep one badly predicted
+// vehicle from wiping out the others' estimates.
+//   - A vehicle measured for the first time gets particles from its measurement: μ ~ P(i, μ),
+//     p = ε_μ(position) + noise, v = measured speed + noise.
+//   - When every particle of a vehicle is implausible (best squared Mahalanobis distance above
+//     collapse_mahalanobis2) its slot is rebuilt from the measurement the same way.
+//   - Measurements farther than max_path_distance_m from every path are ignored; a tracked vehicle
+//     that is not measured (or whose measurement is ignored) has left and is dropped.
+//   - At most kMaxOthers vehicles are tracked: the ones nearest to the ego's position.
+// The filter never holds NaN weights and never has an empty particle set.
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "crossplan/core/rng.hpp"
+#include "crossplan/model/intersection_model.hpp"
+#include "crossplan/model/measurement.hpp"
+
+namespace crossplan::model {
+
+class Belief {
+ public:
+  // `model` is referenced: it must outlive the belief. num_particles >= 1 else core::Error.
+  Belief(const IntersectionModel& model, int num_particles);
+
+  // One filter step. ego_p_m / ego_v_mps: the ego's state now (arc length along the ego path,
+  // speed); applied_accel_mps2: the acceleration the ego applied since the previous update
+  // (ignored on the first). measurements: the other vehicles now (not the ego); Δt since the
+  // previous update is the model's dt_s.
+  void update(double ego_p_m, double ego_v_mps, double applied_accel_mps2,
+              const std::vector<VehicleMeasurement>& measurements, core::Rng& rng);
+
+  // Equally weighted joint states for the solver's root (ego included): the weighted particles
+  // resampled deterministically (systematic, fixed offset) where weights are not uniform.
+  std::vector<IntersectionModel::State> particles() const;
+
+  // The latest measurements of the tracked vehicles as an Observation in slot order (what
+  // AbtSolver::advance needs to find the matching child).
+  const IntersectionModel::Observation& observation() const { return observation_; }
+
+  // Posterior P(μ | z_1..k) per path of a tracked vehicle; core::Error if `id` is not tracked.
+  std::vector<double> intention_probabilities(std::string_view id) const;
+  // Tracked vehicle ids in slot order (slot k = State::others[k]).
+  const std::vector<std::string>& tracked_ids() const { return ids_; }
+  int num_particles() const { return num_particles_; }
+
+  // What the last update did (for logs).
+  struct UpdateStats {
+    int added = 0;      // vehicles seen for the first time
+    int dropped = 0;    // tracked vehicles no longer measured
+    int ignored = 0;    // measurements off every path, or beyond capacity
+    int resampled = 0;  // vehicles whose slot was resampled
+    int rebuilt = 0;    // vehicles whose weights collapsed
+  };
+  const UpdateStats& last_update() const { return stats_; }
+
+ private:
+  // Particles of one slot drawn from the measurement (μ ~ intention); uniform weights.
+  void initialise_slot(int slot, const VehicleMeasurement& z, const std::vector<double>& intention,
+                       core::Rng& rng);
+  // Bayes update of one slot's weights; false when they collapsed (the caller rebuilds).
+  bool weight_slot(int slot, const VehicleMeasurement& z, core::Rng& rng);
+  // Systematic resampling of one slot's vehicle across the joint particles.
+  void resample_slot(int slot, double offset);
+
+  const IntersectionModel& model_;
+  int num_particles_ = 0;
+  std::vector<IntersectionModel::State> particles_;
+  std::vector<std::vector<double>> weights_;  // [slot][particle], normalised
+  std::vector<std::string> ids_;              // [slot]
+  std::vector<double> scratch_;
+  std::vector<std::size_t> indices_;
+  std::vector<OtherVehicle> scratch_vehicles_;
+  IntersectionModel::Observation observation_;
+  bool has_ego_ = false;
+  double ego_p_m_ = 0.0;
+  double ego_v_mps_ = 0.0;
+  UpdateStats stats_;
+};
+
+}  // namespace crossplan::model

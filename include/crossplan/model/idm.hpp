@@ -1,0 +1,32 @@
+#pragma once
+// The intelligent driver model of the other vehicles (paper eq. IDM; Treiber et al. 2000).
+
+#include <limits>
+
+namespace crossplan::model {
+
+struct IdmParameters {
+  double a_max_mps2 = 2.6;   // maximal acceleration (> 0)
+  double a_min_mps2 = -4.5;  // minimal acceleration = maximal deceleration (< 0)
+  double tau_s = 2.0;        // time headway τ
+  double delta = 4.0;        // acceleration exponent δ
+  double d_min_m = 1.0;      // minimal gap
+};
+
+// No lead: the gap to pass to idm_rho.
+inline constexpr double kNoLead = std::numeric_limits<double>::infinity();
+// Gaps below this (bumpers touching or overlapping) are evaluated at this value.
+inline constexpr double kMinGap_m = 0.1;
+
+// d*(v, v_lead) = d_min + max(0, v τ + v (v - v_lead) / (2 sqrt(a_max |a_min|))). The paper
+// writes it without the max; Treiber's original has it, and the two agree whenever the paper's
+// d* >= d_min (the max only stops a fast-receding lead from producing a negative d*, which the
+// square in ρ would turn into braking).
+double idm_desired_gap(double v_mps, double v_lead_mps, const IdmParameters& idm);
+
+// ρ_IDM = 1 - (v / v_des)^δ - (d*(v, v_lead) / d_lead)²; gap_m = bumper-to-bumper distance to
+// the lead (kNoLead: free road, the interaction term is 0). v_des > 0.
+double idm_rho(double v_mps, double v_des_mps, double gap_m, double v_lead_mps,
+               const IdmParameters& idm);
+
+}  // namespace crossplan::model

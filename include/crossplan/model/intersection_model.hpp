@@ -1,0 +1,174 @@
+#pragma once
+// The intersection POMDP of DESIGN.md § The POMDP (paper § Dynamics Model, § Observation Model,
+// § Reward Function) as a pomdp::Model for AbtSolver.
+//
+// Dynamics, one step of Δt: every vehicle moves as a point mass along its path,
+// p += v Δt + ½ u Δt², v += u Δt; a vehicle whose speed would go negative stops where it reaches
+// 0 (so it never rolls backwards). The ego's u is the action; another vehicle's u is
+// max(a_max ρ_IDM, -emergency decel) + ω, ω ~ N(0, σ_ω²), plus process noise Q on p and v. All
+// accelerations are computed from the state at the start of the step (simultaneous update).
+// The lead of another vehicle i on path μ_i is the one with the smallest bumper gap among:
+//   - vehicles ahead on μ_i itself;
+//   - vehicles inside a kShare or kMerge zone of μ_i with their path, projected onto μ_i (share:
+//     aligned at the zone start, merge: aligned at the zone end) and ahead of i;
+//   - vehicles whose box occupies a kCross zone that i has not entered yet (front bumper before
+//     the zone start): a standing lead (v = 0) at the zone start.
+// The ego takes part like any other vehicle, so others ignore the ego until its box is inside a
+// zone they are about to enter (they do not yield to an approaching ego). Conflict priorities
+// play no part in the others' behaviour. A vehicle past the end of its path becomes inactive.
+//
+// Reward of a step (s, a) -> s': r_vel(v_des(p'_0), v'_0) + r_acc(a) + r_crash(s'). Crash (the
+// ego's box overlaps an active other's, checked crash_checks_per_step times within the step) and
+// goal (the ego's front bumper reaches the end of its path) are terminal.
+//
+// Observation: per active other z_i = [φ_μ(p), v ψ_μ(p), ψ_μ(p)] + N(0, R) from s'. Its key:
+// per vehicle the world-grid cell of the observed position (key_position_bin_m) and the bin of
+// the observed speed |v| (key_speed_bin_mps). The grid is world-fixed rather than along each
+// particle's path, so particles with different (hidden) paths that are at the same place give
+// the same key (on roundabout rings such paths have different arc lengths for the same point).
+//
+// Leaf heuristic: lookahead_steps (3) more steps with the ego at lookahead_accel_mps2 (0: hold
+// the current speed), summing the rewards undiscounted, stopping at a terminal state.
+
+#include <cstdint>
+#include <vector>
+
+#include "crossplan/core/rng.hpp"
+#include "crossplan/geometry/oriented_box.hpp"
+#include "crossplan/model/idm.hpp"
+#include "crossplan/model/measurement.hpp"
+#include "crossplan/model/model_config.hpp"
+#include "crossplan/model/path_table.hpp"
+#include "crossplan/model/state.hpp"
+#include "crossplan/pomdp/model.hpp"
+#include "crossplan/road/path_set.hpp"
+
+namespace crossplan::model {
+
+class IntersectionModel {
+ public:
+  using State = model::State;
+  using Observation = model::Observation;
+  using ObservationKey = model::ObservationKey;
+
+  // Copies what it needs from `paths`. ego_path: index into paths.paths. Throws core::Error for
+  // a bad config (validate), a bad ego_path, a path set without q for every path, or a path
+  // whose speed limit is needed (ego v_lim, others' v_des) but is not > 0.
+  IntersectionModel(const road::PathSet& paths, int ego_path, ModelConfig config);
+
+  // --- pomdp::Model ---
+  int num_actions() const { return static_cast<int>(config_.actions_mps2.size()); }
+  pomdp::StepResult<State, Observation> step(const State& s, pomdp::Action a, core::Rng& rng) const;
+  ObservationKey observation_key(const Observation& o) const;
+  // The initial belief when the solver has no particles from a Belief: the point mass
+  // initial_state() (default: ego at p = 0, v = 0, no others).
+  State sample_initial_state(core::Rng& rng) const;
+  // The 3-step lookahead (see above).
+  double heuristic_value(const State& s, core::Rng& rng) const;
+
+  // --- pieces, for the belief, tests and logging ---
+  double action_accel_mps2(pomdp::Action a) const;
+  // Dynamics only (no reward, no crash flag), with the ego at accel_mps2.
+  State propagate(const State& s, double ego_accel_mps2, core::Rng& rng) const;
+
+  struct Lead {
+    double gap_m = kNoLead;  // bumper-to-bumper; kNoLead when there is none
+    double v_mps = 0.0;
+    int vehicle = kNone;  // index into State::others, kEgo, or kNone
+  };
+  static constexpr int kEgo = -1;
+  static constexpr int kNone = -2;
+  Lead find_lead(const State& s, int other) const;
+  // a_max ρ_IDM for others[other] in s, floored at -emergency decel (no noise).
+  double other_mean_accel_mps2(const State& s, int other) const;
+
+  bool crashed(const State& s) const;  // ego box overlaps an active other's box now
+  bool at_goal(const State& s) const { return s.ego_p_m >= ego_goal_m_; }
+  double ego_goal_m() const { return ego_goal_m_; }
+  // v_des on the ego path at arc length p (curvature limit and v_lim).
+  double v_des(double ego_p_m) const;
+  double velocity_reward(const State& s) const;
+  double acceleration_reward(double accel_mps2) const;
+  double crash_reward(const State& s) const;  // -R_crash if crashed(s), else 0
+
+  geometry::OrientedBox ego_box(const State& s) const;
+  geometry::OrientedBox other_box(const OtherVehicle& v) const;
+
+  // Noise-free observation of one vehicle (the mean of z_i).
+  VehicleObservation expected_observation(const OtherVehicle& v) const;
+  Observation observe(const State& s, core::Rng& rng) const;  // z with noise N(0, R)
+  // Squared Mahalanobis distance of a measurement from a vehicle's expected observation, over
+  // the components of R with non-zero variance; log Z(z | s) = -½ of it + a constant.
+  double mahalanobis2(const VehicleMeasurement& z, const OtherVehicle& v) const;
+
+  // P(i, μ) for a measurement, one entry per path (intention.hpp); D and α from each path's
+  // closest point to the measured position and the measured heading. All zeros when the
+  // measurement is farther than max_path_distance_m from every path.
+  std::vector<double> intention_distribution(const VehicleMeasurement& z) const;
+
+  // Desired speed of the IDM for a vehicle on this path.
+  double others_v_des(int path) const { return others_v_des_[static_cast<std::size_t>(path)]; }
+
+  const road::PathSet& path_set() const { return paths_; }
+  int ego_path() const { return ego_path_; }
+  int num_paths() const { return static_cast<int>(paths_.paths.size()); }
+  const ModelConfig& config() const { return config_; }
+  const PathTable& table(int path) const { return tables_[static_cast<std::size_t>(path)]; }
+
+  const State& initial_state() const { return initial_state_; }
+  void set_initial_state(const State& s) { initial_state_ = s; }
+
+ private:
+  // A conflict seen from one path ("own") towards another, intervals oriented accordingly.
+  struct Relation {
+    road::ConflictKind kind = road::ConflictKind::kCross;
+    double own_from_m = 0.0;
+    double own_to_m = 0.0;
+    double other_from_m = 0.0;
+    double other_to_m = 0.0;
+  };
+  struct Span {
+    std::uint32_t begin = 0;
+    std::uint32_t end = 0;
+  };
+  // A vehicle as the lead search sees it.
+  struct Body {
+    double p_m;
+    double v_mps;
+    double half_length_m;
+    int path;
+  };
+
+  Lead find_lead(const Body* bodies, int count, int self) const;
+  void integrate(double& p_m, double& v_mps, double accel_mps2) const;
+  bool crashed_at(const State& s, double fraction, const State& next) const;
+  bool boxes_overlap(const PathPose& a, double a_len, double a_wid, const PathPose& b, double b_len,
+                     double b_wid) const;
+  const Relation* relations_begin(int own, int other) const;
+  const Relation* relations_end(int own, int other) const;
+
+  road::PathSet paths_;
+  int ego_path_ = 0;
+  ModelConfig config_;
+  IdmParameters idm_;
+  std::vector<PathTable> tables_;
+  std::vector<double> ego_v_des_;     // on tables_[ego_path_]'s grid
+  std::vector<double> others_v_des_;  // per path
+  std::vector<Relation> relations_;   // grouped by (own, other)
+  std::vector<Span> relation_spans_;  // [own * num_paths + other]
+  double ego_goal_m_ = 0.0;
+  double ego_half_diagonal_m_ = 0.0;
+  double grid_x0_m_ = 0.0;
+  double grid_y0_m_ = 0.0;
+  double inv_position_bin_ = 1.0;
+  double inv_speed_bin_ = 1.0;
+  double sd_position_m_ = 0.0;
+  double sd_velocity_mps_ = 0.0;
+  double sd_heading_ = 0.0;
+  State initial_state_;
+};
+
+static_assert(pomdp::Model<IntersectionModel>);
+static_assert(pomdp::HasHeuristic<IntersectionModel>);
+
+}  // namespace crossplan::model

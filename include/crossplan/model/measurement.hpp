@@ -1,0 +1,19 @@
+#pragma once
+// What the closed loop hands the belief about one other vehicle at one time (world frame).
+
+#include <string>
+
+#include "crossplan/core/vec2.hpp"
+
+namespace crossplan::model {
+
+struct VehicleMeasurement {
+  std::string id;                                // SUMO vehicle id (stable while in view)
+  core::Vec2 position_m = core::Vec2::Zero();    // centre of the vehicle's box (not the bumper)
+  core::Vec2 velocity_mps = core::Vec2::Zero();  // velocity vector
+  core::Vec2 heading = core::Vec2::UnitX();      // unit heading (normalised by the belief)
+  double length_m = 0.0;                         // box; 0 = ModelConfig::default_length_m
+  double width_m = 0.0;                          // 0 = ModelConfig::default_width_m
+};
+
+}  // namespace crossplan::model

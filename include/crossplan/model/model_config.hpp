@@ -1,0 +1,93 @@
+#pragma once
+// Parameters of the intersection POMDP (DESIGN.md § The POMDP; paper Table 1 for the defaults).
+// The solver-side knobs (c = 20000, N = 5, n_ep = 3000, n_par = 300, γ = 1) live in
+// pomdp::SolverConfig. Plain data; text I/O and validation beside it (keys without "model.").
+
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace crossplan::model {
+
+struct ModelConfig {
+  // The ego's action set A (m/s²); action id k is actions_mps2[k].
+  std::vector<double> actions_mps2 = {-2.0, -1.0, 0.0, 1.0};
+  double dt_s = 0.5;  // planning period Δt (s); the closed loop sets it
+
+  // Process noise Q = diag(q_position, q_speed) on the others' p and v (variances, m², m²/s²).
+  double q_position_m2 = 0.0;
+  double q_speed_m2ps2 = 0.0;
+  // Observation noise R = diag(r_position, r_velocity, r_heading): variances of each component
+  // of the world position (m²), world velocity (m²/s²) and unit heading vector. A variance of 0
+  // (the default for heading) means "noise-free": simulated observations copy the value, and the
+  // component is left out of the likelihood (a density with zero variance has no finite value).
+  double r_position_m2 = 1e-2;
+  double r_velocity_m2ps2 = 1e-2;
+  double r_heading = 0.0;
+
+  // IDM of the other vehicles: u = a_max ρ_IDM + ω, ω ~ N(0, σ_ω²).
+  double sigma_omega_mps2 = 1.0;
+  double tau_s = 2.0;               // time headway τ
+  double delta = 4.0;               // acceleration exponent δ
+  double d_min_m = 1.0;             // minimum gap d_min (bumper to bumper)
+  double others_a_max_mps2 = 2.6;   // a_max (SUMO's default passenger accel)
+  double others_a_min_mps2 = -4.5;  // a_min (< 0; SUMO's default passenger decel)
+  // The deterministic IDM term a_max ρ is floored at -others_emergency_decel_mps2 (SUMO's
+  // default emergency deceleration): ρ is unbounded below when a gap closes.
+  double others_emergency_decel_mps2 = 9.0;
+  // IDM desired speed of the others; 0 = their path's speed limit from the path set.
+  double others_desired_speed_mps = 0.0;
+
+  // Reward weights and the curvature speed limit (paper § Reward Function).
+  double r_acc = 1.0;
+  double r_vel = 100.0;
+  double r_crash = 10000.0;
+  double a_lat_max_mps2 = 0.5;
+  // v_lim of the ego; 0 = the ego path's speed limit from the path set.
+  double speed_limit_mps = 0.0;
+
+  // Vehicle boxes (m). The ego's; others' when a measurement does not give them.
+  double ego_length_m = 5.0;
+  double ego_width_m = 1.8;
+  double default_length_m = 5.0;
+  double default_width_m = 1.8;
+  // Crash checks per step, evenly spaced in (t, t + Δt] (1 = at the sample time only, as in the
+  // paper; 2 also checks the midpoint so fast crossings cannot tunnel through the ego).
+  int crash_checks_per_step = 2;
+
+  // Leaf heuristic: lookahead_steps more steps with the ego at lookahead_accel_mps2 (hold speed).
+  int lookahead_steps = 3;
+  double lookahead_accel_mps2 = 0.0;
+
+  // Observation key for the tree: per other vehicle the cell of its observed position on a square
+  // world grid (m) and its observed speed bin (m/s).
+  double key_position_bin_m = 3.0;
+  double key_speed_bin_mps = 2.0;
+
+  // Belief (particle filter).
+  // Measurements farther than this from every path are ignored (the vehicle is not in the area).
+  double max_path_distance_m = 3.5;
+  // Resample a vehicle's particles when ESS < ess_threshold * n_par.
+  double ess_threshold = 0.5;
+  // A vehicle's weights have collapsed when the best particle's squared Mahalanobis distance to
+  // its measurement exceeds this; its particles are then rebuilt from the measurement.
+  double collapse_mahalanobis2 = 200.0;
+  // Spread of particles generated from a measurement (std dev; 0 = from R).
+  double init_position_std_m = 0.0;
+  double init_speed_std_mps = 0.0;
+};
+
+// Throws core::Error naming the key at fault, e.g. "model.tau_s = 0: must be > 0".
+void validate(const ModelConfig& config);
+
+// Sets one key given without its "model." prefix ("tau_s", "2.5"; "actions_mps2", "-2,-1,0,1").
+// Unknown key or a value that does not parse -> core::Error naming "model.<key>". Does not
+// validate the whole configuration (call validate()).
+void apply_setting(ModelConfig& config, std::string_view key, std::string_view value);
+
+// Every key as ("model.<key>", text) in a fixed order; apply_setting of each (without the prefix)
+// reproduces the configuration exactly.
+std::vector<std::pair<std::string, std::string>> settings_of(const ModelConfig& config);
+
+}  // namespace crossplan::model

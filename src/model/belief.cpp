@@ -1,0 +1,330 @@
+// Belief: the per-vehicle-weighted particle filter over the other vehicles (belief.hpp).
+#include "crossplan/model/belief.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "crossplan/core/error.hpp"
+
+namespace crossplan::model {
+namespace {
+
+bool finite(const core::Vec2& v) {
+  return std::isfinite(v.x()) && std::isfinite(v.y());
+}
+
+bool usable(const VehicleMeasurement& z) {
+  return finite(z.position_m) && finite(z.velocity_mps) && finite(z.heading) &&
+         std::isfinite(z.length_m) && std::isfinite(z.width_m);
+}
+
+// Index drawn from a discrete distribution (weights summing to ~1) by inverse CDF.
+std::size_t draw(const std::vector<double>& weights, double u) {
+  double cumulative = 0.0;
+  std::size_t last = 0;
+  for (std::size_t j = 0; j < weights.size(); ++j) {
+    if (weights[j] <= 0.0) {
+      continue;
+    }
+    cumulative += weights[j];
+    last = j;
+    if (u < cumulative) {
+      return j;
+    }
+  }
+  return last;
+}
+
+// Systematic resampling: indices of the particles at the points (offset + k) / n of the
+// weights' CDF, offset in [0, 1).
+void systematic_indices(const std::vector<double>& weights, double offset,
+                        std::vector<std::size_t>& indices) {
+  const std::size_t n = weights.size();
+  indices.resize(n);
+  double cumulative = weights.empty() ? 0.0 : weights[0];
+  std::size_t j = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double u = (offset + static_cast<double>(k)) / static_cast<double>(n);
+    while (u >= cumulative && j + 1 < n) {
+      ++j;
+      cumulative += weights[j];
+    }
+    indices[k] = j;
+  }
+}
+
+}  // namespace
+
+Belief::Belief(const IntersectionModel& model, int num_particles)
+    : model_(model), num_particles_(num_particles) {
+  if (num_particles < 1) {
+    throw core::Error("Belief: the number of particles is " + std::to_string(num_particles) +
+                      ", needs >= 1");
+  }
+  particles_.resize(static_cast<std::size_t>(num_particles));
+  scratch_vehicles_.resize(static_cast<std::size_t>(num_particles));
+  scratch_.resize(static_cast<std::size_t>(num_particles));
+}
+
+void Belief::update(double ego_p_m, double ego_v_mps, double applied_accel_mps2,
+                    const std::vector<VehicleMeasurement>& measurements, core::Rng& rng) {
+  if (!std::isfinite(ego_p_m) || !std::isfinite(ego_v_mps) || !std::isfinite(applied_accel_mps2)) {
+    throw core::Error("Belief::update: the ego state (p = " + std::to_string(ego_p_m) +
+                      ", v = " + std::to_string(ego_v_mps) +
+                      ", a = " + std::to_string(applied_accel_mps2) + ") is not finite");
+  }
+  stats_ = UpdateStats{};
+  const ModelConfig& config = model_.config();
+  const std::size_t n = particles_.size();
+
+  // Usable measurements (near a path), with their intention distributions, nearest to the ego
+  // first; at most kMaxOthers.
+  struct Candidate {
+    const VehicleMeasurement* z;
+    std::vector<double> intention;
+    double ego_distance_m;
+  };
+  const PathPose ego_pose = model_.table(model_.ego_path()).pose(ego_p_m);
+  const core::Vec2 ego_xy(ego_pose.x_m, ego_pose.y_m);
+  std::vector<Candidate> candidates;
+  for (const auto& z : measurements) {
+    if (!usable(z)) {
+      ++stats_.ignored;
+      continue;
+    }
+    std::vector<double> intention = model_.intention_distribution(z);
+    double total = 0.0;
+    for (double w : intention) {
+      total += w;
+    }
+    if (!(total > 0.0)) {
+      ++stats_.ignored;
+      continue;
+    }
+    candidates.push_back({&z, std::move(intention), (z.position_m - ego_xy).norm()});
+  }
+  std::stable_sort(
+      candidates.begin(), candidates.end(),
+      [](const Candidate& a, const Candidate& b) { return a.ego_distance_m < b.ego_distance_m; });
+  if (candidates.size() > static_cast<std::size_t>(kMaxOthers)) {
+    stats_.ignored += static_cast<int>(candidates.size()) - kMaxOthers;
+    candidates.resize(static_cast<std::size_t>(kMaxOthers));
+  }
+
+  // Predict: every joint particle one step on, the ego at its previous state and applied accel.
+  if (has_ego_) {
+    for (auto& s : particles_) {
+      s.ego_p_m = ego_p_m_;
+      s.ego_v_mps = ego_v_mps_;
+      s.crashed = false;
+      s = model_.propagate(s, applied_accel_mps2, rng);
+    }
+  }
+
+  // New slot order: tracked vehicles still measured keep their relative order, then new ones.
+  std::vector<int> old_slot;  // per new slot: the previous slot, or -1 (new vehicle)
+  std::vector<const Candidate*> slot_candidate;
+  std::vector<std::string> new_ids;
+  for (std::size_t k = 0; k < ids_.size(); ++k) {
+    const auto it = std::find_if(candidates.begin(), candidates.end(),
+                                 [&](const Candidate& c) { return c.z->id == ids_[k]; });
+    if (it == candidates.end()) {
+      ++stats_.dropped;
+      continue;
+    }
+    old_slot.push_back(static_cast<int>(k));
+    slot_candidate.push_back(&*it);
+    new_ids.push_back(ids_[k]);
+  }
+  for (const auto& c : candidates) {
+    if (std::find(new_ids.begin(), new_ids.end(), c.z->id) == new_ids.end()) {
+      old_slot.push_back(-1);
+      slot_candidate.push_back(&c);
+      new_ids.push_back(c.z->id);
+      ++stats_.added;
+    }
+  }
+  const int slots = static_cast<int>(new_ids.size());
+  std::vector<std::vector<double>> new_weights(static_cast<std::size_t>(slots));
+  for (auto& s : particles_) {
+    std::array<OtherVehicle, kMaxOthers> others{};
+    for (int k = 0; k < slots; ++k) {
+      if (old_slot[static_cast<std::size_t>(k)] >= 0) {
+        others[static_cast<std::size_t>(k)] =
+            s.others[static_cast<std::size_t>(old_slot[static_cast<std::size_t>(k)])];
+      }
+    }
+    s.others = others;
+    s.num_others = slots;
+    s.ego_p_m = ego_p_m;
+    s.ego_v_mps = ego_v_mps;
+    s.crashed = false;
+  }
+  for (int k = 0; k < slots; ++k) {
+    const int old = old_slot[static_cast<std::size_t>(k)];
+    new_weights[static_cast<std::size_t>(k)] =
+        old >= 0 ? std::move(weights_[static_cast<std::size_t>(old)])
+                 : std::vector<double>(n, 1.0 / static_cast<double>(n));
+  }
+  weights_ = std::move(new_weights);
+  ids_ = std::move(new_ids);
+
+  // Correct, per vehicle.
+  observation_ = IntersectionModel::Observation{};
+  observation_.num_others = slots;
+  for (int k = 0; k < slots; ++k) {
+    const Candidate& c = *slot_candidate[static_cast<std::size_t>(k)];
+    const VehicleMeasurement& z = *c.z;
+    const float length =
+        static_cast<float>(z.length_m > 0.0 ? z.length_m : config.default_length_m);
+    const float width = static_cast<float>(z.width_m > 0.0 ? z.width_m : config.default_width_m);
+    if (old_slot[static_cast<std::size_t>(k)] < 0) {
+      initialise_slot(k, z, c.intention, rng);
+    } else {
+      for (auto& s : particles_) {
+        s.others[static_cast<std::size_t>(k)].length_m = length;
+        s.others[static_cast<std::size_t>(k)].width_m = width;
+      }
+      if (!weight_slot(k, z, rng)) {
+        initialise_slot(k, z, c.intention, rng);
+        ++stats_.rebuilt;
+      }
+    }
+    VehicleObservation& o = observation_.others[static_cast<std::size_t>(k)];
+    const double h = z.heading.norm();
+    o.x_m = static_cast<float>(z.position_m.x());
+    o.y_m = static_cast<float>(z.position_m.y());
+    o.vx_mps = static_cast<float>(z.velocity_mps.x());
+    o.vy_mps = static_cast<float>(z.velocity_mps.y());
+    o.hx = static_cast<float>(h > 0.0 ? z.heading.x() / h : 1.0);
+    o.hy = static_cast<float>(h > 0.0 ? z.heading.y() / h : 0.0);
+    o.present = true;
+  }
+  has_ego_ = true;
+  ego_p_m_ = ego_p_m;
+  ego_v_mps_ = ego_v_mps;
+}
+
+void Belief::initialise_slot(int slot, const VehicleMeasurement& z,
+                             const std::vector<double>& intention, core::Rng& rng) {
+  const ModelConfig& config = model_.config();
+  const std::size_t m = intention.size();
+  // The measurement's projection onto every path it may follow (computed once).
+  std::vector<double> projected(m, 0.0);
+  for (std::size_t j = 0; j < m; ++j) {
+    if (intention[j] > 0.0) {
+      projected[j] = model_.path_set().paths[j].centreline.project(z.position_m).p_m;
+    }
+  }
+  const double sd_p = config.init_position_std_m > 0.0 ? config.init_position_std_m
+                                                       : std::sqrt(config.r_position_m2);
+  const double sd_v = config.init_speed_std_mps > 0.0 ? config.init_speed_std_mps
+                                                      : std::sqrt(config.r_velocity_m2ps2);
+  const double speed = z.velocity_mps.norm();
+  const float length = static_cast<float>(z.length_m > 0.0 ? z.length_m : config.default_length_m);
+  const float width = static_cast<float>(z.width_m > 0.0 ? z.width_m : config.default_width_m);
+  for (auto& s : particles_) {
+    const std::size_t mu = draw(intention, rng.uniform());
+    OtherVehicle& v = s.others[static_cast<std::size_t>(slot)];
+    v.path = static_cast<std::int32_t>(mu);
+    v.p_m = std::clamp(projected[mu] + sd_p * rng.normal(), 0.0,
+                       model_.table(static_cast<int>(mu)).length_m());
+    v.v_mps = std::max(0.0, speed + sd_v * rng.normal());
+    v.length_m = length;
+    v.width_m = width;
+    v.active = true;
+  }
+  auto& w = weights_[static_cast<std::size_t>(slot)];
+  w.assign(particles_.size(), 1.0 / static_cast<double>(particles_.size()));
+}
+
+bool Belief::weight_slot(int slot, const VehicleMeasurement& z, core::Rng& rng) {
+  const ModelConfig& config = model_.config();
+  const std::size_t n = particles_.size();
+  auto& w = weights_[static_cast<std::size_t>(slot)];
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < n; ++k) {
+    const OtherVehicle& v = particles_[k].others[static_cast<std::size_t>(slot)];
+    const double d2 = v.active && w[k] > 0.0 ? model_.mahalanobis2(z, v)
+                                             : std::numeric_limits<double>::infinity();
+    scratch_[k] = std::isfinite(d2) ? d2 : std::numeric_limits<double>::infinity();
+    best = std::min(best, scratch_[k]);
+  }
+  if (!(best <= config.collapse_mahalanobis2)) {
+    return false;
+  }
+  double sum = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    w[k] = std::isfinite(scratch_[k]) ? w[k] * std::exp(-0.5 * (scratch_[k] - best)) : 0.0;
+    sum += w[k];
+  }
+  if (!(sum > 0.0) || !std::isfinite(sum)) {
+    return false;
+  }
+  double sum_sq = 0.0;
+  for (double& x : w) {
+    x /= sum;
+    sum_sq += x * x;
+  }
+  const double ess = 1.0 / sum_sq;
+  if (ess < config.ess_threshold * static_cast<double>(n)) {
+    resample_slot(slot, rng.uniform());
+    ++stats_.resampled;
+  }
+  return true;
+}
+
+void Belief::resample_slot(int slot, double offset) {
+  const std::size_t n = particles_.size();
+  auto& w = weights_[static_cast<std::size_t>(slot)];
+  const auto index = static_cast<std::size_t>(slot);
+  systematic_indices(w, offset, indices_);
+  for (std::size_t k = 0; k < n; ++k) {
+    scratch_vehicles_[k] = particles_[indices_[k]].others[index];
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    particles_[k].others[index] = scratch_vehicles_[k];
+  }
+  w.assign(n, 1.0 / static_cast<double>(n));
+}
+
+std::vector<IntersectionModel::State> Belief::particles() const {
+  std::vector<IntersectionModel::State> out = particles_;
+  std::vector<std::size_t> indices;
+  for (std::size_t slot = 0; slot < weights_.size(); ++slot) {
+    const auto& w = weights_[slot];
+    const auto [lo, hi] = std::minmax_element(w.begin(), w.end());
+    if (*hi - *lo <= 1e-12 * *hi) {
+      continue;
+    }
+    systematic_indices(w, 0.5, indices);
+    for (std::size_t k = 0; k < out.size(); ++k) {
+      out[k].others[slot] = particles_[indices[k]].others[slot];
+    }
+  }
+  return out;
+}
+
+std::vector<double> Belief::intention_probabilities(std::string_view id) const {
+  const auto it = std::find(ids_.begin(), ids_.end(), id);
+  if (it == ids_.end()) {
+    throw core::Error("Belief: vehicle '" + std::string(id) + "' is not tracked");
+  }
+  const auto slot = static_cast<std::size_t>(it - ids_.begin());
+  std::vector<double> out(static_cast<std::size_t>(model_.num_paths()), 0.0);
+  const auto& w = weights_[slot];
+  double sum = 0.0;
+  for (std::size_t k = 0; k < particles_.size(); ++k) {
+    out[static_cast<std::size_t>(particles_[k].others[slot].path)] += w[k];
+    sum += w[k];
+  }
+  for (double& x : out) {
+    x /= sum;
+  }
+  return out;
+}
+
+}  // namespace crossplan::model

@@ -1,0 +1,506 @@
+// IntersectionModel: dynamics, lead search, crash, reward, observation (intersection_model.hpp).
+#include "crossplan/model/intersection_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <utility>
+
+#include "crossplan/core/error.hpp"
+#include "crossplan/model/intention.hpp"
+#include "crossplan/model/reward.hpp"
+
+namespace crossplan::model {
+namespace {
+
+constexpr double kTableStep_m = 0.5;      // PathTable sampling (chord error ~3 mm at r = 10 m)
+constexpr double kGridMargin_m = 200.0;   // keeps grid cells of the area non-negative
+constexpr std::uint32_t kCellMax = 4095;  // 12 bits per grid axis
+constexpr std::uint32_t kSpeedMax = 127;  // 7 bits of speed bin
+constexpr std::uint32_t kPresentBit = 1u << 31;
+
+}  // namespace
+
+IntersectionModel::IntersectionModel(const road::PathSet& paths, int ego_path, ModelConfig config)
+    : paths_(paths), ego_path_(ego_path), config_(std::move(config)) {
+  validate(config_);
+  const int m = num_paths();
+  if (m == 0) {
+    throw core::Error("IntersectionModel: the path set has no paths");
+  }
+  if (ego_path < 0 || ego_path >= m) {
+    throw core::Error("IntersectionModel: ego path index " + std::to_string(ego_path) +
+                      " is not in 0.." + std::to_string(m - 1));
+  }
+  if (paths_.overlap_coefficient.size() != paths_.paths.size()) {
+    throw core::Error("IntersectionModel: the path set has " +
+                      std::to_string(paths_.overlap_coefficient.size()) +
+                      " overlap coefficients for " + std::to_string(m) + " paths");
+  }
+  idm_ = IdmParameters{config_.others_a_max_mps2, config_.others_a_min_mps2, config_.tau_s,
+                       config_.delta, config_.d_min_m};
+
+  tables_.reserve(static_cast<std::size_t>(m));
+  others_v_des_.reserve(static_cast<std::size_t>(m));
+  grid_x0_m_ = std::numeric_limits<double>::infinity();
+  grid_y0_m_ = std::numeric_limits<double>::infinity();
+  for (const auto& path : paths_.paths) {
+    tables_.emplace_back(path.centreline, kTableStep_m);
+    for (const auto& pose : tables_.back().samples()) {
+      grid_x0_m_ = std::min(grid_x0_m_, pose.x_m);
+      grid_y0_m_ = std::min(grid_y0_m_, pose.y_m);
+    }
+    const double v_des = config_.others_desired_speed_mps > 0.0 ? config_.others_desired_speed_mps
+                                                                : path.speed_limit_mps;
+    if (!(v_des > 0.0) || !std::isfinite(v_des)) {
+      throw core::Error("IntersectionModel: path " + path.id + " has speed limit " +
+                        std::to_string(path.speed_limit_mps) +
+                        " m/s; set model.others_desired_speed_mps or give the path a limit > 0");
+    }
+    others_v_des_.push_back(v_des);
+  }
+  grid_x0_m_ -= kGridMargin_m;
+  grid_y0_m_ -= kGridMargin_m;
+
+  const auto& ego = paths_.paths[static_cast<std::size_t>(ego_path_)];
+  const double v_lim =
+      config_.speed_limit_mps > 0.0 ? config_.speed_limit_mps : ego.speed_limit_mps;
+  if (!(v_lim > 0.0) || !std::isfinite(v_lim)) {
+    throw core::Error("IntersectionModel: the ego path " + ego.id + " has speed limit " +
+                      std::to_string(ego.speed_limit_mps) +
+                      " m/s; set model.speed_limit_mps or give the path a limit > 0");
+  }
+  const PathTable& ego_table = tables_[static_cast<std::size_t>(ego_path_)];
+  ego_v_des_.reserve(ego_table.samples().size());
+  for (std::size_t i = 0; i < ego_table.samples().size(); ++i) {
+    const double p = std::min(ego_table.length_m(), static_cast<double>(i) * ego_table.step_m());
+    ego_v_des_.push_back(desired_speed(ego.centreline.curvature(p), config_.a_lat_max_mps2, v_lim));
+  }
+  ego_goal_m_ = ego_table.length_m() - 0.5 * config_.ego_length_m;
+  ego_half_diagonal_m_ = 0.5 * std::hypot(config_.ego_length_m, config_.ego_width_m);
+
+  // Conflicts as per-(own, other) relation lists.
+  std::vector<std::vector<Relation>> buckets(static_cast<std::size_t>(m * m));
+  for (const auto& c : paths_.conflicts) {
+    if (c.a < 0 || c.a >= m || c.b < 0 || c.b >= m || c.a == c.b) {
+      throw core::Error("IntersectionModel: conflict between paths " + std::to_string(c.a) +
+                        " and " + std::to_string(c.b) + " does not name two paths of the set");
+    }
+    buckets[static_cast<std::size_t>(c.a * m + c.b)].push_back(
+        {c.kind, c.a_from_m, c.a_to_m, c.b_from_m, c.b_to_m});
+    buckets[static_cast<std::size_t>(c.b * m + c.a)].push_back(
+        {c.kind, c.b_from_m, c.b_to_m, c.a_from_m, c.a_to_m});
+  }
+  relation_spans_.resize(buckets.size());
+  for (std::size_t i = 0; i < buckets.size(); ++i) {
+    relation_spans_[i].begin = static_cast<std::uint32_t>(relations_.size());
+    relations_.insert(relations_.end(), buckets[i].begin(), buckets[i].end());
+    relation_spans_[i].end = static_cast<std::uint32_t>(relations_.size());
+  }
+
+  inv_position_bin_ = 1.0 / config_.key_position_bin_m;
+  inv_speed_bin_ = 1.0 / config_.key_speed_bin_mps;
+  sd_position_m_ = std::sqrt(config_.r_position_m2);
+  sd_velocity_mps_ = std::sqrt(config_.r_velocity_m2ps2);
+  sd_heading_ = std::sqrt(config_.r_heading);
+}
+
+double IntersectionModel::action_accel_mps2(pomdp::Action a) const {
+  CROSSPLAN_ASSERT(a >= 0 && a < num_actions(), "IntersectionModel: action out of range");
+  return config_.actions_mps2[static_cast<std::size_t>(a)];
+}
+
+const IntersectionModel::Relation* IntersectionModel::relations_begin(int own, int other) const {
+  return relations_.data() +
+         relation_spans_[static_cast<std::size_t>(own * num_paths() + other)].begin;
+}
+
+const IntersectionModel::Relation* IntersectionModel::relations_end(int own, int other) const {
+  return relations_.data() +
+         relation_spans_[static_cast<std::size_t>(own * num_paths() + other)].end;
+}
+
+IntersectionModel::Lead IntersectionModel::find_lead(const Body* bodies, int count,
+                                                     int self) const {
+  const Body& me = bodies[self];
+  const double front_m = me.p_m + me.half_length_m;
+  Lead best;
+  const auto consider = [&](double gap_m, double v_mps, int who) {
+    if (gap_m < best.gap_m) {
+      best.gap_m = gap_m;
+      best.v_mps = v_mps;
+      best.vehicle = who;
+    }
+  };
+  for (int j = 0; j < count; ++j) {
+    const Body& o = bodies[j];
+    if (j == self || o.path < 0) {
+      continue;
+    }
+    const int who = j == count - 1 ? kEgo : j;
+    if (o.path == me.path) {
+      if (o.p_m > me.p_m) {
+        consider(o.p_m - me.p_m - me.half_length_m - o.half_length_m, o.v_mps, who);
+      }
+      continue;
+    }
+    const Relation* end = relations_end(me.path, o.path);
+    for (const Relation* r = relations_begin(me.path, o.path); r != end; ++r) {
+      switch (r->kind) {
+        case road::ConflictKind::kShare: {
+          if (o.p_m >= r->other_from_m && o.p_m <= r->other_to_m) {
+            const double projected = r->own_from_m + (o.p_m - r->other_from_m);
+            if (projected > me.p_m) {
+              consider(projected - me.p_m - me.half_length_m - o.half_length_m, o.v_mps, who);
+            }
+          }
+          break;
+        }
+        case road::ConflictKind::kMerge: {
+          if (o.p_m + o.half_length_m >= r->other_from_m &&
+              o.p_m - o.half_length_m <= r->other_to_m) {
+            const double projected = r->own_to_m - (r->other_to_m - o.p_m);
+            if (projected > me.p_m) {
+              consider(projected - me.p_m - me.half_length_m - o.half_length_m, o.v_mps, who);
+            }
+          }
+          break;
+        }
+        case road::ConflictKind::kCross: {
+          if (front_m < r->own_from_m && o.p_m + o.half_length_m >= r->other_from_m &&
+              o.p_m - o.half_length_m <= r->other_to_m) {
+            consider(r->own_from_m - front_m, 0.0, who);
+          }
+          break;
+        }
+      }
+    }
+  }
+  return best;
+}
+
+namespace {
+
+// Bodies of a state for the lead search: others[0..n) then the ego; inactive ones get path -1.
+template <class Body>
+int fill_bodies(const State& s, int ego_path, double ego_length_m, Body* bodies) {
+  const int n = s.num_others;
+  for (int i = 0; i < n; ++i) {
+    const OtherVehicle& v = s.others[static_cast<std::size_t>(i)];
+    bodies[i] = Body{v.p_m, v.v_mps, 0.5 * static_cast<double>(v.length_m), v.active ? v.path : -1};
+  }
+  bodies[n] = Body{s.ego_p_m, s.ego_v_mps, 0.5 * ego_length_m, ego_path};
+  return n + 1;
+}
+
+}  // namespace
+
+IntersectionModel::Lead IntersectionModel::find_lead(const State& s, int other) const {
+  CROSSPLAN_ASSERT(other >= 0 && other < s.num_others, "find_lead: no such vehicle");
+  Body bodies[kMaxOthers + 1];
+  const int count = fill_bodies(s, ego_path_, config_.ego_length_m, bodies);
+  return find_lead(bodies, count, other);
+}
+
+double IntersectionModel::other_mean_accel_mps2(const State& s, int other) const {
+  const Lead lead = find_lead(s, other);
+  const OtherVehicle& v = s.others[static_cast<std::size_t>(other)];
+  const double rho = idm_rho(v.v_mps, others_v_des(v.path), lead.gap_m, lead.v_mps, idm_);
+  return std::max(config_.others_a_max_mps2 * rho, -config_.others_emergency_decel_mps2);
+}
+
+void IntersectionModel::integrate(double& p_m, double& v_mps, double accel_mps2) const {
+  const double dt = config_.dt_s;
+  const double v1 = v_mps + accel_mps2 * dt;
+  if (v1 >= 0.0) {
+    p_m += v_mps * dt + 0.5 * accel_mps2 * dt * dt;
+    v_mps = v1;
+  } else {
+    // Stops within the step (accel < 0 here): travels v² / (2 |a|), then stands.
+    p_m += v_mps * v_mps / (-2.0 * accel_mps2);
+    v_mps = 0.0;
+  }
+}
+
+State IntersectionModel::propagate(const State& s, double ego_accel_mps2, core::Rng& rng) const {
+  Body bodies[kMaxOthers + 1];
+  const int count = fill_bodies(s, ego_path_, config_.ego_length_m, bodies);
+  double accel[kMaxOthers];
+  const int n = s.num_others;
+  for (int i = 0; i < n; ++i) {
+    if (bodies[i].path < 0) {
+      accel[i] = 0.0;
+      continue;
+    }
+    const Lead lead = find_lead(bodies, count, i);
+    const double rho =
+        idm_rho(bodies[i].v_mps, others_v_des_[static_cast<std::size_t>(bodies[i].path)],
+                lead.gap_m, lead.v_mps, idm_);
+    accel[i] = std::max(config_.others_a_max_mps2 * rho, -config_.others_emergency_decel_mps2);
+    if (config_.sigma_omega_mps2 > 0.0) {
+      accel[i] += config_.sigma_omega_mps2 * rng.normal();
+    }
+  }
+  State next = s;
+  integrate(next.ego_p_m, next.ego_v_mps, ego_accel_mps2);
+  const bool process_noise = config_.q_position_m2 > 0.0 || config_.q_speed_m2ps2 > 0.0;
+  for (int i = 0; i < n; ++i) {
+    OtherVehicle& v = next.others[static_cast<std::size_t>(i)];
+    if (!v.active) {
+      continue;
+    }
+    integrate(v.p_m, v.v_mps, accel[i]);
+    if (process_noise) {
+      v.p_m += std::sqrt(config_.q_position_m2) * rng.normal();
+      v.v_mps = std::max(0.0, v.v_mps + std::sqrt(config_.q_speed_m2ps2) * rng.normal());
+    }
+    if (v.p_m > tables_[static_cast<std::size_t>(v.path)].length_m()) {
+      v.active = false;
+    }
+  }
+  return next;
+}
+
+bool IntersectionModel::boxes_overlap(const PathPose& a, double a_len, double a_wid,
+                                      const PathPose& b, double b_len, double b_wid) const {
+  const geometry::OrientedBox box_a{{a.x_m, a.y_m}, std::atan2(a.hy, a.hx), a_len, a_wid};
+  const geometry::OrientedBox box_b{{b.x_m, b.y_m}, std::atan2(b.hy, b.hx), b_len, b_wid};
+  return geometry::overlaps(box_a, box_b);
+}
+
+// Crash check at the state a fraction of the way from s to next (arc lengths interpolated
+// linearly; fraction 1 is next itself).
+bool IntersectionModel::crashed_at(const State& s, double fraction, const State& next) const {
+  const auto lerp = [fraction](double a, double b) { return a + fraction * (b - a); };
+  const PathPose ego =
+      tables_[static_cast<std::size_t>(ego_path_)].pose(lerp(s.ego_p_m, next.ego_p_m));
+  for (int i = 0; i < next.num_others; ++i) {
+    const OtherVehicle& v0 = s.others[static_cast<std::size_t>(i)];
+    const OtherVehicle& v1 = next.others[static_cast<std::size_t>(i)];
+    if (!v1.active && !(fraction < 1.0 && v0.active)) {
+      continue;
+    }
+    const PathPose other = tables_[static_cast<std::size_t>(v1.path)].pose(lerp(v0.p_m, v1.p_m));
+    const double len = static_cast<double>(v1.length_m);
+    const double wid = static_cast<double>(v1.width_m);
+    const double reach = ego_half_diagonal_m_ + 0.5 * std::hypot(len, wid);
+    const double dx = ego.x_m - other.x_m;
+    const double dy = ego.y_m - other.y_m;
+    if (dx * dx + dy * dy > reach * reach) {
+      continue;
+    }
+    if (boxes_overlap(ego, config_.ego_length_m, config_.ego_width_m, other, len, wid)) {
+      return true;
+    }
+  }
+  return false;
+}
+
+bool IntersectionModel::crashed(const State& s) const {
+  return crashed_at(s, 1.0, s);
+}
+
+double IntersectionModel::v_des(double ego_p_m) const {
+  const PathTable& t = tables_[static_cast<std::size_t>(ego_path_)];
+  const double s = std::clamp(ego_p_m, 0.0, t.length_m()) / t.step_m();
+  auto i = static_cast<std::size_t>(s);
+  if (i + 1 >= ego_v_des_.size()) {
+    i = ego_v_des_.size() - 2;
+  }
+  const double f = std::min(1.0, s - static_cast<double>(i));
+  return ego_v_des_[i] + f * (ego_v_des_[i + 1] - ego_v_des_[i]);
+}
+
+double IntersectionModel::velocity_reward(const State& s) const {
+  return model::velocity_reward(v_des(s.ego_p_m), s.ego_v_mps, config_.r_vel);
+}
+
+double IntersectionModel::acceleration_reward(double accel_mps2) const {
+  return model::acceleration_reward(accel_mps2, config_.r_acc);
+}
+
+double IntersectionModel::crash_reward(const State& s) const {
+  return crashed(s) ? -config_.r_crash : 0.0;
+}
+
+geometry::OrientedBox IntersectionModel::ego_box(const State& s) const {
+  const PathPose pose = tables_[static_cast<std::size_t>(ego_path_)].pose(s.ego_p_m);
+  return {{pose.x_m, pose.y_m},
+          std::atan2(pose.hy, pose.hx),
+          config_.ego_length_m,
+          config_.ego_width_m};
+}
+
+geometry::OrientedBox IntersectionModel::other_box(const OtherVehicle& v) const {
+  const PathPose pose = tables_[static_cast<std::size_t>(v.path)].pose(v.p_m);
+  return {{pose.x_m, pose.y_m},
+          std::atan2(pose.hy, pose.hx),
+          static_cast<double>(v.length_m),
+          static_cast<double>(v.width_m)};
+}
+
+pomdp::StepResult<State, Observation> IntersectionModel::step(const State& s, pomdp::Action a,
+                                                              core::Rng& rng) const {
+  const double accel = action_accel_mps2(a);
+  pomdp::StepResult<State, Observation> result;
+  result.next_state = propagate(s, accel, rng);
+  State& next = result.next_state;
+  const int checks = config_.crash_checks_per_step;
+  for (int k = 1; k <= checks && !next.crashed; ++k) {
+    next.crashed = crashed_at(s, static_cast<double>(k) / checks, next);
+  }
+  result.reward =
+      velocity_reward(next) + acceleration_reward(accel) + (next.crashed ? -config_.r_crash : 0.0);
+  result.terminal = next.crashed || at_goal(next);
+  result.observation = observe(next, rng);
+  return result;
+}
+
+double IntersectionModel::heuristic_value(const State& s, core::Rng& rng) const {
+  const double accel = config_.lookahead_accel_mps2;
+  const int checks = config_.crash_checks_per_step;
+  double total = 0.0;
+  State current = s;
+  for (int step = 0; step < config_.lookahead_steps; ++step) {
+    State next = propagate(current, accel, rng);
+    for (int k = 1; k <= checks && !next.crashed; ++k) {
+      next.crashed = crashed_at(current, static_cast<double>(k) / checks, next);
+    }
+    total += velocity_reward(next) + acceleration_reward(accel) +
+             (next.crashed ? -config_.r_crash : 0.0);
+    if (next.crashed || at_goal(next)) {
+      break;
+    }
+    current = next;
+  }
+  return total;
+}
+
+State IntersectionModel::sample_initial_state(core::Rng& /*rng*/) const {
+  return initial_state_;
+}
+
+VehicleObservation IntersectionModel::expected_observation(const OtherVehicle& v) const {
+  VehicleObservation z;
+  if (!v.active) {
+    return z;
+  }
+  const PathPose pose = tables_[static_cast<std::size_t>(v.path)].pose(v.p_m);
+  z.x_m = static_cast<float>(pose.x_m);
+  z.y_m = static_cast<float>(pose.y_m);
+  z.vx_mps = static_cast<float>(v.v_mps * pose.hx);
+  z.vy_mps = static_cast<float>(v.v_mps * pose.hy);
+  z.hx = static_cast<float>(pose.hx);
+  z.hy = static_cast<float>(pose.hy);
+  z.present = true;
+  return z;
+}
+
+Observation IntersectionModel::observe(const State& s, core::Rng& rng) const {
+  Observation o;
+  o.num_others = s.num_others;
+  for (int i = 0; i < s.num_others; ++i) {
+    const OtherVehicle& v = s.others[static_cast<std::size_t>(i)];
+    VehicleObservation& z = o.others[static_cast<std::size_t>(i)];
+    if (!v.active) {
+      continue;
+    }
+    const PathPose pose = tables_[static_cast<std::size_t>(v.path)].pose(v.p_m);
+    double x = pose.x_m;
+    double y = pose.y_m;
+    double vx = v.v_mps * pose.hx;
+    double vy = v.v_mps * pose.hy;
+    double hx = pose.hx;
+    double hy = pose.hy;
+    if (sd_position_m_ > 0.0) {
+      x += sd_position_m_ * rng.normal();
+      y += sd_position_m_ * rng.normal();
+    }
+    if (sd_velocity_mps_ > 0.0) {
+      vx += sd_velocity_mps_ * rng.normal();
+      vy += sd_velocity_mps_ * rng.normal();
+    }
+    if (sd_heading_ > 0.0) {
+      hx += sd_heading_ * rng.normal();
+      hy += sd_heading_ * rng.normal();
+    }
+    z = {static_cast<float>(x),
+         static_cast<float>(y),
+         static_cast<float>(vx),
+         static_cast<float>(vy),
+         static_cast<float>(hx),
+         static_cast<float>(hy),
+         true};
+  }
+  return o;
+}
+
+ObservationKey IntersectionModel::observation_key(const Observation& o) const {
+  ObservationKey key;
+  key.num_others = o.num_others;
+  for (int i = 0; i < o.num_others; ++i) {
+    const VehicleObservation& z = o.others[static_cast<std::size_t>(i)];
+    if (!z.present) {
+      continue;
+    }
+    const auto cell = [](double value, std::uint32_t max) {
+      const double c = std::floor(value);
+      return c <= 0.0 ? 0u : (c >= max ? max : static_cast<std::uint32_t>(c));
+    };
+    const std::uint32_t cx = cell((z.x_m - grid_x0_m_) * inv_position_bin_, kCellMax);
+    const std::uint32_t cy = cell((z.y_m - grid_y0_m_) * inv_position_bin_, kCellMax);
+    const double speed = std::sqrt(static_cast<double>(z.vx_mps) * z.vx_mps +
+                                   static_cast<double>(z.vy_mps) * z.vy_mps);
+    const std::uint32_t cs = cell(speed * inv_speed_bin_, kSpeedMax);
+    key.cells[static_cast<std::size_t>(i)] = kPresentBit | (cs << 24) | (cy << 12) | cx;
+  }
+  return key;
+}
+
+double IntersectionModel::mahalanobis2(const VehicleMeasurement& z, const OtherVehicle& v) const {
+  const PathPose pose = tables_[static_cast<std::size_t>(v.path)].pose(v.p_m);
+  double d2 = 0.0;
+  if (config_.r_position_m2 > 0.0) {
+    const double dx = z.position_m.x() - pose.x_m;
+    const double dy = z.position_m.y() - pose.y_m;
+    d2 += (dx * dx + dy * dy) / config_.r_position_m2;
+  }
+  if (config_.r_velocity_m2ps2 > 0.0) {
+    const double dx = z.velocity_mps.x() - v.v_mps * pose.hx;
+    const double dy = z.velocity_mps.y() - v.v_mps * pose.hy;
+    d2 += (dx * dx + dy * dy) / config_.r_velocity_m2ps2;
+  }
+  if (config_.r_heading > 0.0) {
+    const double dx = z.heading.x() - pose.hx;
+    const double dy = z.heading.y() - pose.hy;
+    d2 += (dx * dx + dy * dy) / config_.r_heading;
+  }
+  return d2;
+}
+
+std::vector<double> IntersectionModel::intention_distribution(const VehicleMeasurement& z) const {
+  const std::size_t m = paths_.paths.size();
+  std::vector<double> distance(m);
+  std::vector<double> alpha(m);
+  core::Vec2 heading = z.heading;
+  if (!(heading.norm() > 1e-9)) {
+    heading = z.velocity_mps;
+  }
+  const double norm = heading.norm();
+  const bool has_heading = norm > 1e-9 && std::isfinite(norm);
+  double nearest = std::numeric_limits<double>::infinity();
+  for (std::size_t j = 0; j < m; ++j) {
+    const geometry::Path& path = paths_.paths[j].centreline;
+    const geometry::Projection proj = path.project(z.position_m);
+    distance[j] = proj.distance_m;
+    alpha[j] = has_heading ? heading.dot(path.heading(proj.p_m)) / norm : 1.0;
+    nearest = std::min(nearest, proj.distance_m);
+  }
+  if (!(nearest <= config_.max_path_distance_m)) {
+    return std::vector<double>(m, 0.0);
+  }
+  return model::intention_distribution(distance, alpha, paths_.overlap_coefficient);
+}
+
+}  // namespace crossplan::model
