@@ -5,6 +5,10 @@
 #include <fstream>
 #include <sstream>
 
+// RoadPath has no default constructor (Path), and fields are being added: tests name the ones
+// they need.
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+
 namespace crossplan::sim {
 namespace {
 

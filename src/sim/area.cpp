@@ -1,0 +1,95 @@
+#include "crossplan/sim/area.hpp"
+
+#include <algorithm>
+
+#include "crossplan/core/error.hpp"
+#include "crossplan/road/build.hpp"
+#include "crossplan/road/net.hpp"
+
+namespace crossplan::sim {
+namespace {
+
+std::string join(const std::vector<std::string>& items, const char* separator) {
+  std::string out;
+  for (size_t i = 0; i < items.size(); ++i) {
+    out += (i ? separator : "") + items[i];
+  }
+  return out;
+}
+
+bool follows_route(const road::RoadPath& path, const std::vector<std::string>& route) {
+  size_t position = 0;  // route index the path has reached
+  bool started = false;
+  for (const auto& lane : path.lanes) {
+    if (!lane.empty() && lane.front() == ':') {
+      continue;  // internal lanes: not route edges
+    }
+    const std::string edge = edge_of_lane(lane);
+    const auto it = std::find(route.begin() + static_cast<long>(position), route.end(), edge);
+    if (it == route.end()) {
+      return false;
+    }
+    position = static_cast<size_t>(it - route.begin());
+    started = true;
+  }
+  return started;
+}
+
+}  // namespace
+
+std::string edge_of_lane(const std::string& lane_id) {
+  const auto underscore = lane_id.rfind('_');
+  return underscore == std::string::npos ? lane_id : lane_id.substr(0, underscore);
+}
+
+int find_route_path(const road::PathSet& paths, const std::vector<std::string>& route_edges,
+                    const std::string& preferred_lane) {
+  int found = -1;
+  for (size_t i = 0; i < paths.paths.size(); ++i) {
+    const auto& path = paths.paths[i];
+    if (!follows_route(path, route_edges)) {
+      continue;
+    }
+    const bool preferred =
+        !preferred_lane.empty() &&
+        std::find(path.lanes.begin(), path.lanes.end(), preferred_lane) != path.lanes.end();
+    if (preferred) {
+      return static_cast<int>(i);
+    }
+    if (found < 0) {
+      found = static_cast<int>(i);
+    }
+  }
+  return found;
+}
+
+}  // namespace crossplan::sim
+
+namespace crossplan::sim {
+
+Area build_area(const ScenarioSpec& spec, const std::vector<std::string>& route_edges) {
+  const road::Net net = road::read_net(spec.net_file);
+  std::vector<std::string> junctions = spec.junctions;
+  if (junctions.empty()) {
+    junctions = road::default_area(net, route_edges);
+  }
+  Area area;
+  try {
+    area.paths = road::build_path_set(net, junctions);
+  } catch (const core::Error& e) {
+    throw core::Error(spec.ini_file.string() + ": junctions " + join(junctions, ",") + " in " +
+                      spec.net_file.string() + ": " + e.what());
+  }
+  area.ego_path = find_route_path(area.paths, route_edges);
+  if (area.ego_path < 0) {
+    throw core::Error(spec.ini_file.string() + ": no path through the area " +
+                      join(junctions, ",") + " follows the route of ego '" + spec.ego + "' (" +
+                      join(route_edges, " ") + ")");
+  }
+  for (const auto& path : area.paths.paths) {
+    area.lanes.insert(path.lanes.begin(), path.lanes.end());
+  }
+  return area;
+}
+
+}  // namespace crossplan::sim

@@ -1,0 +1,68 @@
+#include "crossplan/sim/controller.hpp"
+
+#include <chrono>
+
+namespace crossplan::sim {
+
+pomdp::SolverConfig solver_config(const PlannerConfig& planner, std::uint64_t seed) {
+  pomdp::SolverConfig config;
+  config.episodes_per_step = planner.episodes;
+  config.deadline_ms = planner.deadline_ms;
+  config.horizon = planner.horizon;
+  config.ucb_c = planner.ucb_c;
+  config.discount = planner.discount;
+  config.particles = planner.particles;
+  config.seed = seed;
+  return config;
+}
+
+Controller::Controller(const model::IntersectionModel& model, const PlannerConfig& planner,
+                       std::uint64_t solver_seed, std::uint64_t filter_seed)
+    : model_(model),
+      planner_(planner),
+      belief_(model, planner.particles),
+      filter_rng_(filter_seed) {
+  if (planner.kind == PlannerKind::kAbt) {
+    solver_.emplace(model_, solver_config(planner, solver_seed));
+  }
+}
+
+Decision Controller::decide(double ego_p_m, double ego_v_mps,
+                            const std::vector<model::VehicleMeasurement>& measurements) {
+  const auto start = std::chrono::steady_clock::now();
+  const double applied = last_ ? last_->accel_mps2 : 0.0;
+  belief_.update(ego_p_m, ego_v_mps, applied, measurements, filter_rng_);
+
+  Decision decision;
+  if (!solver_) {
+    decision.accel_mps2 = 0.0;  // the constant baseline holds its speed
+    for (int a = 0; a < model_.num_actions(); ++a) {
+      if (model_.action_accel_mps2(a) == 0.0) {
+        decision.action = a;
+      }
+    }
+  } else {
+    const bool same_vehicles =
+        last_ && last_->action >= 0 && belief_.tracked_ids() == last_tracked_;
+    if (same_vehicles) {
+      solver_->advance(last_->action, belief_.observation());
+      solver_->set_root_particles(belief_.particles());
+    } else {
+      solver_->reset(belief_.particles());
+      decision.tree_reset = true;
+    }
+    const pomdp::PlanResult plan = solver_->plan();
+    decision.action = plan.action;
+    decision.accel_mps2 = model_.action_accel_mps2(plan.action);
+    decision.episodes = plan.episodes;
+    decision.value = plan.value;
+  }
+  decision.plan_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  last_tracked_ = belief_.tracked_ids();
+  last_ = decision;
+  ++decisions_;
+  return decision;
+}
+
+}  // namespace crossplan::sim

@@ -1,0 +1,108 @@
+#include "crossplan/sim/run_config.hpp"
+
+#include "crossplan/core/error.hpp"
+#include "crossplan/sim/text.hpp"
+
+namespace crossplan::sim {
+namespace {
+
+void validate_model(const model::ModelConfig& model, const PlannerConfig& planner) {
+  model::ModelConfig copy = model;
+  copy.dt_s = planner.dt_s;
+  model::validate(copy);
+}
+
+std::string join(const std::vector<std::string>& items) {
+  std::string out;
+  for (size_t i = 0; i < items.size(); ++i) {
+    out += (i ? "," : "") + items[i];
+  }
+  return out;
+}
+
+}  // namespace
+
+void apply_setting(RunConfig& target, const std::string& raw_key, const std::string& value) {
+  const std::string key = trim(raw_key);
+  RunConfig config = target;
+  if (key.rfind("planner.", 0) == 0) {
+    apply_planner_setting(config.planner, key.substr(8), value);
+    config.model.dt_s = config.planner.dt_s;
+  } else if (key.rfind("model.", 0) == 0) {
+    if (key == "model.dt_s") {
+      throw core::Error("model.dt_s cannot be set: the model's period is planner.dt_s");
+    }
+    model::apply_setting(config.model, key.substr(6), trim(value));
+    validate_model(config.model, config.planner);
+  } else {
+    throw core::Error("unknown setting '" + key +
+                      "' (settings are planner.<key> or model.<key>; see config.ini of a run)");
+  }
+  target = config;
+}
+
+void validate(const RunConfig& config) {
+  validate(config.planner, kSumoStepS);
+  validate_model(config.model, config.planner);
+}
+
+RunConfig make_run_config(const ScenarioSpec& spec,
+                          const std::vector<std::pair<std::string, std::string>>& overrides) {
+  RunConfig config;
+  config.model.dt_s = config.planner.dt_s;
+  for (const auto& [key, value] : spec.settings) {
+    try {
+      apply_setting(config, key, value);
+    } catch (const core::Error& e) {
+      throw core::Error(spec.ini_file.string() + ": " + e.what());
+    }
+  }
+  for (const auto& [key, value] : overrides) {
+    try {
+      apply_setting(config, key, value);
+    } catch (const core::Error& e) {
+      throw core::Error("--set " + key + "=" + value + ": " + e.what());
+    }
+  }
+  validate(config);
+  return config;
+}
+
+std::uint64_t solver_seed(const PlannerConfig& planner, std::uint64_t run_seed) {
+  if (planner.seed) {
+    return *planner.seed;
+  }
+  // A stream apart from SUMO's and the measurement noise's (which use run_seed directly).
+  return run_seed * 0x9e3779b97f4a7c15ULL + 0x5eedULL;
+}
+
+std::vector<std::pair<std::string, std::string>> effective_settings(const ScenarioSpec& spec,
+                                                                    const RunConfig& config,
+                                                                    std::uint64_t seed) {
+  std::vector<std::pair<std::string, std::string>> out = {
+      {"scenario.name", spec.name},
+      {"scenario.dir", spec.dir.string()},
+      {"scenario.sumocfg", spec.sumocfg.string()},
+      {"scenario.ego", spec.ego},
+      {"scenario.junctions", join(spec.junctions)},
+      {"scenario.ego_speed_mps", format_double(spec.ego_speed_mps)},
+      {"scenario.end_s", format_double(spec.end_s)},
+      {"run.seed", std::to_string(seed)},
+      {"run.sumo_step_s", format_double(kSumoStepS)},
+  };
+  PlannerConfig planner = config.planner;
+  planner.seed = solver_seed(config.planner, seed);
+  for (auto& item : settings_of(planner)) {
+    out.push_back(std::move(item));
+  }
+  model::ModelConfig model = config.model;
+  model.dt_s = config.planner.dt_s;
+  for (auto& item : model::settings_of(model)) {
+    if (item.first != "model.dt_s") {
+      out.push_back(std::move(item));
+    }
+  }
+  return out;
+}
+
+}  // namespace crossplan::sim

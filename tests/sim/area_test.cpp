@@ -1,0 +1,67 @@
+#include "crossplan/sim/area.hpp"
+
+#include <gtest/gtest.h>
+
+#include "crossplan/core/error.hpp"
+
+// RoadPath has no default constructor (Path), and fields are being added: tests name the ones
+// they need.
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+
+namespace crossplan::sim {
+namespace {
+
+road::RoadPath path(std::string id, std::vector<std::string> lanes) {
+  return {.id = std::move(id),
+          .lanes = std::move(lanes),
+          .centreline = geometry::Path({{0, 0}, {10, 0}}),
+          .speed_limit_mps = 10,
+          .area_entry_m = 2,
+          .area_exit_m = 8};
+}
+
+TEST(Area, EdgeOfLane) {
+  EXPECT_EQ(edge_of_lane("S_in_0"), "S_in");
+  EXPECT_EQ(edge_of_lane(":rS_3_1"), ":rS_3");
+}
+
+TEST(Area, FindsThePathAlongTheRoute) {
+  road::PathSet set;
+  set.paths.push_back(path("to_east", {"S_in_0", ":rS_0_0", "ring_SE_0", ":rE_1_0", "E_out_0"}));
+  set.paths.push_back(path("to_north", {"S_in_0", ":rS_0_0", "ring_SE_0", ":rE_0_0", "ring_EN_0",
+                                        ":rN_1_0", "N_out_0"}));
+  set.paths.push_back(path("to_north_l1", {"S_in_1", ":rS_0_1", "ring_SE_1", ":rE_0_1", "ring_EN_1",
+                                           ":rN_1_1", "N_out_1"}));
+  const std::vector<std::string> route = {"S_in", "ring_SE", "ring_EN", "N_out"};
+  EXPECT_EQ(find_route_path(set, route), 1);
+  EXPECT_EQ(find_route_path(set, route, "S_in_1"), 2);
+  EXPECT_EQ(find_route_path(set, {"S_in", "ring_SE", "E_out"}), 0);
+  EXPECT_EQ(find_route_path(set, {"N_out", "ring_EN", "ring_SE", "S_in"}), -1);  // wrong order
+  EXPECT_EQ(find_route_path(set, {"W_in", "W_out"}), -1);
+}
+
+TEST(Area, BundledRoundaboutEgoDrivesSouthToNorth) {
+  const auto spec =
+      read_scenario(std::filesystem::path(CROSSPLAN_SOURCE_DIR) / "sumo_scenarios" / "roundabout");
+  const Area area = build_area(spec, ego_route_edges(spec));
+  ASSERT_GE(area.ego_path, 0);
+  const auto& ego = area.paths.paths[static_cast<size_t>(area.ego_path)];
+  EXPECT_EQ(ego.from_edge, "S_in");
+  EXPECT_EQ(ego.to_edge, "N_out");
+  EXPECT_TRUE(area.lanes.count(ego.lanes.front()));
+}
+
+TEST(Area, UnknownJunctionIsNamed) {
+  auto spec =
+      read_scenario(std::filesystem::path(CROSSPLAN_SOURCE_DIR) / "sumo_scenarios" / "roundabout");
+  spec.junctions = {"rE", "no_such_junction"};
+  try {
+    build_area(spec, ego_route_edges(spec));
+    FAIL() << "no error";
+  } catch (const core::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no_such_junction"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace crossplan::sim

@@ -1,0 +1,101 @@
+#include "sim/support/run_binary.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace crossplan::sim::testing {
+namespace {
+
+std::string quoted(const std::string& s) {
+  std::string out(1, '\'');
+  for (char c : s) {
+    if (c == '\'') {
+      out.append("'\\''");
+    } else {
+      out.push_back(c);
+    }
+  }
+  out.push_back('\'');
+  return out;
+}
+
+}  // namespace
+
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+nlohmann::json read_json(const std::filesystem::path& path) {
+  return nlohmann::json::parse(read_text(path));
+}
+
+std::filesystem::path fresh_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("crossplan_sim_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+std::filesystem::path scenario_dir(const std::string& name) {
+  return std::filesystem::path(CROSSPLAN_SOURCE_DIR) / "sumo_scenarios" / name;
+}
+
+ProcessResult run_crossplan(const std::vector<std::string>& args) {
+  const auto dir = fresh_dir("process");
+  std::string command =
+      "SUMO_HOME=/usr/share/sumo " + quoted(std::string(CROSSPLAN_BINARY_DIR) + "/crossplan");
+  for (const auto& arg : args) {
+    command.push_back(' ');
+    command.append(quoted(arg));
+  }
+  command.append(" >").append(quoted((dir / "out").string()));
+  command.append(" 2>").append(quoted((dir / "err").string()));
+  const int status = std::system(command.c_str());
+  ProcessResult result;
+  result.exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  result.out = read_text(dir / "out");
+  result.err = read_text(dir / "err");
+  std::filesystem::remove_all(dir);
+  return result;
+}
+
+std::vector<std::map<std::string, std::string>> read_csv(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::vector<std::string> header;
+  std::vector<std::map<std::string, std::string>> rows;
+  auto split = [](const std::string& text) {
+    std::vector<std::string> cells;
+    std::string cell;
+    std::istringstream stream(text);
+    while (std::getline(stream, cell, ',')) {
+      cells.push_back(cell);
+    }
+    if (!text.empty() && text.back() == ',') {
+      cells.emplace_back();
+    }
+    return cells;
+  };
+  if (std::getline(in, line)) {
+    header = split(line);
+  }
+  while (std::getline(in, line)) {
+    const auto cells = split(line);
+    std::map<std::string, std::string> row;
+    for (size_t i = 0; i < header.size(); ++i) {
+      row[header[i]] = i < cells.size() ? cells[i] : "";
+    }
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+}  // namespace crossplan::sim::testing
