@@ -1,0 +1,60 @@
+#include "stderr_capture.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+namespace crossplan::sumo::detail {
+
+StderrCapture::StderrCapture() {
+  std::string pattern = (std::filesystem::temp_directory_path() / "crossplan-sumo-XXXXXX").string();
+  file_fd_ = ::mkstemp(pattern.data());
+  if (file_fd_ < 0) {
+    return;
+  }
+  ::unlink(pattern.c_str());  // the descriptor keeps the file alive; nothing is left behind
+  std::cerr.flush();
+  std::fflush(stderr);
+  saved_fd_ = ::dup(STDERR_FILENO);
+  if (saved_fd_ < 0 || ::dup2(file_fd_, STDERR_FILENO) < 0) {
+    if (saved_fd_ >= 0) {
+      ::close(saved_fd_);
+      saved_fd_ = -1;
+    }
+    ::close(file_fd_);
+    file_fd_ = -1;
+  }
+}
+
+StderrCapture::~StderrCapture() {
+  finish();
+}
+
+std::string StderrCapture::finish() {
+  if (saved_fd_ < 0) {
+    return text_;
+  }
+  std::cerr.flush();
+  std::fflush(stderr);
+  ::dup2(saved_fd_, STDERR_FILENO);
+  ::close(saved_fd_);
+  saved_fd_ = -1;
+  if (::lseek(file_fd_, 0, SEEK_SET) == 0) {
+    char buffer[4096];
+    ssize_t n = 0;
+    while ((n = ::read(file_fd_, buffer, sizeof buffer)) > 0) {
+      text_.append(buffer, static_cast<std::size_t>(n));
+    }
+  }
+  ::close(file_fd_);
+  file_fd_ = -1;
+  while (!text_.empty() && (text_.back() == '\n' || text_.back() == '\r' || text_.back() == ' ')) {
+    text_.pop_back();
+  }
+  return text_;
+}
+
+}  // namespace crossplan::sumo::detail
