@@ -193,6 +193,7 @@ void Belief::update(double ego_p_m, double ego_v_mps, double applied_accel_mps2,
         ++stats_.rebuilt;
       }
     }
+    mix_shared_intentions(k, rng);
     VehicleObservation& o = observation_.others[static_cast<std::size_t>(k)];
     const double h = z.heading.norm();
     o.x_m = static_cast<float>(z.position_m.x());
@@ -275,6 +276,43 @@ bool Belief::weight_slot(int slot, const VehicleMeasurement& z, core::Rng& rng) 
     ++stats_.resampled;
   }
   return true;
+}
+
+void Belief::mix_shared_intentions(int slot, core::Rng& rng) {
+  constexpr int kCapacity = 16;
+  int paths[kCapacity];
+  double p_on[kCapacity];
+  double weight[kCapacity];
+  const auto& q = model_.path_set().overlap_coefficient;
+  for (auto& s : particles_) {
+    OtherVehicle& v = s.others[static_cast<std::size_t>(slot)];
+    if (!v.active) {
+      continue;
+    }
+    const int n = model_.indistinguishable_paths(v.path, v.p_m, paths, p_on, kCapacity);
+    if (n < 2) {
+      continue;
+    }
+    double total = 0.0;
+    for (int j = 0; j < n; ++j) {
+      weight[j] = q[static_cast<std::size_t>(paths[j])];
+      total += weight[j];
+    }
+    if (!(total > 0.0)) {
+      continue;
+    }
+    double u = rng.uniform() * total;
+    int pick = n - 1;
+    for (int j = 0; j < n; ++j) {
+      if (u < weight[j]) {
+        pick = j;
+        break;
+      }
+      u -= weight[j];
+    }
+    v.path = paths[pick];
+    v.p_m = p_on[pick];
+  }
 }
 
 void Belief::resample_slot(int slot, double offset) {

@@ -99,6 +99,16 @@ IntersectionModel::IntersectionModel(const road::PathSet& paths, int ego_path, M
     relation_spans_[i].end = static_cast<std::uint32_t>(relations_.size());
   }
 
+  share_partners_.resize(static_cast<std::size_t>(m));
+  for (const auto& c : paths_.conflicts) {
+    if (c.kind == road::ConflictKind::kShare) {
+      share_partners_[static_cast<std::size_t>(c.a)].push_back(
+          {c.b, c.a_from_m, c.a_to_m, c.b_from_m});
+      share_partners_[static_cast<std::size_t>(c.b)].push_back(
+          {c.a, c.b_from_m, c.b_to_m, c.a_from_m});
+    }
+  }
+
   inv_position_bin_ = 1.0 / config_.key_position_bin_m;
   inv_speed_bin_ = 1.0 / config_.key_speed_bin_mps;
   sd_position_m_ = std::sqrt(config_.r_position_m2);
@@ -501,6 +511,28 @@ std::vector<double> IntersectionModel::intention_distribution(const VehicleMeasu
     return std::vector<double>(m, 0.0);
   }
   return model::intention_distribution(distance, alpha, paths_.overlap_coefficient);
+}
+
+int IntersectionModel::indistinguishable_paths(int path, double p_m, int* paths, double* p_on_m,
+                                               int capacity) const {
+  if (capacity < 1) {
+    return 0;
+  }
+  int count = 0;
+  paths[count] = path;
+  p_on_m[count] = p_m;
+  ++count;
+  for (const SharePartner& s : share_partners_[static_cast<std::size_t>(path)]) {
+    if (count >= capacity) {
+      break;
+    }
+    if (p_m >= s.own_from_m && p_m <= s.own_to_m) {
+      paths[count] = s.path;
+      p_on_m[count] = s.other_from_m + (p_m - s.own_from_m);
+      ++count;
+    }
+  }
+  return count;
 }
 
 }  // namespace crossplan::model

@@ -13,6 +13,10 @@
 //     collapse_mahalanobis2) its slot is rebuilt from the measurement the same way.
 //   - Measurements farther than max_path_distance_m from every path are ignored; a tracked vehicle
 //     that is not measured (or whose measurement is ignored) has left and is dropped.
+//   - Intention mixing: a particle on lanes its path shares with other paths (a kShare zone)
+//     gets its μ re-drawn among those paths ∝ q after every update. The measurements so far are
+//     equally likely under each of them, so this keeps the posterior there at the prior ∝ q
+//     instead of letting resampling drift it to one branch before the branches part.
 //   - At most kMaxOthers vehicles are tracked: the ones nearest to the ego's position.
 // The filter never holds NaN weights and never has an empty particle set.
 
@@ -69,6 +73,9 @@ class Belief {
                        core::Rng& rng);
   // Bayes update of one slot's weights; false when they collapsed (the caller rebuilds).
   bool weight_slot(int slot, const VehicleMeasurement& z, core::Rng& rng);
+  // Re-draws μ of every particle of a slot that is on lanes its path shares with others (all
+  // shared paths are indistinguishable there; the draw is ∝ q, the first-sight prior).
+  void mix_shared_intentions(int slot, core::Rng& rng);
   // Systematic resampling of one slot's vehicle across the joint particles.
   void resample_slot(int slot, double offset);
 

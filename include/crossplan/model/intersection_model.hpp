@@ -106,6 +106,12 @@ class IntersectionModel {
   // measurement is farther than max_path_distance_m from every path.
   std::vector<double> intention_distribution(const VehicleMeasurement& z) const;
 
+  // The paths a vehicle at arc length p_m on `path` cannot be told apart from yet: `path` itself
+  // and every path it shares its lanes with at p_m (kShare zones, which start at the paths'
+  // beginnings), each with the arc length of the same point on it. Writes at most `capacity`
+  // entries (path itself first) and returns how many. Allocation-free.
+  int indistinguishable_paths(int path, double p_m, int* paths, double* p_on_m, int capacity) const;
+
   // Desired speed of the IDM for a vehicle on this path.
   double others_v_des(int path) const { return others_v_des_[static_cast<std::size_t>(path)]; }
 
@@ -156,6 +162,13 @@ class IntersectionModel {
   std::vector<double> others_v_des_;  // per path
   std::vector<Relation> relations_;   // grouped by (own, other)
   std::vector<Span> relation_spans_;  // [own * num_paths + other]
+  struct SharePartner {
+    int path;
+    double own_from_m;
+    double own_to_m;
+    double other_from_m;
+  };
+  std::vector<std::vector<SharePartner>> share_partners_;  // per path
   double ego_goal_m_ = 0.0;
   double ego_half_diagonal_m_ = 0.0;
   double grid_x0_m_ = 0.0;

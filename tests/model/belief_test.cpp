@@ -1,0 +1,215 @@
+// The particle filter: first sight, posterior intention after a turn, drops, capacity, fuzz.
+#include "crossplan/model/belief.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "crossplan/core/error.hpp"
+#include "model/support/synthetic_paths.hpp"
+
+namespace crossplan::model {
+namespace {
+
+// A measurement of a vehicle at arc length p on `path` moving at v, with noise N(0, R).
+VehicleMeasurement measure(const road::PathSet& paths, int path, double p, double v, const char* id,
+                           core::Rng& noise, double sd = 0.1) {
+  const geometry::Path& line = paths.paths[static_cast<std::size_t>(path)].centreline;
+  VehicleMeasurement z;
+  z.id = id;
+  z.position_m = line.position(p) + core::Vec2(sd * noise.normal(), sd * noise.normal());
+  z.heading = line.heading(p);
+  z.velocity_mps = v * z.heading + core::Vec2(sd * noise.normal(), sd * noise.normal());
+  z.length_m = 4.5;
+  z.width_m = 1.7;
+  return z;
+}
+
+void expect_sane(const Belief& belief, int expected_others) {
+  const auto particles = belief.particles();
+  ASSERT_EQ(static_cast<int>(particles.size()), belief.num_particles());
+  for (const auto& s : particles) {
+    ASSERT_EQ(s.num_others, expected_others);
+    ASSERT_TRUE(std::isfinite(s.ego_p_m) && std::isfinite(s.ego_v_mps));
+    for (int i = 0; i < s.num_others; ++i) {
+      const auto& v = s.others[static_cast<std::size_t>(i)];
+      ASSERT_TRUE(std::isfinite(v.p_m) && std::isfinite(v.v_mps)) << i;
+      ASSERT_GE(v.v_mps, 0.0);
+      ASSERT_GE(v.path, 0);
+    }
+  }
+  for (const auto& id : belief.tracked_ids()) {
+    const auto p = belief.intention_probabilities(id);
+    double sum = 0.0;
+    for (double x : p) {
+      ASSERT_TRUE(std::isfinite(x));
+      ASSERT_GE(x, 0.0);
+      sum += x;
+    }
+    ASSERT_NEAR(sum, 1.0, 1e-9) << id;
+  }
+}
+
+TEST(Belief, FirstSightOnSharedPartFollowsQ) {
+  auto paths = testing::fork_paths();
+  paths.overlap_coefficient = {0.25, 0.75, 1.0};
+  const IntersectionModel model(paths, 2, ModelConfig{});
+  Belief belief(model, 2000);
+  core::Rng rng(11);
+  core::Rng noise(12);
+  belief.update(10.0, 5.0, 0.0, {measure(paths, 1, 30.0, 8.0, "car", noise)}, rng);
+  ASSERT_EQ(belief.tracked_ids(), std::vector<std::string>{"car"});
+  const auto p = belief.intention_probabilities("car");
+  EXPECT_NEAR(p[0], 0.25, 0.04);  // binomial sd with 2000 particles: 0.01
+  EXPECT_NEAR(p[1], 0.75, 0.04);
+  EXPECT_EQ(p[2], 0.0);
+  EXPECT_EQ(belief.last_update().added, 1);
+  // Particles start at the measurement.
+  for (const auto& s : belief.particles()) {
+    EXPECT_NEAR(s.others[0].p_m, 30.0, 0.6);
+    EXPECT_NEAR(s.others[0].v_mps, 8.0, 0.6);
+    EXPECT_EQ(s.others[0].length_m, 4.5f);
+    EXPECT_EQ(s.ego_p_m, 10.0);
+  }
+  EXPECT_THROW(belief.intention_probabilities("nobody"), core::Error);
+}
+
+TEST(Belief, TurnIsRecognisedWithinTwoSeconds) {
+  const auto paths = testing::fork_paths();
+  const IntersectionModel model(paths, 2, ModelConfig{});
+  const double dt = model.config().dt_s;
+  const double split_m = 90.0;
+  for (int turn_path = 0; turn_path < 2; ++turn_path) {
+    for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+      Belief belief(model, 300);
+      core::Rng rng(seed);
+      core::Rng noise(1000 + seed);
+      double p = 30.0;
+      const double v = 8.0;
+      double t_split = -1.0;
+      double t = 0.0;
+      bool recognised = false;
+      while (p < split_m + 40.0) {
+        belief.update(10.0, 5.0, 0.0, {measure(paths, turn_path, p, v, "car", noise)}, rng);
+        const auto prob = belief.intention_probabilities("car");
+        if (p < split_m - 5.0) {
+          // Both branches stay possible on the shared part (prior q = 0.5 / 0.5).
+          EXPECT_GT(prob[static_cast<std::size_t>(1 - turn_path)], 0.05)
+              << "seed " << seed << " p " << p;
+        }
+        if (p >= split_m && t_split < 0.0) {
+          t_split = t;
+        }
+        if (t_split >= 0.0 && prob[static_cast<std::size_t>(turn_path)] > 0.95) {
+          recognised = true;
+          EXPECT_LE(t - t_split, 2.0 + 1e-9) << "seed " << seed;
+          break;
+        }
+        p += v * dt;
+        t += dt;
+      }
+      EXPECT_TRUE(recognised) << "path " << turn_path << " seed " << seed;
+    }
+  }
+}
+
+TEST(Belief, DropsIgnoresAndKeepsTheNearest) {
+  const auto paths = testing::crossing_paths();
+  const IntersectionModel model(paths, 0, ModelConfig{});
+  Belief belief(model, 50);
+  core::Rng rng(3);
+  core::Rng noise(4);
+  // Ego at p = 50 (x = -50). Ten vehicles on path 1 at p = 10, 25, ... and one off every path.
+  std::vector<VehicleMeasurement> zs;
+  const char* ids[] = {"a", "b", "c", "d", "e", "f", "g", "h", "i", "j"};
+  for (int k = 0; k < 10; ++k) {
+    zs.push_back(measure(paths, 1, 10.0 + 15.0 * k, 5.0, ids[k], noise));
+  }
+  VehicleMeasurement off;
+  off.id = "off";
+  off.position_m = {40.0, 40.0};
+  zs.push_back(off);
+  belief.update(50.0, 5.0, 0.0, zs, rng);
+  EXPECT_EQ(static_cast<int>(belief.tracked_ids().size()), kMaxOthers);
+  EXPECT_EQ(belief.last_update().ignored, 3);  // "off" and the two farthest from the ego
+  const auto& tracked = belief.tracked_ids();
+  EXPECT_EQ(std::find(tracked.begin(), tracked.end(), "off"), tracked.end());
+  // Distances from (-50, 0): vehicle k at (0, -90 + 15 k); the farthest are k = 0 and k = 1.
+  EXPECT_EQ(std::find(tracked.begin(), tracked.end(), "a"), tracked.end());
+  EXPECT_EQ(std::find(tracked.begin(), tracked.end(), "b"), tracked.end());
+  EXPECT_NE(std::find(tracked.begin(), tracked.end(), "j"), tracked.end());
+  expect_sane(belief, kMaxOthers);
+  // Next step only "e" is measured: the rest are dropped.
+  belief.update(52.5, 5.0, 0.0, {measure(paths, 1, 10.0 + 15.0 * 4 + 2.5, 5.0, "e", noise)}, rng);
+  EXPECT_EQ(belief.tracked_ids(), std::vector<std::string>{"e"});
+  EXPECT_EQ(belief.last_update().dropped, kMaxOthers - 1);
+  expect_sane(belief, 1);
+  EXPECT_EQ(belief.observation().num_others, 1);
+  EXPECT_TRUE(belief.observation().others[0].present);
+  // Nothing measured: empty set of others, still n_par particles.
+  belief.update(55.0, 5.0, 0.0, {}, rng);
+  EXPECT_TRUE(belief.tracked_ids().empty());
+  expect_sane(belief, 0);
+}
+
+TEST(Belief, RebuildsWhenTheMeasurementJumps) {
+  const auto paths = testing::crossing_paths();
+  const IntersectionModel model(paths, 0, ModelConfig{});
+  Belief belief(model, 100);
+  core::Rng rng(8);
+  core::Rng noise(9);
+  belief.update(20.0, 5.0, 0.0, {measure(paths, 1, 30.0, 5.0, "x", noise)}, rng);
+  belief.update(22.5, 5.0, 0.0, {measure(paths, 1, 60.0, 5.0, "x", noise)}, rng);  // teleported
+  EXPECT_EQ(belief.last_update().rebuilt, 1);
+  for (const auto& s : belief.particles()) {
+    EXPECT_NEAR(s.others[0].p_m, 60.0, 0.6);
+  }
+}
+
+TEST(Belief, FuzzNeverNaNNeverEmpty) {
+  const auto paths = testing::fork_paths();
+  const IntersectionModel model(paths, 0, ModelConfig{});
+  const char* ids[] = {"a", "b", "c", "d", "e", "f", "g", "h", "i", "j", "k", "l"};
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    core::Rng rng(seed);
+    core::Rng fuzz(seed * 7919);
+    Belief belief(model, 64);
+    double ego_p = 0.0;
+    for (int step = 0; step < 40; ++step) {
+      std::vector<VehicleMeasurement> zs;
+      const int count = static_cast<int>(fuzz.below(12));
+      for (int k = 0; k < count; ++k) {
+        VehicleMeasurement z;
+        z.id = ids[fuzz.below(12)];
+        const int path = static_cast<int>(fuzz.below(2));
+        const double p = fuzz.uniform(-20.0, 180.0);
+        const auto& line = paths.paths[static_cast<std::size_t>(path)].centreline;
+        z.position_m = line.position(p) + core::Vec2(fuzz.normal(0.0, 2.0), fuzz.normal(0.0, 2.0));
+        z.velocity_mps = {fuzz.normal(0.0, 10.0), fuzz.normal(0.0, 10.0)};
+        z.heading = {fuzz.normal(), fuzz.normal()};
+        if (fuzz.bernoulli(0.05)) {
+          z.position_m.x() = std::numeric_limits<double>::quiet_NaN();
+        }
+        if (fuzz.bernoulli(0.05)) {
+          z.heading = core::Vec2::Zero();
+          z.velocity_mps = core::Vec2::Zero();
+        }
+        if (fuzz.bernoulli(0.1)) {
+          z.position_m = {fuzz.uniform(-300.0, 300.0), fuzz.uniform(-300.0, 300.0)};
+        }
+        zs.push_back(z);
+      }
+      ego_p += fuzz.uniform(0.0, 5.0);
+      ASSERT_NO_THROW(
+          belief.update(ego_p, fuzz.uniform(0.0, 10.0), -2.0 + 3.0 * fuzz.uniform(), zs, rng));
+      const int tracked = static_cast<int>(belief.tracked_ids().size());
+      ASSERT_LE(tracked, kMaxOthers);
+      expect_sane(belief, tracked);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace crossplan::model
