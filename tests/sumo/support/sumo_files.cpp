@@ -59,3 +59,68 @@ std::filesystem::path scenario_dir(const std::string& name) {
 }
 
 }  // namespace crossplan::sumo::testing
+
+namespace crossplan::sumo::testing {
+
+namespace {
+std::string trim(const std::string& s) {
+  const auto first = s.find_first_not_of(" \t\r");
+  if (first == std::string::npos) {
+    return "";
+  }
+  const auto last = s.find_last_not_of(" \t\r");
+  return s.substr(first, last - first + 1);
+}
+}  // namespace
+
+ScenarioKeys read_scenario_keys(const std::filesystem::path& scenario_dir) {
+  std::ifstream in(scenario_dir / "scenario.ini");
+  if (!in) {
+    throw std::runtime_error("cannot read " + (scenario_dir / "scenario.ini").string());
+  }
+  ScenarioKeys keys;
+  std::string section;
+  std::string line;
+  while (std::getline(in, line)) {
+    line = trim(line.substr(0, line.find(';')));
+    if (line.empty()) {
+      continue;
+    }
+    if (line.front() == '[') {
+      section = line;
+      continue;
+    }
+    const auto eq = line.find('=');
+    if (section != "[scenario]" || eq == std::string::npos) {
+      continue;
+    }
+    const std::string key = trim(line.substr(0, eq));
+    const std::string value = trim(line.substr(eq + 1));
+    if (key == "sumocfg") {
+      keys.sumocfg = scenario_dir / value;
+    } else if (key == "ego") {
+      keys.ego = value;
+    } else if (key == "junctions") {
+      std::size_t start = 0;
+      while (start <= value.size()) {
+        const auto comma = value.find(',', start);
+        const std::string id = trim(
+            value.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+        if (!id.empty()) {
+          keys.junctions.push_back(id);
+        }
+        if (comma == std::string::npos) {
+          break;
+        }
+        start = comma + 1;
+      }
+    } else if (key == "ego_speed_mps") {
+      keys.ego_speed_mps = std::stod(value);
+    } else if (key == "end_s") {
+      keys.end_s = std::stod(value);
+    }
+  }
+  return keys;
+}
+
+}  // namespace crossplan::sumo::testing

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace crossplan::sumo::testing {
 
@@ -32,5 +33,20 @@ std::filesystem::path write_sumocfg(const std::filesystem::path& dir, const std:
 
 // sumo_scenarios/<name> in the source tree.
 std::filesystem::path scenario_dir(const std::string& name);
+
+}  // namespace crossplan::sumo::testing
+
+namespace crossplan::sumo::testing {
+
+// The [scenario] keys of a scenario.ini (a minimal reader for these tests: "key = value" lines,
+// ';' comments). Throws std::runtime_error when the file cannot be read.
+struct ScenarioKeys {
+  std::filesystem::path sumocfg;  // absolute
+  std::string ego;
+  std::vector<std::string> junctions;
+  double ego_speed_mps = 0.0;
+  double end_s = 0.0;
+};
+ScenarioKeys read_scenario_keys(const std::filesystem::path& scenario_dir);
 
 }  // namespace crossplan::sumo::testing
