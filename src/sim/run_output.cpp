@@ -1,6 +1,7 @@
 #include "crossplan/sim/run_output.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <sstream>
 #include <system_error>
@@ -172,7 +173,9 @@ void TrajectoryWriter::write(const TrajectoryRow& row) {
   }
   out_ << ',';
   for (size_t i = 0; i < row.intentions.size(); ++i) {
-    out_ << (i ? ";" : "") << row.intentions[i].first << '=' << number(row.intentions[i].second);
+    char probability[32];
+    std::snprintf(probability, sizeof(probability), "%.6g", row.intentions[i].second);
+    out_ << (i ? ";" : "") << row.intentions[i].first << '=' << probability;
   }
   out_ << '\n';
 }

@@ -36,10 +36,10 @@ TEST(RunConfig, DelegatesBothSections) {
   RunConfig config;
   apply_setting(config, "planner.episodes", "500");
   apply_setting(config, "model.r_crash", "5e4");
-  apply_setting(config, "planner.dt_s", "0.25");
+  apply_setting(config, "planner.dt_s", "0.3");
   EXPECT_EQ(config.planner.episodes, 500);
   EXPECT_DOUBLE_EQ(config.model.r_crash, 5e4);
-  EXPECT_DOUBLE_EQ(config.model.dt_s, 0.25);  // the model follows the planner's period
+  EXPECT_DOUBLE_EQ(config.model.dt_s, 0.3);  // the model follows the planner's period
   EXPECT_NO_THROW(validate(config));
 }
 

@@ -8,7 +8,8 @@
 //                   role is "ego" or "other". Ego rows carry the action applied from time_s on
 //                   and the reward r of that planning step (normalized reward = dt_s * Σ reward);
 //                   other rows carry the ego's belief of that vehicle's intention as
-//                   "<path id>=<probability>" items joined by ';' (empty when not tracked).
+//                   "<path id>=<probability>" items (6 significant digits, paths with p > 0)
+//                   joined by ';' (empty when not tracked).
 //                   The run's final state is one more ego row with empty action and reward.
 //   config.ini      the effective configuration ([scenario], [run], [planner], [model])
 //   paths.json      the area's paths (sampled centrelines) for plotting

@@ -1,0 +1,103 @@
+// `crossplan run SCENARIO_DIR [--seed S] [--set key=value ...] [--out DIR] [--quiet]`: one closed
+// loop with SUMO (issue 5). Exit 0 when the run completed, whatever its outcome.
+#include <boost/program_options.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "command.hpp"
+#include "crossplan/core/error.hpp"
+#include "crossplan/sim/episode.hpp"
+#include "crossplan/sim/run_config.hpp"
+#include "crossplan/sim/scenario.hpp"
+#include "crossplan/sim/text.hpp"
+#include "crossplan/sumo/world.hpp"
+
+namespace crossplan::app {
+namespace {
+
+namespace po = boost::program_options;
+
+std::pair<std::string, std::string> split_assignment(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw core::Error("--set " + text + ": expected key=value (e.g. planner.episodes=1000)");
+  }
+  return {sim::trim(text.substr(0, eq)), sim::trim(text.substr(eq + 1))};
+}
+
+int run_run(const std::vector<std::string>& args) {
+  po::options_description options("crossplan run SCENARIO_DIR [options]");
+  std::uint64_t seed = 1;
+  std::vector<std::string> sets;
+  std::string out_dir;
+  options.add_options()("help,h", "this help")(
+      "seed", po::value(&seed)->default_value(1),
+      "seed of SUMO, the measurement noise and the planner")(
+      "set", po::value(&sets)->composing(),
+      "override a setting, key=value (planner.dt_s, planner.episodes, model.r_crash, ...); "
+      "repeatable")("out", po::value(&out_dir),
+                    "output directory (default runs/<scenario>-seed<S>)")(
+      "quiet,q", "no progress line per planning step");
+  po::options_description hidden;
+  std::string scenario_dir;
+  hidden.add_options()("scenario", po::value(&scenario_dir));
+  po::options_description all;
+  all.add(options).add(hidden);
+  po::positional_options_description positional;
+  positional.add("scenario", 1);
+  po::variables_map vm;
+  po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
+  po::notify(vm);
+  if (vm.count("help")) {
+    std::cout << options
+              << "\nWrites DIR/summary.json, trajectory.csv, config.ini, paths.json "
+                 "and status.json; tools/plot_run DIR draws the run.\n";
+    return 0;
+  }
+  if (scenario_dir.empty()) {
+    throw core::Error("missing SCENARIO_DIR (e.g. crossplan run sumo_scenarios/roundabout)");
+  }
+
+  const sim::ScenarioSpec spec = sim::read_scenario(scenario_dir);
+  std::vector<std::pair<std::string, std::string>> overrides;
+  for (const auto& text : sets) {
+    overrides.push_back(split_assignment(text));
+  }
+  const sim::RunConfig config = sim::make_run_config(spec, overrides);
+
+  sim::RunOptions run_options;
+  run_options.seed = seed;
+  run_options.out_dir =
+      out_dir.empty() ? std::filesystem::path("runs") / (spec.name + "-seed" + std::to_string(seed))
+                      : std::filesystem::path(out_dir);
+  const bool quiet = vm.count("quiet") > 0;
+  if (!quiet) {
+    run_options.on_step = [](const sim::StepReport& r) {
+      std::printf(
+          "t=%6.2f s  ego v=%5.2f m/s  p=%6.1f m  a=%+4.1f m/s²  plan=%7.2f ms  others=%d\n",
+          r.time_s, r.ego_speed_mps, r.ego_p_m, r.action_mps2, r.plan_ms, r.others);
+      std::fflush(stdout);
+    };
+  }
+  auto world = sumo::make_libsumo_world();
+  const sim::RunSummary summary = sim::run_episode(spec, config, run_options, *world);
+  if (!quiet) {
+    std::printf(
+        "%s seed %llu: %s after %d planning steps, normalized reward %.1f, min gap %s m; "
+        "wrote %s\n",
+        summary.scenario.c_str(), static_cast<unsigned long long>(summary.seed),
+        sim::to_string(summary.outcome).c_str(), summary.planning_steps, summary.normalized_reward,
+        summary.min_gap_m ? sim::format_double(*summary.min_gap_m).c_str() : "-",
+        run_options.out_dir.string().c_str());
+  }
+  return 0;
+}
+
+const CommandRegistration kRegistration("run", "drive the ego through a SUMO scenario with ABT",
+                                        run_run);
+
+}  // namespace
+}  // namespace crossplan::app

@@ -1,0 +1,182 @@
+// Closed loops with SUMO through the crossplan binary (one SUMO per process). Issue 5 § Tests.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/support/run_binary.hpp"
+
+namespace crossplan::sim::testing {
+namespace {
+
+struct Run {
+  ProcessResult process;
+  nlohmann::json summary;
+  std::filesystem::path dir;
+};
+
+Run run_scenario(const std::string& scenario, int seed, std::vector<std::string> extra = {}) {
+  Run run;
+  run.dir = fresh_dir(scenario + "_" + std::to_string(seed));
+  std::vector<std::string> args = {"run",    scenario_dir(scenario).string(),
+                                   "--seed", std::to_string(seed),
+                                   "--out",  run.dir.string(),
+                                   "--quiet"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  run.process = run_crossplan(args);
+  if (run.process.exit_status == 0) {
+    run.summary = read_json(run.dir / "summary.json");
+  }
+  return run;
+}
+
+std::string describe(const Run& run) {
+  return run.process.err + (run.summary.is_null() ? "" : run.summary.dump());
+}
+
+class RoundaboutSeed : public ::testing::TestWithParam<int> {};
+
+// Defaults: no crash (ours or SUMO's), no foe hard brake, goal reached, and the ego yielded to
+// the ring vehicles: it slowed well below its 8 m/s approach speed.
+TEST_P(RoundaboutSeed, YieldsSafelyAndReachesTheGoal) {
+  const Run run = run_scenario("roundabout", GetParam());
+  ASSERT_EQ(run.process.exit_status, 0) << run.process.err;
+  const auto& s = run.summary;
+  EXPECT_FALSE(s["crashed"].get<bool>()) << describe(run);
+  EXPECT_EQ(s["sumo_collisions"].get<int>(), 0) << describe(run);
+  EXPECT_EQ(s["foe_hard_brakes"].get<int>(), 0) << describe(run);
+  EXPECT_EQ(s["outcome"], "goal") << describe(run);
+  EXPECT_TRUE(s["reached_goal"].get<bool>()) << describe(run);
+  EXPECT_LT(s["min_ego_speed_mps"].get<double>(), 5.0) << describe(run);
+  EXPECT_GT(s["min_gap_m"].get<double>(), 0.0) << describe(run);
+  std::filesystem::remove_all(run.dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, RoundaboutSeed, ::testing::Range(1, 11));
+
+class ThreewaySeed : public ::testing::TestWithParam<int> {};
+
+TEST_P(ThreewaySeed, ReachesTheGoal) {
+  const Run run = run_scenario("threeway", GetParam());
+  ASSERT_EQ(run.process.exit_status, 0) << run.process.err;
+  EXPECT_EQ(run.summary["outcome"], "goal") << describe(run);
+  EXPECT_FALSE(run.summary["crashed"].get<bool>()) << describe(run);
+  std::filesystem::remove_all(run.dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, ThreewaySeed, ::testing::Range(1, 6));
+
+class FourwaySeed : public ::testing::TestWithParam<int> {};
+
+TEST_P(FourwaySeed, DoesNotCrash) {
+  if (!std::filesystem::exists(scenario_dir("fourway") / "scenario.ini")) {
+    GTEST_SKIP() << "sumo_scenarios/fourway is not there";
+  }
+  const Run run = run_scenario("fourway", GetParam());
+  ASSERT_EQ(run.process.exit_status, 0) << run.process.err;
+  EXPECT_FALSE(run.summary["crashed"].get<bool>()) << describe(run);
+  EXPECT_EQ(run.summary["sumo_collisions"].get<int>(), 0) << describe(run);
+  EXPECT_NE(run.summary["outcome"], "ego_lost") << describe(run);
+  std::filesystem::remove_all(run.dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, FourwaySeed, ::testing::Range(1, 6));
+
+// The detectors can fail: an ego that holds its speed cuts the ring vehicles off.
+TEST(ConstantBaseline, CrashesOrForcesHardBrakesInMostSeeds) {
+  int failures = 0;
+  int crashes_both = 0;
+  const int seeds = 10;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    const Run run = run_scenario("roundabout", seed, {"--set", "planner.kind=constant"});
+    ASSERT_EQ(run.process.exit_status, 0) << run.process.err;
+    const auto& s = run.summary;
+    EXPECT_DOUBLE_EQ(s["min_ego_speed_mps"].get<double>(), 8.0) << describe(run);
+    const bool ours = s["crashed"].get<bool>();
+    const bool sumo = s["sumo_collisions"].get<int>() > 0;
+    crashes_both += ours && sumo;
+    failures += ours || sumo || s["foe_hard_brakes"].get<int>() > 0;
+    std::filesystem::remove_all(run.dir);
+  }
+  EXPECT_GT(failures, seeds / 2);
+  RecordProperty("failures", failures);
+  RecordProperty("crashes_seen_by_both", crashes_both);
+}
+
+// Outputs: the summary's keys, and its figures recomputed from trajectory.csv.
+TEST(Outputs, SummaryIsConsistentWithTheTrajectory) {
+  const Run run = run_scenario("threeway", 3);
+  ASSERT_EQ(run.process.exit_status, 0) << run.process.err;
+  const auto& s = run.summary;
+  const std::vector<std::string> keys = {"scenario",
+                                         "seed",
+                                         "dt_s",
+                                         "outcome",
+                                         "crashed",
+                                         "sumo_collisions",
+                                         "reached_goal",
+                                         "time_to_goal_s",
+                                         "normalized_reward",
+                                         "min_gap_m",
+                                         "foe_hard_brakes",
+                                         "max_foe_decel_mps2",
+                                         "min_ego_speed_mps",
+                                         "planning_steps",
+                                         "planning_ms_median",
+                                         "planning_ms_p95",
+                                         "planning_ms_max",
+                                         "realtime_factor",
+                                         "peak_rss_mb"};
+  EXPECT_EQ(s.size(), keys.size());
+  for (const auto& key : keys) {
+    EXPECT_TRUE(s.contains(key)) << key;
+  }
+  EXPECT_EQ(s["scenario"], "threeway");
+  EXPECT_EQ(s["seed"], 3);
+  const auto rows = read_csv(run.dir / "trajectory.csv");
+  double reward_sum = 0.0;
+  int decisions = 0;
+  double min_speed = 1e9;
+  double last_time = -1.0;
+  for (const auto& row : rows) {
+    if (row.at("role") != "ego") {
+      continue;
+    }
+    min_speed = std::min(min_speed, std::stod(row.at("speed_mps")));
+    const double t = std::stod(row.at("time_s"));
+    EXPECT_GT(t, last_time);
+    last_time = t;
+    if (!row.at("action_mps2").empty()) {
+      ++decisions;
+      reward_sum += std::stod(row.at("reward"));
+      const double a = std::stod(row.at("action_mps2"));
+      EXPECT_TRUE(a == -2 || a == -1 || a == 0 || a == 1) << a;
+    }
+  }
+  EXPECT_EQ(decisions, s["planning_steps"].get<int>());
+  EXPECT_NEAR(s["dt_s"].get<double>() * reward_sum, s["normalized_reward"].get<double>(),
+              1e-6 * (1.0 + std::abs(reward_sum)));
+  // Rows are sampled every Δt; the summary's minimum is over every SUMO step.
+  EXPECT_LE(s["min_ego_speed_mps"].get<double>(), min_speed + 1e-9);
+  EXPECT_GE(s["planning_ms_max"].get<double>(), s["planning_ms_p95"].get<double>());
+  EXPECT_GE(s["planning_ms_p95"].get<double>(), s["planning_ms_median"].get<double>());
+  EXPECT_GT(s["peak_rss_mb"].get<double>(), 0.0);
+  if (s["reached_goal"].get<bool>()) {
+    EXPECT_NEAR(s["time_to_goal_s"].get<double>(), last_time - std::stod(rows.front().at("time_s")),
+                0.5 + 1e-9);
+  }
+  // The other files.
+  const auto status = read_json(run.dir / "status.json");
+  EXPECT_EQ(status["status"], "done");
+  EXPECT_EQ(status["planning_steps"], s["planning_steps"]);
+  const auto paths = read_json(run.dir / "paths.json");
+  EXPECT_FALSE(paths["paths"].empty());
+  const std::string ini = read_text(run.dir / "config.ini");
+  EXPECT_NE(ini.find("[planner]"), std::string::npos);
+  EXPECT_NE(ini.find("episodes = 3000"), std::string::npos);
+  EXPECT_NE(ini.find("[model]"), std::string::npos);
+  EXPECT_NE(ini.find("seed = 3"), std::string::npos);
+  std::filesystem::remove_all(run.dir);
+}
+
+}  // namespace
+}  // namespace crossplan::sim::testing
