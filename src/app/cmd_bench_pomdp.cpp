@@ -40,10 +40,10 @@ struct ProblemDefaults {
 
 ProblemDefaults defaults_for(const std::string& problem) {
   if (problem == "tiger") {
-    return {EpisodeMode::kFullDepth, 5, 200.0, 1000, 50};
+    return {EpisodeMode::kFullDepth, 4, 100.0, 1000, 50};
   }
   if (problem == "rocksample") {
-    return {EpisodeMode::kNodeExpansion, 100, 20.0, 1000, 100};
+    return {EpisodeMode::kNodeExpansion, 100, 5.0, 1000, 100};
   }
   if (problem == "tag") {
     return {EpisodeMode::kNodeExpansion, 100, 20.0, 1000, 100};

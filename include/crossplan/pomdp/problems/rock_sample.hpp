@@ -45,7 +45,8 @@ class RockSample {
   using Observation = int;     // Sensed
   using ObservationKey = int;  // the same
 
-  RockSample() {
+  explicit RockSample(float visit_evidence = -1.0f, float direct_evidence = 3.0f)
+      : visit_evidence_(visit_evidence), direct_evidence_(direct_evidence) {
     rock_at_.fill(-1);
     for (int i = 0; i < kRocks; ++i) {
       rock_at_[cell(kRockX[i], kRockY[i])] = i;
@@ -160,7 +161,7 @@ class RockSample {
     int y = s.y;
     unsigned todo = 0;
     for (int i = 0; i < kRocks; ++i) {
-      if (!(s.sampled >> i & 1) && s.evidence[i] > 0.0f) {
+      if (!(s.sampled >> i & 1) && s.evidence[i] > visit_evidence_) {
         todo |= 1u << i;
       }
     }
@@ -179,8 +180,17 @@ class RockSample {
         }
       }
       g *= pow_discount_[static_cast<std::size_t>(best_d)];
-      value += g * ((s.good >> best & 1) ? kRockReward : -kRockReward);
-      g *= discount();
+      const bool good = s.good >> best & 1;
+      if (s.evidence[best] > direct_evidence_) {
+        value += g * (good ? kRockReward : -kRockReward);  // sample right away
+        g *= discount();
+      } else {
+        g *= discount();  // check at distance 0 (exact), sample only if good
+        if (good) {
+          value += g * kRockReward;
+          g *= discount();
+        }
+      }
       x = kRockX[best];
       y = kRockY[best];
       todo &= ~(1u << best);
@@ -206,6 +216,8 @@ class RockSample {
 
   std::array<int, kSize * kSize> rock_at_{};      // rock index per cell, -1 = none
   std::array<double, 4 * kSize> pow_discount_{};  // γ^k
+  float visit_evidence_;
+  float direct_evidence_;
   std::array<std::array<Sensor, kRocks>, kSize * kSize> sensor_{};
 };
 
