@@ -21,6 +21,7 @@ constexpr double kLongSegment_m = 8.0;
 constexpr double kDensifiedSpacing_m = 4.0;
 constexpr double kTargetStep_m = 0.5;  // arc-length sample grid
 constexpr int kBlockSize = 16;         // samples per projection block
+constexpr double kCurvatureWindow_m = 3.0;
 
 // 5-point Gauss-Legendre nodes/weights on [-1, 1].
 constexpr std::array<double, 5> kGaussNode = {0.0, -0.5384693101056831, 0.5384693101056831,
@@ -146,6 +147,25 @@ Path::Path(const std::vector<Vec2>& polyline) : polyline_(drop_duplicates(polyli
     sample.point = curve.at(tk);
     sample.tangent = d1 / speed;
     sample.curvature = core::cross(d1, d2) / (speed * speed * speed);
+  }
+
+  // κ as the heading change over ±kCurvatureWindow_m: SUMO shapes wobble by centimetres (lane
+  // ends shortened at junction borders, polygonal rings), and an interpolating spline turns that
+  // into a noisy second derivative; the heading (first derivative) is smooth, so difference it.
+  std::vector<double> unwrapped(samples_.size(), 0.0);
+  unwrapped[0] = core::heading_of(samples_[0].tangent);
+  for (size_t k = 1; k < samples_.size(); ++k) {
+    const double turn = std::atan2(core::cross(samples_[k - 1].tangent, samples_[k].tangent),
+                                   samples_[k - 1].tangent.dot(samples_[k].tangent));
+    unwrapped[k] = unwrapped[k - 1] + turn;
+  }
+  const auto half = static_cast<size_t>(std::max(1.0, std::round(kCurvatureWindow_m / step_m_)));
+  const size_t last = samples_.size() - 1;
+  for (size_t k = 0; k <= last; ++k) {
+    const size_t lo = k > half ? k - half : 0;
+    const size_t hi = std::min(last, k + half);
+    samples_[k].curvature =
+        (unwrapped[hi] - unwrapped[lo]) / (static_cast<double>(hi - lo) * step_m_);
   }
 
   // Bounding circles of the projection blocks (each block's chords lie inside its circle).

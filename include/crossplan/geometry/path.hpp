@@ -31,7 +31,9 @@ class Path {
   core::Vec2 heading(double p) const;
   // Mathematical heading angle of ψ(p) (rad, CCW from +x).
   double heading_rad(double p) const;
-  // κ(p): signed curvature (1/m), positive when turning left (CCW).
+  // κ(p): signed curvature (1/m), positive when turning left (CCW): the heading change over
+  // p ± 3 m divided by the distance (clamped at the ends) (robust to centimetre wobbles of SUMO
+  // shapes).
   double curvature(double p) const;
   // ε(x, y): the globally closest point of the path (to well below 1 mm; exact ties: any of them).
   Projection project(const core::Vec2& xy) const;

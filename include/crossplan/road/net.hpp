@@ -29,7 +29,7 @@ struct Edge {
   std::string from;        // junction id ("" for internal edges)
   std::string to;          // junction id ("" for internal edges)
   std::string function;    // "" (normal), "internal", "walkingarea", "crossing", "connector"
-  std::vector<int> lanes;  // indices into Net::lanes, by lane index
+  std::vector<int> lanes;  // indices into Net::lanes, in file order (= by lane index)
   bool is_normal() const { return function.empty() || function == "normal"; }
 };
 

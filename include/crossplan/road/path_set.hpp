@@ -22,6 +22,9 @@ struct RoadPath {
   double speed_limit_mps = 0.0;    // the lowest lane speed along the path inside the area
   double area_entry_m = 0.0;       // arc length where the path enters the area (first junction)
   double area_exit_m = 0.0;        // arc length where it leaves the area (last junction)
+  // Arc length where each of `lanes` begins on the centreline (same size as lanes; the first is
+  // 0). A position on lane k is lane_start_m[k] + its offset along that lane's shape.
+  std::vector<double> lane_start_m;
 };
 
 enum class ConflictKind {
