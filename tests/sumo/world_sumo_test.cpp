@@ -247,6 +247,35 @@ TEST(LibsumoWorld, ArrivalIsReportedOnceAndTheVehicleIsGone) {
   EXPECT_TRUE(world->vehicles().empty());
 }
 
+TEST(LibsumoWorld, TeleportIsReported) {
+  // A route over two unconnected edges (accepted with --ignore-route-errors): at the end of the
+  // first, the vehicle waits, and --time-to-teleport.disconnected sends it on after 1 s.
+  TempDir dir("teleport");
+  write_file(dir / "gap.nod.xml",
+             R"(<nodes><node id="A" x="0" y="0"/><node id="B" x="50" y="0"/>
+                <node id="C" x="100" y="0"/><node id="D" x="150" y="0"/></nodes>)");
+  write_file(dir / "gap.edg.xml",
+             R"(<edges><edge id="AB" from="A" to="B" numLanes="1"/>
+                <edge id="CD" from="C" to="D" numLanes="1"/></edges>)");
+  testing::netconvert(dir.path(), "gap");
+  write_file(dir / "gap.rou.xml",
+             R"(<routes><route id="r" edges="AB CD"/>
+                <vehicle id="jumper" route="r" depart="0" departSpeed="5"/></routes>)");
+  auto world = make_libsumo_world();
+  world->start({testing::write_sumocfg(dir.path(), "gap"),
+                0.1,
+                1,
+                {"--ignore-route-errors", "true", "--time-to-teleport.disconnected", "1"}});
+  int teleports = 0;
+  for (int i = 0; i < 300; ++i) {
+    world->step();
+    if (contains(world->teleported(), "jumper")) {
+      ++teleports;
+    }
+  }
+  EXPECT_EQ(teleports, 1);
+}
+
 TEST(LibsumoWorld, RouteEdgesAreTheRouteFiles) {
   TempDir dir("route");
   auto world = make_libsumo_world();
