@@ -62,8 +62,10 @@ std::vector<Vec2> drop_duplicates(const std::vector<Vec2>& polyline) {
   return out;
 }
 
-std::vector<Vec2> densify(const std::vector<Vec2>& polyline) {
+// Also returns, for each input vertex, its index among the output points.
+std::vector<Vec2> densify(const std::vector<Vec2>& polyline, std::vector<size_t>& vertex_knot) {
   std::vector<Vec2> out;
+  vertex_knot.assign(polyline.size(), 0);
   out.push_back(polyline.front());
   for (size_t i = 1; i < polyline.size(); ++i) {
     const Vec2& a = polyline[i - 1];
@@ -75,6 +77,7 @@ std::vector<Vec2> densify(const std::vector<Vec2>& polyline) {
         out.push_back(a + (b - a) * (static_cast<double>(k) / pieces));
       }
     }
+    vertex_knot[i] = out.size();
     out.push_back(b);
   }
   return out;
@@ -94,7 +97,8 @@ Path::Path(const std::vector<Vec2>& polyline) : polyline_(drop_duplicates(polyli
     throw core::Error("Path: polyline needs >= 2 distinct points (got " +
                       std::to_string(polyline_.size()) + ")");
   }
-  const std::vector<Vec2> knots_xy = densify(polyline_);
+  std::vector<size_t> vertex_knot;
+  const std::vector<Vec2> knots_xy = densify(polyline_, vertex_knot);
   std::vector<double> t(knots_xy.size(), 0.0);
   std::vector<double> xs(knots_xy.size());
   std::vector<double> ys(knots_xy.size());
@@ -113,6 +117,10 @@ Path::Path(const std::vector<Vec2>& polyline) : polyline_(drop_duplicates(polyli
     s[i] = s[i - 1] + curve.arc(t[i - 1], t[i]);
   }
   length_ = s.back();
+  vertex_p_m_.reserve(vertex_knot.size());
+  for (const size_t knot : vertex_knot) {
+    vertex_p_m_.push_back(s[knot]);
+  }
   const size_t intervals =
       std::max<size_t>(1, static_cast<size_t>(std::ceil(length_ / kTargetStep_m)));
   step_m_ = length_ / static_cast<double>(intervals);

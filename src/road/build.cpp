@@ -121,8 +121,8 @@ struct Builder {
 
   void emit(const std::vector<int>& lanes, const std::vector<PathLink>& links) {
     std::vector<LanePiece> pieces;
+    std::vector<size_t> first_vertex;  // index into polyline of each piece's first point
     std::vector<Vec2> polyline;
-    double cumulative = 0.0;
     for (size_t k = 0; k < lanes.size(); ++k) {
       const Lane& lane = net.lanes[static_cast<size_t>(lanes[k])];
       const double length = polyline_length(lane.shape);
@@ -136,18 +136,16 @@ struct Builder {
         piece.shape_to_m = std::min(length, options.run_out_m);
       }
       const std::vector<Vec2> part = cut(lane.shape, piece.shape_from_m, piece.shape_to_m);
-      piece.from_m = cumulative;
+      // The piece starts at the joint (the previous piece's last point) when they coincide.
+      const bool joined =
+          !polyline.empty() && (part.front() - polyline.back()).norm() <= kJoinTolerance_m;
+      first_vertex.push_back(joined ? polyline.size() - 1 : polyline.size());
       for (const Vec2& point : part) {
-        if (!polyline.empty()) {
-          const double step = (point - polyline.back()).norm();
-          if (step <= kJoinTolerance_m) {
-            continue;
-          }
-          cumulative += step;
+        if (!polyline.empty() && (point - polyline.back()).norm() <= kJoinTolerance_m) {
+          continue;
         }
         polyline.push_back(point);
       }
-      piece.to_m = cumulative;
       pieces.push_back(piece);
     }
     const Lane& first = net.lanes[static_cast<size_t>(lanes.front())];
@@ -163,13 +161,15 @@ struct Builder {
                              .lane_start_m = {}},
                     {},
                     links};
-    // Spline arc length vs polyline length: map the polyline intervals proportionally.
-    const double scale = cumulative > 0.0 ? built.road.centreline.length() / cumulative : 1.0;
-    for (LanePiece& piece : pieces) {
-      piece.from_m *= scale;
-      piece.to_m *= scale;
-      built.road.lane_start_m.push_back(piece.from_m);
-      built.road.lanes.push_back(net.lanes[static_cast<size_t>(piece.lane)].id);
+    // Lane boundaries on the spline: the arc length of each piece's first vertex.
+    const std::vector<double>& vertex_p = built.road.centreline.vertex_p_m();
+    CROSSPLAN_ASSERT(vertex_p.size() == polyline.size(), "path vertices were dropped");
+    for (size_t k = 0; k < pieces.size(); ++k) {
+      pieces[k].from_m = k == 0 ? 0.0 : vertex_p[first_vertex[k]];
+      pieces[k].to_m =
+          k + 1 < pieces.size() ? vertex_p[first_vertex[k + 1]] : built.road.centreline.length();
+      built.road.lane_start_m.push_back(pieces[k].from_m);
+      built.road.lanes.push_back(net.lanes[static_cast<size_t>(pieces[k].lane)].id);
     }
     built.pieces = std::move(pieces);
     built.road.area_entry_m = built.pieces[1].from_m;

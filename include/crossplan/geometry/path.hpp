@@ -40,6 +40,8 @@ class Path {
 
   // The input polyline after dropping consecutive duplicates.
   const std::vector<core::Vec2>& polyline() const { return polyline_; }
+  // Arc length of each polyline() vertex (the path passes through them): same size as polyline().
+  const std::vector<double>& vertex_p_m() const { return vertex_p_m_; }
   // Arc-length spacing of the internal sample grid (m).
   double sample_step_m() const { return step_m_; }
 
@@ -53,6 +55,7 @@ class Path {
   void locate(double p, std::size_t& index, double& fraction) const;
 
   std::vector<core::Vec2> polyline_;
+  std::vector<double> vertex_p_m_;
   std::vector<Sample> samples_;  // at p = i * step_m_, i = 0..n-1, last one at p = length_
   // Projection blocks: bounding circle of samples [16 b, 16 b + 16].
   std::vector<core::Vec2> block_centre_;

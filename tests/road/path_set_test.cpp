@@ -1,0 +1,317 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+#include "crossplan/core/error.hpp"
+#include "crossplan/road/build.hpp"
+#include "crossplan/road/overlap.hpp"
+#include "support/checks.hpp"
+#include "support/nets.hpp"
+
+namespace crossplan::road {
+namespace {
+
+using testing::conflicts_between;
+using testing::find_path;
+using testing::source_dir;
+
+const Net& threeway() {
+  static const Net net = read_net(source_dir() / "sumo_scenarios/threeway/threeway.net.xml");
+  return net;
+}
+
+const Net& roundabout() {
+  static const Net net = read_net(source_dir() / "sumo_scenarios/roundabout/roundabout.net.xml");
+  return net;
+}
+
+std::string build_error(const Net& net, const std::vector<std::string>& junctions) {
+  try {
+    build_path_set(net, junctions);
+  } catch (const core::Error& error) {
+    return error.what();
+  }
+  return "";
+}
+
+constexpr double kLengthTolerance = 2.5e-3;
+
+// SUMO's lane length attribute is its shape's length in netconvert-made nets.
+void expect_lengths_are_shape_lengths(const Net& net) {
+  for (const Lane& lane : net.lanes) {
+    double length = 0.0;
+    for (size_t i = 1; i < lane.shape.size(); ++i) {
+      length += (lane.shape[i] - lane.shape[i - 1]).norm();
+    }
+    EXPECT_NEAR(lane.length_m, length, 0.011) << lane.id;
+  }
+}
+
+// Checks every path against the net: connected lanes, lengths, bookkeeping.
+void expect_well_formed(const Net& net, const PathSet& set, const BuildOptions& options = {},
+                        double length_tolerance = kLengthTolerance) {
+  ASSERT_EQ(set.overlap_coefficient.size(), set.paths.size());
+  std::set<std::string> ids;
+  for (const RoadPath& path : set.paths) {
+    EXPECT_TRUE(ids.insert(path.id).second) << "duplicate id " << path.id;
+    EXPECT_EQ(testing::connection_gap(net, path), "");
+    // The smooth curve through SUMO's polygonal turns is a little longer than the polygon (a chord
+    // turning by θ is (θ/2)/sin(θ/2) shorter than its arc): 0.1-0.2% on paths with tight turns.
+    EXPECT_LT(testing::relative_length_error(net, path, options.run_in_m, options.run_out_m),
+              length_tolerance)
+        << path.id;
+    ASSERT_EQ(path.lane_start_m.size(), path.lanes.size());
+    EXPECT_EQ(path.lane_start_m.front(), 0.0);
+    EXPECT_TRUE(std::is_sorted(path.lane_start_m.begin(), path.lane_start_m.end())) << path.id;
+    EXPECT_DOUBLE_EQ(path.area_entry_m, path.lane_start_m[1]);
+    EXPECT_DOUBLE_EQ(path.area_exit_m, path.lane_start_m.back());
+    const Lane& entry = net.lane(path.lanes.front());
+    const Lane& exit = net.lane(path.lanes.back());
+    EXPECT_EQ(path.from_edge, entry.edge);
+    EXPECT_EQ(path.to_edge, exit.edge);
+    EXPECT_NEAR(path.area_entry_m, std::min(entry.length_m, options.run_in_m),
+                2e-3 * path.centreline.length());
+    // The centreline ends on the lanes: the entry lane's end and the exit lane's start.
+    EXPECT_LT((path.centreline.position(path.area_entry_m) - entry.shape.back()).norm(), 0.05);
+    EXPECT_LT((path.centreline.position(path.area_exit_m) - exit.shape.front()).norm(), 0.05);
+    double slowest = 1e300;
+    for (size_t k = 1; k + 1 < path.lanes.size(); ++k) {
+      slowest = std::min(slowest, net.lane(path.lanes[k]).speed_mps);
+    }
+    EXPECT_DOUBLE_EQ(path.speed_limit_mps, slowest) << path.id;
+  }
+  for (const Conflict& c : set.conflicts) {
+    EXPECT_LT(c.a, c.b);
+    EXPECT_LE(c.a_from_m, c.a_to_m);
+    EXPECT_LE(c.b_from_m, c.b_to_m);
+    EXPECT_GE(c.a_from_m, 0.0);
+    EXPECT_LE(c.a_to_m, set.paths[static_cast<size_t>(c.a)].centreline.length() + 1e-9);
+    EXPECT_LE(c.b_to_m, set.paths[static_cast<size_t>(c.b)].centreline.length() + 1e-9);
+  }
+}
+
+TEST(PathSet, ThreewayHasSixPaths) {
+  const PathSet set = build_path_set(threeway(), {"C"});
+  expect_well_formed(threeway(), set);
+  expect_lengths_are_shape_lengths(threeway());
+  ASSERT_EQ(set.paths.size(), 6u);
+  // Straight through: within 0.1 % of SUMO's lengths.
+  for (const auto& [from, to] :
+       std::vector<std::pair<std::string, std::string>>{{"W_in", "E_out"}, {"E_in", "W_out"}}) {
+    const RoadPath& path = set.paths[static_cast<size_t>(find_path(set, from, to))];
+    EXPECT_LT(testing::relative_length_error(threeway(), path, 50.0, 30.0), 1e-3);
+  }
+  for (const auto& [from, to] :
+       std::vector<std::pair<std::string, std::string>>{{"W_in", "E_out"},
+                                                        {"W_in", "S_out"},
+                                                        {"E_in", "W_out"},
+                                                        {"E_in", "S_out"},
+                                                        {"S_in", "E_out"},
+                                                        {"S_in", "W_out"}}) {
+    EXPECT_GE(find_path(set, from, to), 0) << from << " -> " << to;
+  }
+  EXPECT_EQ(set.paths[static_cast<size_t>(find_path(set, "S_in", "E_out"))].id, "S_in_0>E_out_0");
+  for (const double q : set.overlap_coefficient) {
+    EXPECT_DOUBLE_EQ(q, 0.5);  // two paths per entry lane
+  }
+}
+
+TEST(PathSet, ThreewayConflictsAndPriorities) {
+  const PathSet set = build_path_set(threeway(), {"C"});
+  const int major_straight = find_path(set, "W_in", "E_out");
+  const int major_left = find_path(set, "E_in", "S_out");
+  const int major_right = find_path(set, "W_in", "S_out");
+  const int opposite_straight = find_path(set, "E_in", "W_out");
+  const int minor_left = find_path(set, "S_in", "W_out");
+  const int minor_right = find_path(set, "S_in", "E_out");
+
+  auto only = [&](int i, int j) {
+    const auto found = conflicts_between(set, i, j);
+    EXPECT_EQ(found.size(), 1u) << set.paths[static_cast<size_t>(i)].id << " x "
+                                << set.paths[static_cast<size_t>(j)].id;
+    return found.empty() ? Conflict{} : found.front();
+  };
+  // The minor road yields to the major road everywhere; a left turn yields to oncoming traffic.
+  const Conflict cross = only(minor_left, major_straight);
+  EXPECT_EQ(cross.kind, ConflictKind::kCross);
+  EXPECT_EQ(cross.priority, Priority::kB);
+  const Conflict merge_left = only(minor_left, opposite_straight);
+  EXPECT_EQ(merge_left.kind, ConflictKind::kMerge);
+  EXPECT_EQ(merge_left.priority, Priority::kB);
+  const Conflict merge_right = only(minor_right, major_straight);
+  EXPECT_EQ(merge_right.kind, ConflictKind::kMerge);
+  EXPECT_EQ(merge_right.priority, Priority::kB);
+  const Conflict oncoming = only(major_left, major_straight);
+  EXPECT_EQ(oncoming.kind, ConflictKind::kCross);
+  EXPECT_EQ(oncoming.priority, Priority::kB);
+  const Conflict left_vs_minor = only(major_left, minor_left);
+  EXPECT_EQ(left_vs_minor.kind, ConflictKind::kCross);
+  EXPECT_EQ(left_vs_minor.priority, Priority::kA);
+  const Conflict into_minor = only(major_left, major_right);
+  EXPECT_EQ(into_minor.kind, ConflictKind::kMerge);
+  EXPECT_EQ(into_minor.priority, Priority::kB);
+  const Conflict share = only(major_straight, major_right);
+  EXPECT_EQ(share.kind, ConflictKind::kShare);
+  EXPECT_EQ(share.priority, Priority::kNone);
+  EXPECT_DOUBLE_EQ(share.a_from_m, 0.0);
+  EXPECT_DOUBLE_EQ(share.b_from_m, 0.0);
+  const RoadPath& straight = set.paths[static_cast<size_t>(major_straight)];
+  EXPECT_GE(share.a_to_m, straight.area_entry_m);  // the common lane, then the split
+  EXPECT_LT(share.a_to_m, straight.area_exit_m);
+  // Paths that never meet: no conflict.
+  EXPECT_TRUE(conflicts_between(set, major_right, opposite_straight).empty());
+  // A merge zone runs from the junction to the end of the common exit lane.
+  EXPECT_NEAR(merge_right.a_to_m, set.paths[static_cast<size_t>(minor_right)].centreline.length(),
+              1e-9);
+  EXPECT_LT(merge_right.a_from_m, set.paths[static_cast<size_t>(minor_right)].area_exit_m);
+
+  // Crossing zones contain the centrelines' crossing point and are a few metres long.
+  for (const auto& [i, j] : std::vector<std::pair<int, int>>{
+           {minor_left, major_straight}, {major_left, major_straight}, {major_left, minor_left}}) {
+    const Conflict c = only(i, j);
+    const RoadPath& a = set.paths[static_cast<size_t>(i)];
+    const RoadPath& b = set.paths[static_cast<size_t>(j)];
+    const auto crossing = testing::closest_approach(a, a.area_entry_m, a.area_exit_m, b,
+                                                    b.area_entry_m, b.area_exit_m);
+    EXPECT_LT(crossing.distance_m, 0.05);
+    EXPECT_GT(crossing.a_m, c.a_from_m + 1.0);
+    EXPECT_LT(crossing.a_m, c.a_to_m - 1.0);
+    EXPECT_GT(crossing.b_m, c.b_from_m + 1.0);
+    EXPECT_LT(crossing.b_m, c.b_to_m - 1.0);
+    EXPECT_LT(c.a_to_m - c.a_from_m, 12.0);
+    EXPECT_LT(c.b_to_m - c.b_from_m, 12.0);
+  }
+}
+
+// In a roundabout every merge is an entry joining the ring, and the ring has priority.
+void expect_entries_yield_to_ring(const PathSet& set) {
+  int merges = 0;
+  for (const Conflict& c : set.conflicts) {
+    if (c.kind != ConflictKind::kMerge) {
+      continue;
+    }
+    ++merges;
+    const RoadPath& a = set.paths[static_cast<size_t>(c.a)];
+    const RoadPath& b = set.paths[static_cast<size_t>(c.b)];
+    // The entering path's zone starts on its entry connection (before its first ring lane).
+    const bool a_enters = c.a_from_m < a.lane_start_m[2];
+    const bool b_enters = c.b_from_m < b.lane_start_m[2];
+    ASSERT_NE(a_enters, b_enters) << a.id << " x " << b.id;
+    EXPECT_EQ(c.priority, a_enters ? Priority::kB : Priority::kA) << a.id << " x " << b.id;
+  }
+  EXPECT_GT(merges, 0);
+}
+
+TEST(PathSet, RoundaboutEntriesYieldToTheRing) {
+  const PathSet set = build_path_set(roundabout(), {"rE", "rN", "rW", "rS"});
+  expect_well_formed(roundabout(), set);
+  expect_lengths_are_shape_lengths(roundabout());
+  ASSERT_EQ(set.paths.size(), 16u);  // 4 entries x 4 exits (the ring allows turning back)
+  for (const char* from : {"E_in", "N_in", "W_in", "S_in"}) {
+    for (const char* to : {"E_out", "N_out", "W_out", "S_out"}) {
+      EXPECT_GE(find_path(set, from, to), 0) << from << " -> " << to;
+    }
+  }
+  for (const double q : set.overlap_coefficient) {
+    EXPECT_DOUBLE_EQ(q, 0.25);
+  }
+  expect_entries_yield_to_ring(set);
+  // The ego of the bundled scenario: S_in -> N_out via ring_SE, ring_EN.
+  const RoadPath& ego = set.paths[static_cast<size_t>(find_path(set, "S_in", "N_out"))];
+  EXPECT_EQ(ego.lanes, (std::vector<std::string>{"S_in_0", ":rS_0_0", "ring_SE_0", ":rE_2_0",
+                                                 "ring_EN_0", ":rN_1_0", "N_out_0"}));
+  // On the ring the centreline follows the ring lane (radius 21.6 m): curvature ~ 1/21.6.
+  const double mid_ring = 0.5 * (ego.lane_start_m[2] + ego.lane_start_m[3]);
+  EXPECT_NEAR(ego.centreline.curvature(mid_ring), 1.0 / 21.6, 0.2 / 21.6);
+}
+
+TEST(PathSet, BolognaRoundabout) {
+  const auto file = testing::shared_dir() / "real_scenarios/bologna_acosta/acosta_buslanes.net.xml";
+  if (!std::filesystem::exists(file)) {
+    GTEST_SKIP() << "shared Bologna scenario not found at " << file << " (needs ../shared)";
+  }
+  const Net net = read_net(file);
+  const std::vector<std::string> area{"20a", "20b", "20c", "39", "39a", "40", "41", "42"};
+  const PathSet set = build_path_set(net, area);
+  expect_well_formed(net, set);
+  const std::set<std::string> nodes(area.begin(), area.end());
+  for (const RoadPath& path : set.paths) {
+    EXPECT_FALSE(nodes.contains(net.edge(path.from_edge).from)) << path.id;
+    EXPECT_TRUE(nodes.contains(net.edge(path.from_edge).to)) << path.id;
+    EXPECT_TRUE(nodes.contains(net.edge(path.to_edge).from)) << path.id;
+    EXPECT_FALSE(nodes.contains(net.edge(path.to_edge).to)) << path.id;
+  }
+  expect_entries_yield_to_ring(set);
+  EXPECT_EQ(default_area(net, {"127", "77[1][0]", "77ab", "77bc", "21a"}).size(), 8u);
+}
+
+TEST(PathSet, RunInAndRunOutAreConfigurable) {
+  BuildOptions options;
+  options.run_in_m = 20.0;
+  options.run_out_m = 10.0;
+  const PathSet set = build_path_set(threeway(), {"C"}, options);
+  // With 30 m of straight lanes the turns weigh more in the relative length error.
+  expect_well_formed(threeway(), set, options, 5e-3);
+  for (const RoadPath& path : set.paths) {
+    EXPECT_NEAR(path.area_entry_m, 20.0, 0.05);
+    EXPECT_NEAR(path.centreline.length() - path.area_exit_m, 10.0, 0.05);
+  }
+}
+
+TEST(PathSet, Errors) {
+  EXPECT_NE(build_error(threeway(), {"C", "Nope"}).find("'Nope'"), std::string::npos);
+  EXPECT_NE(build_error(threeway(), {}).find("no junctions"), std::string::npos);
+  // The whole net as the area: nothing enters it.
+  const std::string closed = build_error(threeway(), {"C", "aW", "aE", "aS"});
+  EXPECT_NE(closed.find("no lane for cars enters the area C,aW,aE,aS"), std::string::npos)
+      << closed;
+  // A dead end: lanes enter but nothing leaves.
+  EXPECT_NE(build_error(threeway(), {"aS"}).find("no path"), std::string::npos);
+}
+
+TEST(DefaultArea, FirstJunctionWhereTheRouteYields) {
+  EXPECT_EQ(default_area(threeway(), {"S_in", "E_out"}), (std::vector<std::string>{"C"}));
+  EXPECT_EQ(default_area(roundabout(), {"S_in", "ring_SE", "ring_EN", "N_out"}).size(), 4u);
+  const auto ring = default_area(roundabout(), {"S_in", "ring_SE", "ring_EN", "N_out"});
+  EXPECT_EQ(std::set<std::string>(ring.begin(), ring.end()),
+            (std::set<std::string>{"rE", "rN", "rW", "rS"}));
+  auto error_of = [](const Net& net, const std::vector<std::string>& route) -> std::string {
+    try {
+      default_area(net, route);
+    } catch (const core::Error& error) {
+      return error.what();
+    }
+    return "";
+  };
+  // The major road never yields.
+  EXPECT_NE(error_of(threeway(), {"W_in", "E_out"}).find("no unsignalized junction"),
+            std::string::npos);
+  EXPECT_NE(error_of(threeway(), {"S_in", "Bogus"}).find("'Bogus'"), std::string::npos);
+  EXPECT_NE(error_of(threeway(), {"S_in", "W_in"}).find("no connection"), std::string::npos);
+}
+
+TEST(OverlapCoefficient, EqualSplitPerEntryLane) {
+  auto path = [](std::vector<std::string> lanes) {
+    return RoadPath{.id = lanes.front() + ">" + lanes.back(),
+                    .from_edge = "",
+                    .to_edge = "",
+                    .lanes = lanes,
+                    .centreline = geometry::Path({{0.0, 0.0}, {1.0, 0.0}}),
+                    .speed_limit_mps = 10.0,
+                    .area_entry_m = 0.0,
+                    .area_exit_m = 1.0,
+                    .lane_start_m = {}};
+  };
+  const std::vector<RoadPath> paths{path({"a_0", ":j_0_0", "x_0"}), path({"a_0", ":j_1_0", "y_0"}),
+                                    path({"b_0", ":j_2_0", "x_0"}), path({"a_0", ":j_3_0", "z_0"})};
+  const auto q = overlap_coefficients(paths);
+  ASSERT_EQ(q.size(), 4u);
+  EXPECT_DOUBLE_EQ(q[0], 1.0 / 3.0);
+  EXPECT_DOUBLE_EQ(q[1], 1.0 / 3.0);
+  EXPECT_DOUBLE_EQ(q[2], 1.0);
+  EXPECT_DOUBLE_EQ(q[3], 1.0 / 3.0);
+}
+
+}  // namespace
+}  // namespace crossplan::road
