@@ -41,7 +41,7 @@ crossplan_module(geometry DEPS crossplan::core)
 crossplan_module(pomdp DEPS crossplan::core)
 crossplan_module(road DEPS crossplan::geometry PkgConfig::PUGIXML)
 crossplan_module(model DEPS crossplan::road crossplan::pomdp)
-crossplan_module(sumo DEPS crossplan::road SUMO::libsumocpp)
+crossplan_module(sumo DEPS crossplan::road SUMO::libsumocpp SUMO::libtracicpp)
 crossplan_module(sim DEPS crossplan::model crossplan::sumo nlohmann_json::nlohmann_json)
 
 # The command line: every src/app/*.cpp, linked into one executable (commands self-register).

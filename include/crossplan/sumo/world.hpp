@@ -36,10 +36,15 @@ struct CollisionReport {
 };
 
 struct WorldOptions {
-  std::filesystem::path sumocfg;        // the .sumocfg to load
-  double step_length_s = 0.1;           // SUMO --step-length
-  std::uint64_t seed = 0;               // SUMO --seed
-  std::vector<std::string> extra_args;  // appended after crossplan's own SUMO options
+  std::filesystem::path sumocfg;  // the .sumocfg to load
+  double step_length_s = 0.1;     // SUMO --step-length
+  std::uint64_t seed = 0;         // SUMO --seed
+  // Appended after crossplan's own SUMO options (which they must not repeat: SUMO rejects an
+  // option given twice).
+  std::vector<std::string> extra_args;
+  // libtraci World only: the SUMO binary to start, e.g. "sumo-gui" (then add "--start" and
+  // "--quit-on-end" to extra_args to run without clicking).
+  std::string sumo_binary = "sumo";
 };
 
 class World {
@@ -56,7 +61,7 @@ class World {
   virtual double time_s() const = 0;
   virtual double step_length_s() const = 0;
 
-  // Every vehicle in the net (including those on internal lanes), in SUMO's id order.
+  // Every vehicle in the net (including those on internal lanes), sorted by id.
   virtual std::vector<VehicleSnapshot> vehicles() const = 0;
   // The vehicle, or nullopt when it is not (or no longer) in the net.
   virtual std::optional<VehicleSnapshot> vehicle(const std::string& id) const = 0;
@@ -66,24 +71,31 @@ class World {
   virtual std::vector<std::string> teleported() const = 0;  // started teleporting
   virtual std::vector<std::string> arrived() const = 0;     // left the net (or were removed)
 
-  // The edges of the vehicle's route. Throws core::Error naming an unknown id.
+  // The edges of the vehicle's route. The per-vehicle calls below throw core::Error naming
+  // the id when that vehicle is not in the net (not departed yet, or gone).
   virtual std::vector<std::string> route_edges(const std::string& id) const = 0;
   // Hands the vehicle's longitudinal control to crossplan: speed mode 32 (SUMO checks nothing),
-  // lane-change mode 0. Throws core::Error naming an unknown id.
+  // lane-change mode 0.
   virtual void take_control(const std::string& id) = 0;
-  // The speed the vehicle drives in the next step (persists until changed). Throws core::Error
-  // naming an unknown id or for a negative speed.
+  // The speed the vehicle drives in the next step (persists until changed); >= 0.
   virtual void set_speed(const std::string& id, double speed_mps) = 0;
-  // SUMO's acceleration of the vehicle in the last step (m/s²). Throws core::Error naming an
-  // unknown id.
+  // SUMO's acceleration of the vehicle in the last step (m/s²).
   virtual double acceleration_mps2(const std::string& id) const = 0;
 
   // Ends the simulation; start() may be called again afterwards. Safe to call twice.
   virtual void close() = 0;
 };
 
-// The embedded libsumo implementation (default). libsumo is one simulation per process: create at
-// most one running World of this kind at a time.
+// The embedded libsumo implementation (default). libsumo is one simulation per process: at most
+// one World of this kind runs at a time (start() of a second one throws core::Error).
 std::unique_ptr<World> make_libsumo_world();
+
+// The remote implementation: starts WorldOptions::sumo_binary (sumo or sumo-gui) and drives it
+// over TraCI (libtraci). Several may run in one process (one thread at a time: libtraci 1.15 is
+// not thread-safe). Starting costs about a second (libtraci retries its first connection), and
+// every call is a TCP round trip (each step reads all vehicles with one subscription). libtraci
+// 1.15 lacks getCollisions (SUMO #12861): its collisions() report each collision once, in the
+// step it starts, with type "unknown" (the embedded World: every step while the shapes overlap).
+std::unique_ptr<World> make_libtraci_world();
 
 }  // namespace crossplan::sumo

@@ -1,4 +1,4 @@
-#include "stderr_capture.hpp"
+#include "output_capture.hpp"
 
 #include <unistd.h>
 
@@ -8,18 +8,25 @@
 #include <iostream>
 
 namespace crossplan::sumo::detail {
+namespace {
+void flush_standard_streams() {
+  std::cout.flush();
+  std::cerr.flush();
+  std::fflush(stdout);
+  std::fflush(stderr);
+}
+}  // namespace
 
-StderrCapture::StderrCapture() {
+OutputCapture::OutputCapture(int fd) : fd_(fd) {
   std::string pattern = (std::filesystem::temp_directory_path() / "crossplan-sumo-XXXXXX").string();
   file_fd_ = ::mkstemp(pattern.data());
   if (file_fd_ < 0) {
     return;
   }
   ::unlink(pattern.c_str());  // the descriptor keeps the file alive; nothing is left behind
-  std::cerr.flush();
-  std::fflush(stderr);
-  saved_fd_ = ::dup(STDERR_FILENO);
-  if (saved_fd_ < 0 || ::dup2(file_fd_, STDERR_FILENO) < 0) {
+  flush_standard_streams();
+  saved_fd_ = ::dup(fd_);
+  if (saved_fd_ < 0 || ::dup2(file_fd_, fd_) < 0) {
     if (saved_fd_ >= 0) {
       ::close(saved_fd_);
       saved_fd_ = -1;
@@ -29,17 +36,16 @@ StderrCapture::StderrCapture() {
   }
 }
 
-StderrCapture::~StderrCapture() {
+OutputCapture::~OutputCapture() {
   finish();
 }
 
-std::string StderrCapture::finish() {
+std::string OutputCapture::finish() {
   if (saved_fd_ < 0) {
     return text_;
   }
-  std::cerr.flush();
-  std::fflush(stderr);
-  ::dup2(saved_fd_, STDERR_FILENO);
+  flush_standard_streams();
+  ::dup2(saved_fd_, fd_);
   ::close(saved_fd_);
   saved_fd_ = -1;
   if (::lseek(file_fd_, 0, SEEK_SET) == 0) {

@@ -1,0 +1,444 @@
+#pragma once
+// The World implementation shared by the libsumo (embedded) and libtraci (remote) ports. SUMO's
+// C++ API is the same set of headers for both: libsumo.h gives namespace libsumo, libtraci.h
+// (which defines LIBTRACI first) gives namespace libtraci, so each port is a separate source file
+// that includes its SUMO header and then this one, with an Api struct naming the namespace's
+// classes:
+//   struct Api { using Simulation = ...; using Vehicle = ...; using Junction = ...;
+//                static constexpr bool kRemote = ...; static constexpr const char* kName; };
+// Embedded (kRemote = false): Simulation::load in this process, plain getters (function calls).
+// Remote (kRemote = true): starts a SUMO binary and connects to it under its own label; every
+// step one context subscription around a junction with an unbounded radius returns all vehicles
+// (a getter is a TCP round trip). Private to src/sumo.
+
+#include <algorithm>
+#include <atomic>
+#include <charconv>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+#include "crossplan/core/error.hpp"
+#include "crossplan/sumo/frames.hpp"
+#include "crossplan/sumo/world.hpp"
+#include "output_capture.hpp"
+
+namespace crossplan::sumo::detail {
+
+inline std::string format_number(double value) {
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
+}
+
+// Runs a SUMO API call; SUMO's exceptions (TraCIException, FatalTraCIError, socket errors)
+// become core::Error("sumo: <what>: <SUMO's message>").
+template <class F>
+auto translated(const std::string& what, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const core::Error&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw core::Error("sumo: " + what + ": " + e.what());
+  }
+}
+
+// SUMO options crossplan always sets (DESIGN.md § SUMO facts). extra_args must not repeat them:
+// SUMO rejects an option given twice.
+inline std::vector<std::string> crossplan_sumo_args(const WorldOptions& options) {
+  std::vector<std::string> args = {"-c",
+                                   options.sumocfg.string(),
+                                   "--step-length",
+                                   format_number(options.step_length_s),
+                                   "--seed",
+                                   std::to_string(options.seed),
+                                   "--collision.check-junctions",
+                                   "true",
+                                   "--collision.mingap-factor",
+                                   "0",
+                                   "--collision.action",
+                                   "warn",
+                                   "--time-to-teleport",
+                                   "-1",
+                                   "--step-method.ballistic",
+                                   "true",
+                                   "--no-step-log",
+                                   "true",
+                                   "--no-warnings",
+                                   "true"};
+  args.insert(args.end(), options.extra_args.begin(), options.extra_args.end());
+  return args;
+}
+
+inline void validate_options(const WorldOptions& options) {
+  if (options.sumocfg.empty()) {
+    throw core::Error("sumo: WorldOptions.sumocfg is empty");
+  }
+  // SUMO counts time in milliseconds.
+  const double step_ms = options.step_length_s * 1000.0;
+  if (!std::isfinite(step_ms) || step_ms < 1.0 - 1e-9 ||
+      std::abs(step_ms - std::round(step_ms)) > 1e-6) {
+    throw core::Error("sumo: step length " + format_number(options.step_length_s) +
+                      " s must be a positive multiple of 0.001 s");
+  }
+  if (options.seed > 2147483647ULL) {
+    throw core::Error("sumo: seed " + std::to_string(options.seed) +
+                      " is out of SUMO's range [0, 2147483647]");
+  }
+  if (options.sumo_binary.empty()) {
+    throw core::Error("sumo: WorldOptions.sumo_binary is empty");
+  }
+}
+
+// Which embedded World holds libsumo's one simulation (nullptr: none).
+inline std::atomic<const void*>& libsumo_owner() {
+  static std::atomic<const void*> owner{nullptr};
+  return owner;
+}
+
+template <class Api>
+class ApiWorld final : public World {
+  using Simulation = typename Api::Simulation;
+  using Vehicle = typename Api::Vehicle;
+  using Junction = typename Api::Junction;
+  static constexpr bool kRemote = Api::kRemote;
+  // libtraci: connection attempts, one second apart (the first usually fails while SUMO starts).
+  static constexpr int kConnectRetries = 20;
+
+ public:
+  ApiWorld() {
+    static std::atomic<unsigned> counter{0};
+    label_ = std::string("crossplan-") + Api::kName + "-" + std::to_string(counter.fetch_add(1));
+  }
+  ApiWorld(const ApiWorld&) = delete;
+  ApiWorld& operator=(const ApiWorld&) = delete;
+  ~ApiWorld() override {
+    try {
+      close();
+    } catch (...) {  // NOLINT(bugprone-empty-catch): nothing sensible to do in a destructor
+    }
+  }
+
+  void start(const WorldOptions& options) override {
+    close();
+    validate_options(options);
+    if constexpr (!kRemote) {
+      const void* expected = nullptr;
+      if (!libsumo_owner().compare_exchange_strong(expected, this)) {
+        throw core::Error(
+            "sumo: libsumo runs one simulation per process and another World is running; close "
+            "it first (or use separate processes, or the libtraci World)");
+      }
+      owns_libsumo_ = true;
+    }
+    const std::vector<std::string> args = crossplan_sumo_args(options);
+    OutputCapture sumo_stderr(2);  // SUMO prints its load errors there
+    OutputCapture sumo_stdout(1);  // libtraci prints its connection retries there
+    try {
+      if constexpr (kRemote) {
+        std::vector<std::string> command = {options.sumo_binary};
+        command.insert(command.end(), args.begin(), args.end());
+        Simulation::start(command, -1, kConnectRetries, label_);
+        connected_ = true;
+      } else {
+        if (Simulation::isLoaded()) {
+          Simulation::close();  // someone used libsumo directly; we own it now
+        }
+        Simulation::load(args);
+      }
+      sumo_stdout.finish();
+      sumo_stderr.finish();
+    } catch (const std::exception& e) {
+      sumo_stdout.finish();
+      std::string message = e.what();
+      const std::string printed = sumo_stderr.finish();
+      if (!printed.empty() && printed.find(message) == std::string::npos) {
+        message = message == "Process Error" ? printed : message + "\n" + printed;
+      }
+      abandon();
+      throw core::Error("sumo: cannot load '" + options.sumocfg.string() + "': " + message);
+    }
+    running_ = true;
+    try {
+      translated("start", [&] {
+        step_length_s_ = Simulation::getDeltaT();
+        time_s_ = Simulation::getTime();
+        if constexpr (kRemote) {
+          const std::vector<std::string> junctions = Junction::getIDList();
+          if (junctions.empty()) {
+            throw core::Error("the net has no junction");
+          }
+          context_junction_ = junctions.front();
+          Junction::subscribeContext(context_junction_, libsumo::CMD_GET_VEHICLE_VARIABLE, 1e9,
+                                     kSnapshotVariables);
+        }
+        refresh();
+      });
+    } catch (...) {
+      abandon();
+      throw;
+    }
+  }
+
+  void step() override {
+    require_running("step");
+    translated("step", [&] {
+      activate();
+      Simulation::step();
+      time_s_ = Simulation::getTime();
+      collisions_.clear();
+      if constexpr (kRemote) {
+        // libtraci 1.15 does not implement getCollisions (SUMO #12861). SUMO's colliding-vehicles
+        // list names, for each collision that started in this step, the victim, then the
+        // collider (MSLane::handleCollisionBetween informs the listeners in that order).
+        const std::vector<std::string> ids = Simulation::getCollidingVehiclesIDList();
+        for (std::size_t i = 0; i + 1 < ids.size(); i += 2) {
+          collisions_.push_back(CollisionReport{ids[i + 1], ids[i], "unknown", time_s_});
+        }
+      } else {
+        for (const auto& c : Simulation::getCollisions()) {
+          collisions_.push_back(CollisionReport{c.collider, c.victim, c.type, time_s_});
+        }
+      }
+      teleported_ = Simulation::getStartingTeleportIDList();
+      arrived_ = Simulation::getArrivedIDList();
+      refresh();
+    });
+  }
+
+  double time_s() const override { return time_s_; }
+  double step_length_s() const override { return step_length_s_; }
+
+  std::vector<VehicleSnapshot> vehicles() const override {
+    require_running("vehicles");
+    std::vector<VehicleSnapshot> result;
+    result.reserve(ids_.size());
+    for (const auto& id : ids_) {
+      result.push_back(snapshot(id));
+    }
+    return result;
+  }
+
+  std::optional<VehicleSnapshot> vehicle(const std::string& id) const override {
+    require_running("vehicle");
+    if (id_set_.count(id) == 0) {
+      return std::nullopt;
+    }
+    return snapshot(id);
+  }
+
+  std::vector<CollisionReport> collisions() const override { return collisions_; }
+  std::vector<std::string> teleported() const override { return teleported_; }
+  std::vector<std::string> arrived() const override { return arrived_; }
+
+  std::vector<std::string> route_edges(const std::string& id) const override {
+    require_vehicle("route_edges", id);
+    return translated("route_edges", [&] {
+      activate();
+      return Vehicle::getRoute(id);
+    });
+  }
+
+  void take_control(const std::string& id) override {
+    require_vehicle("take_control", id);
+    translated("take_control", [&] {
+      activate();
+      Vehicle::setSpeedMode(id, 32);
+      Vehicle::setLaneChangeMode(id, 0);
+    });
+  }
+
+  void set_speed(const std::string& id, double speed_mps) override {
+    require_vehicle("set_speed", id);
+    if (!std::isfinite(speed_mps) || speed_mps < 0.0) {
+      throw core::Error("sumo: set_speed: speed " + format_number(speed_mps) + " m/s for '" + id +
+                        "' must be finite and >= 0");
+    }
+    translated("set_speed", [&] {
+      activate();
+      Vehicle::setSpeed(id, speed_mps);
+    });
+  }
+
+  double acceleration_mps2(const std::string& id) const override {
+    require_vehicle("acceleration_mps2", id);
+    if constexpr (kRemote) {
+      return remote_.at(id).acceleration_mps2;
+    } else {
+      return translated("acceleration_mps2", [&] { return Vehicle::getAcceleration(id); });
+    }
+  }
+
+  void close() override {
+    const bool was_running = running_;
+    running_ = false;
+    ids_.clear();
+    id_set_.clear();
+    remote_.clear();
+    collisions_.clear();
+    teleported_.clear();
+    arrived_.clear();
+    if (was_running) {
+      try {
+        translated("close", [&] {
+          activate();
+          if constexpr (kRemote) {
+            connected_ = false;
+            Simulation::close();
+          } else if (Simulation::isLoaded()) {
+            Simulation::close();
+          }
+        });
+      } catch (...) {
+        abandon();
+        throw;
+      }
+    }
+    abandon();
+  }
+
+ private:
+  struct RemoteVehicle {
+    VehicleSnapshot snapshot;
+    double acceleration_mps2 = 0.0;
+  };
+
+  inline static const std::vector<int> kSnapshotVariables = {
+      libsumo::VAR_POSITION, libsumo::VAR_ANGLE,   libsumo::VAR_SPEED,       libsumo::VAR_LENGTH,
+      libsumo::VAR_WIDTH,    libsumo::VAR_LANE_ID, libsumo::VAR_ACCELERATION};
+
+  void require_running(const char* what) const {
+    if (!running_) {
+      throw core::Error(std::string("sumo: ") + what + ": no simulation is running (call start)");
+    }
+  }
+
+  void require_vehicle(const char* what, const std::string& id) const {
+    require_running(what);
+    if (id_set_.count(id) == 0) {
+      throw core::Error(std::string("sumo: ") + what + ": vehicle '" + id +
+                        "' is not in the simulation");
+    }
+  }
+
+  // libtraci: make this World's connection the current one (several may be open).
+  void activate() const {
+    if constexpr (kRemote) {
+      if (connected_) {
+        Simulation::switchConnection(label_);
+      }
+    }
+  }
+
+  // Forgets the simulation after a failure or close; frees libsumo for other Worlds.
+  void abandon() {
+    running_ = false;
+    if constexpr (kRemote) {
+      if (connected_) {
+        connected_ = false;
+        try {
+          Simulation::switchConnection(label_);
+          Simulation::close();
+        } catch (...) {  // NOLINT(bugprone-empty-catch): the connection is gone either way
+        }
+      }
+    } else {
+      if (Simulation::isLoaded()) {
+        try {
+          Simulation::close();  // e.g. a route error leaves a half-loaded simulation
+        } catch (...) {         // NOLINT(bugprone-empty-catch): nothing left to release
+        }
+      }
+      if (owns_libsumo_) {
+        owns_libsumo_ = false;
+        libsumo_owner().store(nullptr);
+      }
+    }
+  }
+
+  // Vehicles present after the last step, sorted by id.
+  void refresh() {
+    if constexpr (kRemote) {
+      remote_.clear();
+      ids_.clear();
+      const auto results = Junction::getContextSubscriptionResults(context_junction_);
+      for (const auto& [id, values] : results) {
+        remote_.emplace(id, remote_vehicle(id, values));
+        ids_.push_back(id);
+      }
+    } else {
+      ids_ = Vehicle::getIDList();
+    }
+    std::sort(ids_.begin(), ids_.end());
+    id_set_ = std::unordered_set<std::string>(ids_.begin(), ids_.end());
+  }
+
+  static VehicleSnapshot make_snapshot(const std::string& id, double front_x, double front_y,
+                                       double angle_deg, double speed_mps, double length_m,
+                                       double width_m, std::string lane_id) {
+    VehicleSnapshot s;
+    s.id = id;
+    s.heading_rad = heading_from_sumo_angle(angle_deg);
+    s.length_m = length_m;
+    s.width_m = width_m;
+    s.centre_m = centre_from_front(core::Vec2(front_x, front_y), s.heading_rad, length_m);
+    s.speed_mps = speed_mps;
+    s.lane_id = std::move(lane_id);
+    return s;
+  }
+
+  static RemoteVehicle remote_vehicle(const std::string& id, const libsumo::TraCIResults& values) {
+    auto get = [&](int variable) -> const libsumo::TraCIResult& {
+      const auto it = values.find(variable);
+      CROSSPLAN_ASSERT(it != values.end() && it->second, "subscription result missing");
+      return *it->second;
+    };
+    auto number = [&](int variable) {
+      const auto* d = dynamic_cast<const libsumo::TraCIDouble*>(&get(variable));
+      CROSSPLAN_ASSERT(d != nullptr, "subscription result is not a double");
+      return d->value;
+    };
+    const auto* front = dynamic_cast<const libsumo::TraCIPosition*>(&get(libsumo::VAR_POSITION));
+    const auto* lane = dynamic_cast<const libsumo::TraCIString*>(&get(libsumo::VAR_LANE_ID));
+    CROSSPLAN_ASSERT(front != nullptr && lane != nullptr, "subscription result of a wrong type");
+    RemoteVehicle v;
+    v.snapshot = make_snapshot(id, front->x, front->y, number(libsumo::VAR_ANGLE),
+                               number(libsumo::VAR_SPEED), number(libsumo::VAR_LENGTH),
+                               number(libsumo::VAR_WIDTH), lane->value);
+    v.acceleration_mps2 = number(libsumo::VAR_ACCELERATION);
+    return v;
+  }
+
+  VehicleSnapshot snapshot(const std::string& id) const {
+    if constexpr (kRemote) {
+      return remote_.at(id).snapshot;
+    } else {
+      return translated("vehicle '" + id + "'", [&] {
+        const libsumo::TraCIPosition front = Vehicle::getPosition(id);
+        return make_snapshot(id, front.x, front.y, Vehicle::getAngle(id), Vehicle::getSpeed(id),
+                             Vehicle::getLength(id), Vehicle::getWidth(id), Vehicle::getLaneID(id));
+      });
+    }
+  }
+
+  std::string label_;  // libtraci connection label
+  bool running_ = false;
+  bool connected_ = false;        // libtraci: a connection under label_ is open
+  bool owns_libsumo_ = false;     // libsumo: this World holds the process's simulation
+  std::string context_junction_;  // libtraci: centre of the all-vehicles subscription
+  double step_length_s_ = 0.0;
+  double time_s_ = 0.0;
+  std::vector<std::string> ids_;  // vehicles after the last step, sorted
+  std::unordered_set<std::string> id_set_;
+  std::unordered_map<std::string, RemoteVehicle> remote_;  // libtraci: values of the last step
+  std::vector<CollisionReport> collisions_;
+  std::vector<std::string> teleported_;
+  std::vector<std::string> arrived_;
+};
+
+}  // namespace crossplan::sumo::detail
