@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "crossplan/core/error.hpp"
+#include "crossplan/model/fast_normal.hpp"
 #include "crossplan/model/intention.hpp"
 #include "crossplan/model/reward.hpp"
 
@@ -234,6 +235,7 @@ void IntersectionModel::integrate(double& p_m, double& v_mps, double accel_mps2)
 }
 
 State IntersectionModel::propagate(const State& s, double ego_accel_mps2, core::Rng& rng) const {
+  const FastNormal& gauss = FastNormal::instance();
   Body bodies[kMaxOthers + 1];
   const int count = fill_bodies(s, ego_path_, config_.ego_length_m, bodies);
   double accel[kMaxOthers];
@@ -249,7 +251,7 @@ State IntersectionModel::propagate(const State& s, double ego_accel_mps2, core::
                 lead.gap_m, lead.v_mps, idm_);
     accel[i] = std::max(config_.others_a_max_mps2 * rho, -config_.others_emergency_decel_mps2);
     if (config_.sigma_omega_mps2 > 0.0) {
-      accel[i] += config_.sigma_omega_mps2 * rng.normal();
+      accel[i] += config_.sigma_omega_mps2 * gauss(rng);
     }
   }
   State next = s;
@@ -262,8 +264,8 @@ State IntersectionModel::propagate(const State& s, double ego_accel_mps2, core::
     }
     integrate(v.p_m, v.v_mps, accel[i]);
     if (process_noise) {
-      v.p_m += std::sqrt(config_.q_position_m2) * rng.normal();
-      v.v_mps = std::max(0.0, v.v_mps + std::sqrt(config_.q_speed_m2ps2) * rng.normal());
+      v.p_m += std::sqrt(config_.q_position_m2) * gauss(rng);
+      v.v_mps = std::max(0.0, v.v_mps + std::sqrt(config_.q_speed_m2ps2) * gauss(rng));
     }
     if (v.p_m > tables_[static_cast<std::size_t>(v.path)].length_m()) {
       v.active = false;
@@ -294,7 +296,7 @@ bool IntersectionModel::crashed_at(const State& s, double fraction, const State&
     const PathPose other = tables_[static_cast<std::size_t>(v1.path)].pose(lerp(v0.p_m, v1.p_m));
     const double len = static_cast<double>(v1.length_m);
     const double wid = static_cast<double>(v1.width_m);
-    const double reach = ego_half_diagonal_m_ + 0.5 * std::hypot(len, wid);
+    const double reach = ego_half_diagonal_m_ + 0.5 * std::sqrt(len * len + wid * wid);
     const double dx = ego.x_m - other.x_m;
     const double dy = ego.y_m - other.y_m;
     if (dx * dx + dy * dy > reach * reach) {
@@ -408,6 +410,7 @@ VehicleObservation IntersectionModel::expected_observation(const OtherVehicle& v
 }
 
 Observation IntersectionModel::observe(const State& s, core::Rng& rng) const {
+  const FastNormal& gauss = FastNormal::instance();
   Observation o;
   o.num_others = s.num_others;
   for (int i = 0; i < s.num_others; ++i) {
@@ -424,16 +427,16 @@ Observation IntersectionModel::observe(const State& s, core::Rng& rng) const {
     double hx = pose.hx;
     double hy = pose.hy;
     if (sd_position_m_ > 0.0) {
-      x += sd_position_m_ * rng.normal();
-      y += sd_position_m_ * rng.normal();
+      x += sd_position_m_ * gauss(rng);
+      y += sd_position_m_ * gauss(rng);
     }
     if (sd_velocity_mps_ > 0.0) {
-      vx += sd_velocity_mps_ * rng.normal();
-      vy += sd_velocity_mps_ * rng.normal();
+      vx += sd_velocity_mps_ * gauss(rng);
+      vy += sd_velocity_mps_ * gauss(rng);
     }
     if (sd_heading_ > 0.0) {
-      hx += sd_heading_ * rng.normal();
-      hy += sd_heading_ * rng.normal();
+      hx += sd_heading_ * gauss(rng);
+      hy += sd_heading_ * gauss(rng);
     }
     z = {static_cast<float>(x),
          static_cast<float>(y),
