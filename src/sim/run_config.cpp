@@ -27,6 +27,7 @@ void apply_setting(RunConfig& target, const std::string& raw_key, const std::str
   RunConfig config = target;
   if (key.rfind("planner.", 0) == 0) {
     apply_planner_setting(config.planner, key.substr(8), value);
+    validate(config.planner, kSumoStepS);
     config.model.dt_s = config.planner.dt_s;
   } else if (key.rfind("model.", 0) == 0) {
     if (key == "model.dt_s") {

@@ -8,14 +8,14 @@
 namespace crossplan::sim::testing {
 namespace {
 
-struct Run {
+struct RunResult {
   ProcessResult process;
   nlohmann::json summary;
   std::filesystem::path dir;
 };
 
-Run run_scenario(const std::string& scenario, int seed, std::vector<std::string> extra = {}) {
-  Run run;
+RunResult run_scenario(const std::string& scenario, int seed, std::vector<std::string> extra = {}) {
+  RunResult run;
   run.dir = fresh_dir(scenario + "_" + std::to_string(seed));
   std::vector<std::string> args = {"run",    scenario_dir(scenario).string(),
                                    "--seed", std::to_string(seed),
@@ -29,7 +29,7 @@ Run run_scenario(const std::string& scenario, int seed, std::vector<std::string>
   return run;
 }
 
-std::string describe(const Run& run) {
+std::string describe(const RunResult& run) {
   return run.process.err + (run.summary.is_null() ? "" : run.summary.dump());
 }
 
@@ -38,7 +38,7 @@ class RoundaboutSeed : public ::testing::TestWithParam<int> {};
 // Defaults: no crash (ours or SUMO's), no foe hard brake, goal reached, and the ego yielded to
 // the ring vehicles: it slowed well below its 8 m/s approach speed.
 TEST_P(RoundaboutSeed, YieldsSafelyAndReachesTheGoal) {
-  const Run run = run_scenario("roundabout", GetParam());
+  const RunResult run = run_scenario("roundabout", GetParam());
   ASSERT_EQ(run.process.exit_status, 0) << run.process.err;
   const auto& s = run.summary;
   EXPECT_FALSE(s["crashed"].get<bool>()) << describe(run);
@@ -56,7 +56,7 @@ INSTANTIATE_TEST_SUITE_P(Seeds, RoundaboutSeed, ::testing::Range(1, 11));
 class ThreewaySeed : public ::testing::TestWithParam<int> {};
 
 TEST_P(ThreewaySeed, ReachesTheGoal) {
-  const Run run = run_scenario("threeway", GetParam());
+  const RunResult run = run_scenario("threeway", GetParam());
   ASSERT_EQ(run.process.exit_status, 0) << run.process.err;
   EXPECT_EQ(run.summary["outcome"], "goal") << describe(run);
   EXPECT_FALSE(run.summary["crashed"].get<bool>()) << describe(run);
@@ -71,7 +71,7 @@ TEST_P(FourwaySeed, DoesNotCrash) {
   if (!std::filesystem::exists(scenario_dir("fourway") / "scenario.ini")) {
     GTEST_SKIP() << "sumo_scenarios/fourway is not there";
   }
-  const Run run = run_scenario("fourway", GetParam());
+  const RunResult run = run_scenario("fourway", GetParam());
   ASSERT_EQ(run.process.exit_status, 0) << run.process.err;
   EXPECT_FALSE(run.summary["crashed"].get<bool>()) << describe(run);
   EXPECT_EQ(run.summary["sumo_collisions"].get<int>(), 0) << describe(run);
@@ -87,7 +87,7 @@ TEST(ConstantBaseline, CrashesOrForcesHardBrakesInMostSeeds) {
   int crashes_both = 0;
   const int seeds = 10;
   for (int seed = 1; seed <= seeds; ++seed) {
-    const Run run = run_scenario("roundabout", seed, {"--set", "planner.kind=constant"});
+    const RunResult run = run_scenario("roundabout", seed, {"--set", "planner.kind=constant"});
     ASSERT_EQ(run.process.exit_status, 0) << run.process.err;
     const auto& s = run.summary;
     EXPECT_DOUBLE_EQ(s["min_ego_speed_mps"].get<double>(), 8.0) << describe(run);
@@ -104,7 +104,7 @@ TEST(ConstantBaseline, CrashesOrForcesHardBrakesInMostSeeds) {
 
 // Outputs: the summary's keys, and its figures recomputed from trajectory.csv.
 TEST(Outputs, SummaryIsConsistentWithTheTrajectory) {
-  const Run run = run_scenario("threeway", 3);
+  const RunResult run = run_scenario("threeway", 3);
   ASSERT_EQ(run.process.exit_status, 0) << run.process.err;
   const auto& s = run.summary;
   const std::vector<std::string> keys = {"scenario",
