@@ -160,6 +160,50 @@ TEST(Path, ProjectionIsGlobalOnHairpin) {
   }
 }
 
+TEST(Path, VertexArcLengths) {
+  std::vector<Vec2> polyline{{-30.0, 0.0}, {0.0, 0.0}};
+  const auto turn = arc({0.0, 12.0}, 12.0, -0.5 * kPi, 0.0, 2.0);
+  polyline.insert(polyline.end(), turn.begin() + 1, turn.end());
+  polyline.push_back({12.0, 40.0});
+  const Path path(polyline);
+  ASSERT_EQ(path.vertex_p_m().size(), polyline.size());
+  EXPECT_EQ(path.vertex_p_m().front(), 0.0);
+  EXPECT_NEAR(path.vertex_p_m().back(), path.length(), 1e-9);
+  EXPECT_NEAR(path.vertex_p_m()[1], 30.0, 0.01);  // the straight run-in
+  for (size_t i = 0; i < polyline.size(); ++i) {
+    EXPECT_LT((path.position(path.vertex_p_m()[i]) - polyline[i]).norm(), 1e-3) << i;
+  }
+}
+
+TEST(Path, CurvatureRobustToCentimetreWobble) {
+  // The ring of the bundled roundabout as netconvert shapes it: ring lanes at r = 21.61 m whose
+  // end points (shortened at the junction borders) sit at 21.505 m, joined by internal lanes at
+  // 21.505..21.57 m. The kinks are centimetres, but a spline's second derivative sees them.
+  const double deg = kPi / 180.0;
+  std::vector<Vec2> polyline;
+  auto add = [&](double angle_deg, double r) {
+    polyline.push_back(r * Vec2(std::cos(angle_deg * deg), std::sin(angle_deg * deg)));
+  };
+  for (int quarter = 0; quarter < 3; ++quarter) {
+    const double q = 90.0 * quarter;
+    add(q - 17.8 + 0.0, 21.505);  // internal lane from the previous quarter
+    add(q - 8.5, 21.535);
+    add(q + 0.0, 21.57);
+    add(q + 8.5, 21.535);
+    add(q + 17.8, 21.505);  // ring lane
+    add(q + 22.5, 21.615);
+    add(q + 33.7, 21.608);
+    add(q + 45.0, 21.609);
+    add(q + 56.3, 21.608);
+    add(q + 67.5, 21.615);
+  }
+  add(270.0 - 17.8, 21.505);
+  const Path path(polyline);
+  for (double p = 10.0; p <= path.length() - 10.0; p += 0.5) {
+    EXPECT_NEAR(path.curvature(p), 1.0 / 21.6, 0.35 / 21.6) << p;
+  }
+}
+
 TEST(Path, RejectsDegeneratePolylines) {
   EXPECT_THROW(Path({{1.0, 1.0}}), core::Error);
   EXPECT_THROW(Path({{1.0, 1.0}, {1.0, 1.0}}), core::Error);
