@@ -49,9 +49,20 @@ model::VehicleMeasurement measure(const sumo::VehicleSnapshot& v, const model::M
 class EgoTracker {
  public:
   EgoTracker(const road::RoadPath& path, double goal_m) : path_(path), goal_m_(goal_m) {}
-  // Arc length of the ego's centre along its path.
+  // Arc length of the ego's centre along its path; before the path's start (the ego departs
+  // upstream of the run-in) and past its end it is extrapolated along the end tangents.
   double progress_m(const sumo::VehicleSnapshot& ego) const {
-    return path_.centreline.project(ego.centre_m).p_m;
+    const auto& line = path_.centreline;
+    const double p = line.project(ego.centre_m).p_m;
+    if (p <= 0.0) {
+      return std::min(0.0, (ego.centre_m - line.position(0.0)).dot(line.heading(0.0)));
+    }
+    if (p >= line.length()) {
+      const double beyond =
+          (ego.centre_m - line.position(line.length())).dot(line.heading(line.length()));
+      return line.length() + std::max(0.0, beyond);
+    }
+    return p;
   }
   // Goal: the whole box is past the area's exit, or the front bumper reached the path's goal.
   bool at_goal(double p_m, double length_m) const {
