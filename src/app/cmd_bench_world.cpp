@@ -1,0 +1,156 @@
+// `crossplan bench-world`: the cost of the sumo::World port per SUMO step, embedded (libsumo) and
+// remote (libtraci): start, step(), and what the closed loop reads each step (vehicles() plus
+// every vehicle's acceleration, set_speed of the ego). Median over repeated runs.
+#include <algorithm>
+#include <boost/program_options.hpp>
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "command.hpp"
+#include "crossplan/core/error.hpp"
+#include "crossplan/sim/scenario.hpp"
+#include "crossplan/sumo/world.hpp"
+
+namespace crossplan::app {
+namespace {
+
+namespace po = boost::program_options;
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+struct RunCost {
+  double start_ms = 0.0;
+  double step_ms = 0.0;     // per SUMO step
+  double observe_ms = 0.0;  // per SUMO step: vehicles(), accelerations, set_speed
+  double mean_vehicles = 0.0;
+};
+
+RunCost measure(sumo::World& world, const sim::ScenarioSpec& spec, std::uint64_t seed,
+                double seconds) {
+  RunCost cost;
+  auto t0 = Clock::now();
+  world.start({spec.sumocfg, 0.1, seed, {}});
+  cost.start_ms = ms_since(t0);
+  double step_ms = 0.0;
+  double observe_ms = 0.0;
+  std::size_t vehicle_sum = 0;
+  int steps = 0;
+  bool controlled = false;
+  double checksum = 0.0;  // keeps the reads from being optimized away
+  while (world.time_s() < seconds - 1e-9) {
+    t0 = Clock::now();
+    world.step();
+    step_ms += ms_since(t0);
+    t0 = Clock::now();
+    const auto vehicles = world.vehicles();
+    for (const auto& v : vehicles) {
+      checksum += v.centre_m.x() + world.acceleration_mps2(v.id);
+      if (v.id == spec.ego) {
+        if (!controlled) {
+          world.take_control(v.id);
+          controlled = true;
+        }
+        world.set_speed(v.id, spec.ego_speed_mps);
+      }
+    }
+    observe_ms += ms_since(t0);
+    vehicle_sum += vehicles.size();
+    ++steps;
+  }
+  world.close();
+  if (steps > 0) {
+    cost.step_ms = step_ms / steps;
+    cost.observe_ms = observe_ms / steps;
+    cost.mean_vehicles = static_cast<double>(vehicle_sum) / steps + 0.0 * checksum;
+  }
+  return cost;
+}
+
+int run_bench_world(const std::vector<std::string>& args) {
+  po::options_description options("crossplan bench-world SCENARIO_DIR [options]");
+  std::string scenario;
+  std::string which = "both";
+  int repeat = 5;
+  double seconds = 0.0;
+  std::uint64_t seed = 1;
+  options.add_options()("help,h", "show this help")(
+      "world", po::value(&which)->default_value(which), "libsumo, libtraci or both")(
+      "repeat", po::value(&repeat)->default_value(repeat), "runs per world (median reported)")(
+      "seconds", po::value(&seconds), "simulated seconds per run (default: the scenario's end_s)")(
+      "seed", po::value(&seed)->default_value(seed), "SUMO seed");
+  po::options_description hidden;
+  hidden.add_options()("scenario", po::value(&scenario));
+  po::options_description all;
+  all.add(options).add(hidden);
+  po::positional_options_description positional;
+  positional.add("scenario", 1);
+  po::variables_map vm;
+  po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
+  po::notify(vm);
+  if (vm.count("help")) {
+    std::cout << options << "\n";
+    return 0;
+  }
+  if (scenario.empty()) {
+    throw core::Error("missing SCENARIO_DIR (e.g. sumo_scenarios/roundabout_random)");
+  }
+  if (repeat < 1) {
+    throw core::Error("--repeat " + std::to_string(repeat) + ": must be >= 1");
+  }
+  if (which != "libsumo" && which != "libtraci" && which != "both") {
+    throw core::Error("--world '" + which + "': expected libsumo, libtraci or both");
+  }
+  const sim::ScenarioSpec spec = sim::read_scenario(scenario);
+  if (!vm.count("seconds")) {
+    seconds = spec.end_s;
+  }
+  if (!(seconds > 0.0)) {
+    throw core::Error("--seconds must be > 0");
+  }
+
+  std::cout << "scenario " << spec.name << ", " << seconds << " s simulated per run, seed " << seed
+            << ", median of " << repeat << " runs\n"
+            << std::left << std::setw(10) << "world" << std::right << std::setw(12) << "start ms"
+            << std::setw(12) << "step ms" << std::setw(14) << "observe ms" << std::setw(12)
+            << "vehicles"
+            << "\n";
+  for (const std::string name : {"libsumo", "libtraci"}) {
+    if (which != "both" && which != name) {
+      continue;
+    }
+    auto world = name == "libsumo" ? sumo::make_libsumo_world() : sumo::make_libtraci_world();
+    std::vector<double> start_ms, step_ms, observe_ms;
+    double vehicles = 0.0;
+    for (int r = 0; r < repeat; ++r) {
+      const RunCost c = measure(*world, spec, seed, seconds);
+      start_ms.push_back(c.start_ms);
+      step_ms.push_back(c.step_ms);
+      observe_ms.push_back(c.observe_ms);
+      vehicles = c.mean_vehicles;
+    }
+    std::cout << std::left << std::setw(10) << name << std::right << std::fixed
+              << std::setprecision(1) << std::setw(12) << median(start_ms) << std::setprecision(4)
+              << std::setw(12) << median(step_ms) << std::setw(14) << median(observe_ms)
+              << std::setprecision(1) << std::setw(12) << vehicles << "\n";
+  }
+  return 0;
+}
+
+const CommandRegistration kRegistration("bench-world",
+                                        "time the SUMO World port per step (libsumo vs libtraci)",
+                                        run_bench_world);
+
+}  // namespace
+}  // namespace crossplan::app
