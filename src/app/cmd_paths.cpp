@@ -75,9 +75,9 @@ double round_to(double value, double unit) {
 }
 
 void print_json(const road::PathSet& set) {
-  nlohmann::json paths = nlohmann::json::array();
+  nlohmann::ordered_json paths = nlohmann::ordered_json::array();
   for (const road::RoadPath& path : set.paths) {
-    nlohmann::json points = nlohmann::json::array();
+    nlohmann::ordered_json points = nlohmann::ordered_json::array();
     for (const double p : metre_samples(path.centreline)) {
       const core::Vec2 xy = path.centreline.position(p);
       points.push_back({round_to(xy.x(), 1e-3), round_to(xy.y(), 1e-3)});
@@ -90,7 +90,7 @@ void print_json(const road::PathSet& set) {
                      {"speed_limit_mps", path.speed_limit_mps},
                      {"points", points}});
   }
-  nlohmann::json conflicts = nlohmann::json::array();
+  nlohmann::ordered_json conflicts = nlohmann::ordered_json::array();
   for (const road::Conflict& c : set.conflicts) {
     conflicts.push_back({{"a", set.paths[static_cast<size_t>(c.a)].id},
                          {"b", set.paths[static_cast<size_t>(c.b)].id},
@@ -101,7 +101,7 @@ void print_json(const road::PathSet& set) {
                          {"b_to_m", round_to(c.b_to_m, 1e-3)},
                          {"priority", priority_name(c.priority)}});
   }
-  std::cout << nlohmann::json{{"paths", paths}, {"conflicts", conflicts}}.dump(1) << "\n";
+  std::cout << nlohmann::ordered_json{{"paths", paths}, {"conflicts", conflicts}}.dump() << "\n";
 }
 
 void print_text(const road::PathSet& set) {
