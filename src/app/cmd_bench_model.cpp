@@ -7,6 +7,7 @@
 #include <boost/program_options.hpp>
 #include <chrono>
 #include <cstdint>
+#include <ctime>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -34,6 +35,13 @@ std::string cat(const Parts&... parts) {
   std::ostringstream out;
   (out << ... << parts);
   return out.str();
+}
+
+// CPU time of this thread (ms): what a step costs regardless of other load on the machine.
+double thread_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
 }
 
 double ms_since(Clock::time_point start) {
@@ -113,7 +121,8 @@ std::vector<model::VehicleMeasurement> measure(const model::IntersectionModel& m
 }
 
 struct Figures {
-  std::vector<double> plan_ms;
+  std::vector<double> plan_ms;      // wall time of plan()
+  std::vector<double> plan_cpu_ms;  // thread CPU time of plan()
   std::vector<double> update_ms;
   long long episodes = 0;
   int runs = 0;
@@ -135,7 +144,9 @@ Figures bench(const model::IntersectionModel& m, const pomdp::SolverConfig& base
     solver.reset(belief.particles());
     ++f.runs;
     for (int k = 0; k < 40 && static_cast<int>(f.plan_ms.size()) < steps; ++k) {
+      const double cpu0 = thread_cpu_ms();
       const auto plan = solver.plan();
+      f.plan_cpu_ms.push_back(thread_cpu_ms() - cpu0);
       f.plan_ms.push_back(plan.elapsed_ms);
       f.episodes += plan.episodes;
       const auto result = m.step(truth, plan.action, world);
@@ -156,14 +167,14 @@ Figures bench(const model::IntersectionModel& m, const pomdp::SolverConfig& base
   const model::State start = random_start(m, others, rng);
   model::State s = start;
   double sink = 0.0;
-  const auto t0 = Clock::now();
+  const double cpu0 = thread_cpu_ms();
   for (int i = 0; i < model_steps; ++i) {
     const auto r =
         m.step(s, static_cast<int>(rng.below(static_cast<std::uint32_t>(m.num_actions()))), rng);
     sink += r.reward;
     s = (r.terminal || i % base.horizon == base.horizon - 1) ? start : r.next_state;
   }
-  const double seconds = ms_since(t0) / 1000.0;
+  const double seconds = (thread_cpu_ms() - cpu0) / 1000.0;
   f.model_steps_per_s = sink == 1.0 ? 0.0 : model_steps / seconds;  // sink keeps the loop alive
   return f;
 }
@@ -237,11 +248,12 @@ int run_bench_model(const std::vector<std::string>& args) {
   std::cout << std::fixed;
   for (int others : others_list) {
     const Figures f = bench(m, config, others, steps, model_steps, seed);
-    std::cout << "  others " << others << ": plan ms/step median " << std::setprecision(2)
-              << quantile(f.plan_ms, 0.5) << " (p10 " << quantile(f.plan_ms, 0.1) << ", p90 "
-              << quantile(f.plan_ms, 0.9) << ", " << f.plan_ms.size() << " steps, " << f.runs
-              << " runs), belief update ms median " << std::setprecision(3)
-              << quantile(f.update_ms, 0.5) << ", model steps/s " << std::setprecision(0)
+    std::cout << "  others " << others << ": plan ms/step median CPU " << std::setprecision(2)
+              << quantile(f.plan_cpu_ms, 0.5) << " (p10 " << quantile(f.plan_cpu_ms, 0.1)
+              << ", p90 " << quantile(f.plan_cpu_ms, 0.9) << "), wall " << quantile(f.plan_ms, 0.5)
+              << "; " << f.plan_ms.size() << " steps in " << f.runs
+              << " runs; belief update ms median " << std::setprecision(3)
+              << quantile(f.update_ms, 0.5) << "; model steps/s (CPU) " << std::setprecision(0)
               << f.model_steps_per_s << " (" << std::setprecision(1) << 1e9 / f.model_steps_per_s
               << " ns/step)\n";
   }

@@ -73,10 +73,21 @@ IntersectionModel::IntersectionModel(const road::PathSet& paths, int ego_path, M
                       " m/s; set model.speed_limit_mps or give the path a limit > 0");
   }
   const PathTable& ego_table = tables_[static_cast<std::size_t>(ego_path_)];
+  // κ averaged over the window: the heading change across it divided by its length (the
+  // integral of κ), which is robust to the spline's curvature ripples at shape vertices.
+  const double length = ego_table.length_m();
+  const double half_window = 0.5 * config_.curvature_window_m;
   ego_v_des_.reserve(ego_table.samples().size());
   for (std::size_t i = 0; i < ego_table.samples().size(); ++i) {
-    const double p = std::min(ego_table.length_m(), static_cast<double>(i) * ego_table.step_m());
-    ego_v_des_.push_back(desired_speed(ego.centreline.curvature(p), config_.a_lat_max_mps2, v_lim));
+    const double p = std::min(length, static_cast<double>(i) * ego_table.step_m());
+    const double lo = std::max(0.0, p - half_window);
+    const double hi = std::min(length, p + half_window);
+    const double kappa =
+        hi - lo > 1e-6
+            ? core::wrap_angle(ego.centreline.heading_rad(hi) - ego.centreline.heading_rad(lo)) /
+                  (hi - lo)
+            : ego.centreline.curvature(p);
+    ego_v_des_.push_back(desired_speed(kappa, config_.a_lat_max_mps2, v_lim));
   }
   ego_goal_m_ = ego_table.length_m() - 0.5 * config_.ego_length_m;
   ego_half_diagonal_m_ = 0.5 * std::hypot(config_.ego_length_m, config_.ego_width_m);

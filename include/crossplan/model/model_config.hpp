@@ -44,6 +44,10 @@ struct ModelConfig {
   double r_vel = 100.0;
   double r_crash = 10000.0;
   double a_lat_max_mps2 = 0.5;
+  // v_des uses the mean κ over this window centred on p (m; 0 = κ at p alone), i.e. the heading
+  // change across it over its length: the spline through a SUMO lane shape has curvature
+  // ripples at the shape's vertices.
+  double curvature_window_m = 4.0;
   // v_lim of the ego; 0 = the ego path's speed limit from the path set.
   double speed_limit_mps = 0.0;
 
