@@ -2,9 +2,10 @@
 // - common lanes (same SUMO lane on both paths): share when both start on it, else merge;
 // - lane-polygon overlap of their internal and ring lanes (lane = its centreline swept by its
 //   width, shrunk by kMargin_m so that parallel lanes side by side do not count);
-// tuples of overlapping intervals that touch on both paths form one zone. Priority comes from
-// the <request> row of the two links at the junction where the zone is: response bit of b's link
-// set in a's row = a yields (Priority::kB), and vice versa.
+// tuples of overlapping intervals that touch on both paths form one zone. Share and merge zones
+// end at the same place on both paths: b_to_m - a_to_m is the offset of the common lanes. Priority
+// comes from the <request> row of the two links at the junction where the zone is: response bit of
+// b's link set in a's row = a yields (Priority::kB), and vice versa.
 #include <algorithm>
 #include <map>
 #include <numeric>
@@ -293,6 +294,24 @@ std::vector<Conflict> find_conflicts(const Net& net, const std::vector<BuiltPath
         };
         std::sort(a_links.begin(), a_links.end(), by_order);
         std::sort(b_links.begin(), b_links.end(), by_order);
+        if (common) {
+          // Align the far ends through the common lanes: on them, b's arc length = a's + offset.
+          double offset = 0.0;
+          double last_common_a = -1.0;
+          for (const size_t i : members) {
+            const Tuple& t = tuples[i];
+            if (t.common && t.interval.a_from > last_common_a) {
+              last_common_a = t.interval.a_from;
+              offset = t.interval.b_from - t.interval.a_from;
+            }
+          }
+          const double a_length = a.road.centreline.length();
+          const double b_length = b.road.centreline.length();
+          const double end = std::min(
+              {std::max(conflict.a_to_m, conflict.b_to_m - offset), a_length, b_length - offset});
+          conflict.a_to_m = end;
+          conflict.b_to_m = end + offset;
+        }
         if (start) {
           conflict.kind = ConflictKind::kShare;
           conflict.priority = Priority::kNone;

@@ -112,7 +112,7 @@ TEST(PathSet, ThreewayConflictsAndPriorities) {
   EXPECT_TRUE(conflicts_between(set, major_right, opposite_straight).empty());
   // A merge zone runs from the junction to the end of the common exit lane.
   EXPECT_NEAR(merge_right.a_to_m, set.paths[static_cast<size_t>(minor_right)].centreline.length(),
-              1e-9);
+              0.01);
   EXPECT_LT(merge_right.a_from_m, set.paths[static_cast<size_t>(minor_right)].area_exit_m);
 
   // Crossing zones contain the centrelines' crossing point and are a few metres long.

@@ -41,7 +41,10 @@ enum class Priority {
 };
 
 // A zone two paths both occupy, as arc-length intervals on each: [a_from_m, a_to_m] on path a
-// and [b_from_m, b_to_m] on path b. Indices into PathSet::paths, a < b.
+// and [b_from_m, b_to_m] on path b. Indices into PathSet::paths, a < b. The intervals are where
+// the lane polygons overlap (vehicle extents not included). For kShare (both from 0) and kMerge
+// the far ends are the same place on both paths: on the common lanes, p_b = p_a + (b_to_m -
+// a_to_m).
 struct Conflict {
   int a = 0;
   int b = 0;

@@ -54,6 +54,24 @@ void expect_well_formed(const Net& net, const PathSet& set, const BuildOptions& 
     EXPECT_DOUBLE_EQ(path.speed_limit_mps, slowest) << path.id;
   }
   for (const Conflict& c : set.conflicts) {
+    // Share and merge zones end at the same place on both paths: on their common lanes,
+    // p_b - p_a = b_to_m - a_to_m.
+    if (c.kind != ConflictKind::kCross) {
+      const RoadPath& a = set.paths[static_cast<size_t>(c.a)];
+      const RoadPath& b = set.paths[static_cast<size_t>(c.b)];
+      int common = 0;
+      for (size_t i = 0; i < a.lanes.size(); ++i) {
+        for (size_t j = 0; j < b.lanes.size(); ++j) {
+          if (a.lanes[i] == b.lanes[j] && a.lane_start_m[i] >= c.a_from_m &&
+              a.lane_start_m[i] < c.a_to_m) {
+            EXPECT_NEAR(b.lane_start_m[j] - a.lane_start_m[i], c.b_to_m - c.a_to_m, 0.01)
+                << a.id << " x " << b.id << " on " << a.lanes[i];
+            ++common;
+          }
+        }
+      }
+      EXPECT_GT(common, 0) << a.id << " x " << b.id;
+    }
     EXPECT_LT(c.a, c.b);
     EXPECT_LE(c.a_from_m, c.a_to_m);
     EXPECT_LE(c.b_from_m, c.b_to_m);
