@@ -59,6 +59,7 @@ Decision Controller::decide(double ego_p_m, double ego_v_mps,
   }
   decision.plan_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  decision.tracked = static_cast<int>(belief_.tracked_ids().size());
   last_tracked_ = belief_.tracked_ids();
   last_ = decision;
   ++decisions_;

@@ -151,22 +151,31 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
   };
   auto write_rows = [&](double time_s, const sumo::VehicleSnapshot& e,
                         const std::vector<sumo::VehicleSnapshot>& others,
-                        std::optional<double> action, std::optional<double> reward) {
-    trajectory.write({time_s,
-                      e.id,
-                      true,
-                      e.centre_m.x(),
-                      e.centre_m.y(),
-                      e.heading_rad,
-                      e.speed_mps,
-                      action,
-                      reward,
-                      {}});
+                        const std::optional<Decision>& decision, std::optional<double> reward) {
+    TrajectoryRow ego_row;
+    ego_row.time_s = time_s;
+    ego_row.id = e.id;
+    ego_row.ego = true;
+    ego_row.x_m = e.centre_m.x();
+    ego_row.y_m = e.centre_m.y();
+    ego_row.heading_rad = e.heading_rad;
+    ego_row.speed_mps = e.speed_mps;
+    ego_row.reward = reward;
+    if (decision) {
+      ego_row.action_mps2 = decision->accel_mps2;
+      ego_row.plan_ms = decision->plan_ms;
+      ego_row.tracked = decision->tracked;
+    }
+    trajectory.write(ego_row);
     const auto& tracked = controller.belief().tracked_ids();
     for (const auto& v : others) {
-      TrajectoryRow row{
-          time_s, v.id, false, v.centre_m.x(), v.centre_m.y(), v.heading_rad, v.speed_mps,
-          {},     {},   {}};
+      TrajectoryRow row;
+      row.time_s = time_s;
+      row.id = v.id;
+      row.x_m = v.centre_m.x();
+      row.y_m = v.centre_m.y();
+      row.heading_rad = v.heading_rad;
+      row.speed_mps = v.speed_mps;
       if (std::find(tracked.begin(), tracked.end(), v.id) != tracked.end()) {
         const auto probabilities = controller.belief().intention_probabilities(v.id);
         for (size_t k = 0; k < probabilities.size(); ++k) {
@@ -260,7 +269,7 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
                           model.acceleration_reward(decision.accel_mps2) +
                           (step_crash ? -model_config.r_crash : 0.0);
     reward_sum += reward;
-    write_rows(t_k, ego_k, others_k, decision.accel_mps2, reward);
+    write_rows(t_k, ego_k, others_k, decision, reward);
     write_status(dir / "status.json", "running", world.time_s(), static_cast<int>(plan_ms.size()));
   }
   if (ego) {

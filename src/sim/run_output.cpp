@@ -146,7 +146,8 @@ void write_paths_json(const std::filesystem::path& path, const road::PathSet& pa
 }
 
 const char* TrajectoryWriter::header() {
-  return "time_s,id,role,x_m,y_m,heading_rad,speed_mps,action_mps2,reward,intentions";
+  return "time_s,id,role,x_m,y_m,heading_rad,speed_mps,action_mps2,reward,plan_ms,tracked,"
+         "intentions";
 }
 
 TrajectoryWriter::TrajectoryWriter(const std::filesystem::path& path)
@@ -170,6 +171,14 @@ void TrajectoryWriter::write(const TrajectoryRow& row) {
   out_ << ',';
   if (row.reward) {
     out_ << number(*row.reward);
+  }
+  out_ << ',';
+  if (row.plan_ms) {
+    out_ << number(*row.plan_ms);
+  }
+  out_ << ',';
+  if (row.tracked) {
+    out_ << *row.tracked;
   }
   out_ << ',';
   for (size_t i = 0; i < row.intentions.size(); ++i) {

@@ -137,6 +137,7 @@ TEST(Outputs, SummaryIsConsistentWithTheTrajectory) {
   int decisions = 0;
   double min_speed = 1e9;
   double last_time = -1.0;
+  double max_plan_ms = 0.0;
   for (const auto& row : rows) {
     if (row.at("role") != "ego") {
       continue;
@@ -148,6 +149,7 @@ TEST(Outputs, SummaryIsConsistentWithTheTrajectory) {
     if (!row.at("action_mps2").empty()) {
       ++decisions;
       reward_sum += std::stod(row.at("reward"));
+      max_plan_ms = std::max(max_plan_ms, std::stod(row.at("plan_ms")));
       const double a = std::stod(row.at("action_mps2"));
       EXPECT_TRUE(a == -2 || a == -1 || a == 0 || a == 1) << a;
     }
@@ -157,6 +159,7 @@ TEST(Outputs, SummaryIsConsistentWithTheTrajectory) {
               1e-6 * (1.0 + std::abs(reward_sum)));
   // Rows are sampled every Δt; the summary's minimum is over every SUMO step.
   EXPECT_LE(s["min_ego_speed_mps"].get<double>(), min_speed + 1e-9);
+  EXPECT_NEAR(s["planning_ms_max"].get<double>(), max_plan_ms, 1e-9 * (1.0 + max_plan_ms));
   EXPECT_GE(s["planning_ms_max"].get<double>(), s["planning_ms_p95"].get<double>());
   EXPECT_GE(s["planning_ms_p95"].get<double>(), s["planning_ms_median"].get<double>());
   EXPECT_GT(s["peak_rss_mb"].get<double>(), 0.0);

@@ -26,6 +26,7 @@ struct Decision {
   int episodes = 0;         // ABT episodes run (0 for baselines)
   double value = 0.0;       // Q̂ of the chosen action (0 for baselines)
   bool tree_reset = false;  // the tree was rebuilt this period
+  int tracked = 0;          // vehicles the belief tracks after this period's update
 };
 
 class Controller {

@@ -4,9 +4,12 @@
 //   status.json     {"status": "running" | "done", "time_s", "planning_steps"}, rewritten every
 //                   planning step, so a killed run shows how far it got
 //   trajectory.csv  long format, one row per vehicle per planning step, flushed every step:
-//                     time_s,id,role,x_m,y_m,heading_rad,speed_mps,action_mps2,reward,intentions
+//                     time_s,id,role,x_m,y_m,heading_rad,speed_mps,action_mps2,reward,plan_ms,
+//                     tracked,intentions
 //                   role is "ego" or "other". Ego rows carry the action applied from time_s on
-//                   and the reward r of that planning step (normalized reward = dt_s * Σ reward);
+//                   and the reward r of that planning step (normalized reward = dt_s * Σ reward),
+//                   the wall time of that decision (ms) and the number of vehicles the belief
+//                   tracked (tracked);
 //                   other rows carry the ego's belief of that vehicle's intention as
 //                   "<path id>=<probability>" items (6 significant digits, paths with p > 0)
 //                   joined by ';' (empty when not tracked).
@@ -82,6 +85,8 @@ struct TrajectoryRow {
   double speed_mps = 0.0;
   std::optional<double> action_mps2;                       // ego only
   std::optional<double> reward;                            // ego only
+  std::optional<double> plan_ms;                           // ego only
+  std::optional<int> tracked;                              // ego only
   std::vector<std::pair<std::string, double>> intentions;  // others: (path id, probability)
 };
 
