@@ -2,7 +2,8 @@
 // The World port (DESIGN.md § Modules): the simulator as crossplan sees it. Value snapshots in
 // crossplan's units and frames: SUMO net coordinates (m), centres (not SUMO's front bumper),
 // mathematical headings (rad, CCW from +x; SUMO's navigation degrees are converted here), m/s.
-// This is the only virtual boundary of crossplan. Implementations: make_libsumo_world().
+// This is the only virtual boundary of crossplan. Implementations: make_libsumo_world() (embedded,
+// default) and make_libtraci_world() (a sumo or sumo-gui process over TraCI).
 
 #include <cstdint>
 #include <filesystem>
@@ -26,8 +27,8 @@ struct VehicleSnapshot {
   std::string lane_id;  // may be an internal lane (":J_k_0")
 };
 
-// A collision SUMO registered during the last step (--collision.action warn: reported every step
-// while the shapes overlap).
+// A collision SUMO registered during the last step (--collision.action warn: the embedded World
+// reports it every step while the shapes overlap; the libtraci World once, see below).
 struct CollisionReport {
   std::string collider;
   std::string victim;
@@ -38,7 +39,7 @@ struct CollisionReport {
 struct WorldOptions {
   std::filesystem::path sumocfg;  // the .sumocfg to load
   double step_length_s = 0.1;     // SUMO --step-length
-  std::uint64_t seed = 0;         // SUMO --seed
+  std::uint64_t seed = 0;         // SUMO --seed, at most 2^31 - 1
   // Appended after crossplan's own SUMO options (which they must not repeat: SUMO rejects an
   // option given twice).
   std::vector<std::string> extra_args;
