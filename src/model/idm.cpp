@@ -15,14 +15,8 @@ double idm_desired_gap(double v_mps, double v_lead_mps, const IdmParameters& idm
 
 double idm_rho(double v_mps, double v_des_mps, double gap_m, double v_lead_mps,
                const IdmParameters& idm) {
-  const double ratio = v_mps / v_des_mps;
-  const double free_term =
-      idm.delta == 4.0 ? (ratio * ratio) * (ratio * ratio) : std::pow(ratio, idm.delta);
-  if (gap_m == kNoLead) {
-    return 1.0 - free_term;
-  }
-  const double interaction = idm_desired_gap(v_mps, v_lead_mps, idm) / std::max(gap_m, kMinGap_m);
-  return 1.0 - free_term - interaction * interaction;
+  return idm_rho(v_mps, v_des_mps, gap_m, v_lead_mps, idm,
+                 1.0 / (2.0 * std::sqrt(idm.a_max_mps2 * std::abs(idm.a_min_mps2))));
 }
 
 }  // namespace crossplan::model

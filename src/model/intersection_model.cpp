@@ -41,6 +41,8 @@ IntersectionModel::IntersectionModel(const road::PathSet& paths, int ego_path, M
   }
   idm_ = IdmParameters{config_.others_a_max_mps2, config_.others_a_min_mps2, config_.tau_s,
                        config_.delta, config_.d_min_m};
+  idm_inv_two_sqrt_ab_ =
+      1.0 / (2.0 * std::sqrt(config_.others_a_max_mps2 * std::abs(config_.others_a_min_mps2)));
 
   tables_.reserve(static_cast<std::size_t>(m));
   others_v_des_.reserve(static_cast<std::size_t>(m));
@@ -259,7 +261,7 @@ State IntersectionModel::propagate(const State& s, double ego_accel_mps2, core::
     const Lead lead = find_lead(bodies, count, i);
     const double rho =
         idm_rho(bodies[i].v_mps, others_v_des_[static_cast<std::size_t>(bodies[i].path)],
-                lead.gap_m, lead.v_mps, idm_);
+                lead.gap_m, lead.v_mps, idm_, idm_inv_two_sqrt_ab_);
     accel[i] = std::max(config_.others_a_max_mps2 * rho, -config_.others_emergency_decel_mps2);
     if (config_.sigma_omega_mps2 > 0.0) {
       accel[i] += config_.sigma_omega_mps2 * gauss(rng);

@@ -1,6 +1,7 @@
 #pragma once
 // The intelligent driver model of the other vehicles (paper eq. IDM; Treiber et al. 2000).
 
+#include <cmath>
 #include <limits>
 
 namespace crossplan::model {
@@ -28,5 +29,20 @@ double idm_desired_gap(double v_mps, double v_lead_mps, const IdmParameters& idm
 // the lead (kNoLead: free road, the interaction term is 0). v_des > 0.
 double idm_rho(double v_mps, double v_des_mps, double gap_m, double v_lead_mps,
                const IdmParameters& idm);
+
+// idm_rho with 1 / (2 sqrt(a_max |a_min|)) precomputed, inline for the planner's hot loop.
+inline double idm_rho(double v_mps, double v_des_mps, double gap_m, double v_lead_mps,
+                      const IdmParameters& idm, double inv_two_sqrt_ab) {
+  const double ratio = v_mps / v_des_mps;
+  const double free_term =
+      idm.delta == 4.0 ? (ratio * ratio) * (ratio * ratio) : std::pow(ratio, idm.delta);
+  if (gap_m == kNoLead) {
+    return 1.0 - free_term;
+  }
+  const double dynamic = v_mps * idm.tau_s + v_mps * (v_mps - v_lead_mps) * inv_two_sqrt_ab;
+  const double d_star = idm.d_min_m + (dynamic > 0.0 ? dynamic : 0.0);
+  const double interaction = d_star / (gap_m > kMinGap_m ? gap_m : kMinGap_m);
+  return 1.0 - free_term - interaction * interaction;
+}
 
 }  // namespace crossplan::model

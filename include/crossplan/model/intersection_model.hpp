@@ -157,6 +157,7 @@ class IntersectionModel {
   int ego_path_ = 0;
   ModelConfig config_;
   IdmParameters idm_;
+  double idm_inv_two_sqrt_ab_ = 0.0;
   std::vector<PathTable> tables_;
   std::vector<double> ego_v_des_;     // on tables_[ego_path_]'s grid
   std::vector<double> others_v_des_;  // per path
