@@ -107,7 +107,7 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
 
   sumo::WorldOptions world_options;
   world_options.sumocfg = spec.sumocfg;
-  world_options.step_length_s = kSumoStepS;
+  world_options.step_length_s = config.sumo_step_s;
   world_options.seed = seed;
   world.start(world_options);
   const double dt_sumo = world.step_length_s();

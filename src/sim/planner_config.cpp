@@ -68,7 +68,7 @@ void validate(const PlannerConfig& config, double sumo_step_s) {
     const double ratio = config.dt_s / sumo_step_s;
     require(std::abs(ratio - std::round(ratio)) < 1e-6 && std::round(ratio) >= 1.0, "dt_s",
             format_double(config.dt_s) + " s is not a multiple of the SUMO step " +
-                format_double(sumo_step_s) + " s");
+                format_double(sumo_step_s) + " s (run.sumo_step_s)");
   }
   require(config.horizon >= 1, "horizon", "must be >= 1, got " + std::to_string(config.horizon));
   require(config.episodes >= 1, "episodes", "must be >= 1, got " + std::to_string(config.episodes));

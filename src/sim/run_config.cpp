@@ -27,7 +27,6 @@ void apply_setting(RunConfig& target, const std::string& raw_key, const std::str
   RunConfig config = target;
   if (key.rfind("planner.", 0) == 0) {
     apply_planner_setting(config.planner, key.substr(8), value);
-    validate(config.planner, kSumoStepS);
     config.model.dt_s = config.planner.dt_s;
   } else if (key.rfind("model.", 0) == 0) {
     if (key == "model.dt_s") {
@@ -35,15 +34,21 @@ void apply_setting(RunConfig& target, const std::string& raw_key, const std::str
     }
     model::apply_setting(config.model, key.substr(6), trim(value));
     validate_model(config.model, config.planner);
+  } else if (key == "run.sumo_step_s") {
+    config.sumo_step_s = parse_double(value, key);
+    if (!(config.sumo_step_s > 0.0 && config.sumo_step_s <= 1.0)) {
+      throw core::Error(key + ": must be in (0, 1] s, got " + trim(value));
+    }
   } else {
     throw core::Error("unknown setting '" + key +
-                      "' (settings are planner.<key> or model.<key>; see config.ini of a run)");
+                      "' (settings are planner.<key>, model.<key> or run.sumo_step_s; see "
+                      "config.ini of a run)");
   }
   target = config;
 }
 
 void validate(const RunConfig& config) {
-  validate(config.planner, kSumoStepS);
+  validate(config.planner, config.sumo_step_s);
   validate_model(config.model, config.planner);
 }
 
@@ -89,7 +94,7 @@ std::vector<std::pair<std::string, std::string>> effective_settings(const Scenar
       {"scenario.ego_speed_mps", format_double(spec.ego_speed_mps)},
       {"scenario.end_s", format_double(spec.end_s)},
       {"run.seed", std::to_string(seed)},
-      {"run.sumo_step_s", format_double(kSumoStepS)},
+      {"run.sumo_step_s", format_double(config.sumo_step_s)},
   };
   PlannerConfig planner = config.planner;
   planner.seed = solver_seed(config.planner, seed);

@@ -108,6 +108,24 @@ TEST(RunConfig, EffectiveSettingsReproduceTheConfiguration) {
             }()));
 }
 
+TEST(RunConfig, SumoStepIsSettableInEitherOrder) {
+  const RunConfig a =
+      make_run_config(spec_with({}), {{"planner.dt_s", "0.25"}, {"run.sumo_step_s", "0.05"}});
+  EXPECT_DOUBLE_EQ(a.sumo_step_s, 0.05);
+  EXPECT_DOUBLE_EQ(a.planner.dt_s, 0.25);
+  const RunConfig b =
+      make_run_config(spec_with({{"run.sumo_step_s", "0.05"}}), {{"planner.dt_s", "0.25"}});
+  EXPECT_DOUBLE_EQ(b.sumo_step_s, 0.05);
+  EXPECT_NE(error_of([&] {
+              make_run_config(spec_with({}), {{"run.sumo_step_s", "0"}});
+            }).find("run.sumo_step_s"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] {
+              make_run_config(spec_with({}), {{"run.sumo_step_s", "0.2"}, {"planner.dt_s", "0.3"}});
+            }).find("run.sumo_step_s"),
+            std::string::npos);
+}
+
 TEST(RunConfig, SolverSeedDependsOnTheRunSeedUnlessSet) {
   PlannerConfig planner;
   EXPECT_NE(solver_seed(planner, 1), solver_seed(planner, 2));

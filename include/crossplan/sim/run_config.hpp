@@ -1,7 +1,8 @@
 #pragma once
 // Everything a closed-loop run is configured with, from scenario.ini and `--set key=value`:
-// planner.* keys (sim::PlannerConfig) and model.* keys (model::ModelConfig). The model's Δt is
-// always the planner's (planner.dt_s), so model.dt_s cannot be set on its own.
+// planner.* keys (sim::PlannerConfig), model.* keys (model::ModelConfig) and run.sumo_step_s
+// (SUMO's step). The model's Δt is always the planner's (planner.dt_s), so model.dt_s cannot be
+// set on its own.
 
 #include <cstdint>
 #include <string>
@@ -14,16 +15,18 @@
 
 namespace crossplan::sim {
 
-// SUMO's step length in every run (s); planner.dt_s must be a multiple of it.
+// SUMO's default step length (s).
 inline constexpr double kSumoStepS = 0.1;
 
 struct RunConfig {
   PlannerConfig planner;
   model::ModelConfig model;
+  double sumo_step_s = kSumoStepS;  // run.sumo_step_s, in (0, 1]; planner.dt_s is a multiple
 };
 
-// Sets one "planner.<key>" or "model.<key>". Throws core::Error naming the key (unknown section
-// or key, malformed or impossible value); config is then unchanged.
+// Sets one "planner.<key>", "model.<key>" or "run.sumo_step_s". Throws core::Error naming the
+// key (unknown section or key, malformed or impossible value); config is then unchanged. Whether
+// planner.dt_s is a multiple of the SUMO step is checked by validate() (either may come first).
 void apply_setting(RunConfig& config, const std::string& key, const std::string& value);
 
 // Checks both parts; throws core::Error naming the key at fault.
@@ -34,7 +37,7 @@ void validate(const RunConfig& config);
 RunConfig make_run_config(const ScenarioSpec& spec,
                           const std::vector<std::pair<std::string, std::string>>& overrides);
 
-// The effective configuration as ("section.key", text): [scenario], [run] (seed, SUMO step),
+// The effective configuration as ("section.key", text): [scenario], [run] (seed, sumo_step_s),
 // [planner] (with the solver seed actually used), [model] (with model.dt_s = planner.dt_s).
 std::vector<std::pair<std::string, std::string>> effective_settings(const ScenarioSpec& spec,
                                                                     const RunConfig& config,
