@@ -15,11 +15,10 @@
 #include <atomic>
 #include <charconv>
 #include <cmath>
-#include <map>
-#include <memory>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
+#include <utility>
 #include <vector>
 
 #include "crossplan/core/error.hpp"
