@@ -46,7 +46,7 @@ ProblemDefaults defaults_for(const std::string& problem) {
     return {EpisodeMode::kNodeExpansion, 100, 5.0, 1000, 100};
   }
   if (problem == "tag") {
-    return {EpisodeMode::kNodeExpansion, 100, 20.0, 1000, 100};
+    return {EpisodeMode::kNodeExpansion, 100, 10.0, 1000, 100};
   }
   throw core::Error("--problem '" + problem + "': expected tiger, rocksample or tag");
 }

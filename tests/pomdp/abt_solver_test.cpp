@@ -74,6 +74,20 @@ struct NeverGenerates {
   }
 };
 
+// Action 1 pays more but is legal only in state 0; the root belief mixes states 0 and 1.
+struct StateDependentLegality {
+  using State = int;
+  using Observation = int;
+  using ObservationKey = int;
+  int num_actions() const { return 2; }
+  State sample_initial_state(core::Rng& rng) const { return static_cast<int>(rng.below(2)); }
+  StepResult<State, Observation> step(const State& s, Action a, core::Rng& /*rng*/) const {
+    return {s, 0, a == 1 ? 10.0 : 1.0, false};
+  }
+  ObservationKey observation_key(Observation o) const { return o; }
+  bool is_legal(const State& s, Action a) const { return a == 0 || s == 0; }
+};
+
 static_assert(Model<Bandit> && HasLegality<Bandit> && !HasHeuristic<Bandit>);
 static_assert(HasHeuristic<BanditWithHeuristic>);
 static_assert(HasParticleGenerator<NeverGenerates> && !HasParticleGenerator<Tiger>);
@@ -106,6 +120,17 @@ TEST(AbtSolver, TriesEveryLegalActionOnceBeforeRepeatingAny) {
   }
   EXPECT_EQ(result.action, 1);
   EXPECT_DOUBLE_EQ(result.value, 0.9);
+}
+
+TEST(AbtSolver, ChosenActionIsLegalInEveryRootParticle) {
+  const StateDependentLegality model;
+  AbtSolver<StateDependentLegality> solver(model, base_config(200));
+  const PlanResult mixed = solver.plan();
+  EXPECT_GT(mixed.actions[1].visits, 0);
+  EXPECT_GT(mixed.actions[1].q_value, mixed.actions[0].q_value);
+  EXPECT_EQ(mixed.action, 0);
+  solver.reset({0, 0, 0});
+  EXPECT_EQ(solver.plan().action, 1);
 }
 
 TEST(AbtSolver, UntriedActionsComeInRandomOrder) {

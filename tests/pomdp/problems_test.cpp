@@ -55,6 +55,28 @@ TEST(RockSample, LegalActions) {
   EXPECT_FALSE(rs.is_legal(s, RockSample::kNorth));
 }
 
+TEST(RockSample, KnowledgePrunesActions) {
+  const RockSample rs;
+  const RockSample unpruned(false);
+  RockSample::State s;
+  s.x = 2;
+  s.y = 0;                // on rock 0
+  s.evidence[0] = -4.0f;  // known bad
+  EXPECT_FALSE(rs.is_legal(s, RockSample::kSample));
+  EXPECT_TRUE(unpruned.is_legal(s, RockSample::kSample));
+  EXPECT_FALSE(rs.is_legal(s, RockSample::kCheck0 + 0));  // known: no more checks
+  s.evidence[0] = 2.0f;
+  EXPECT_TRUE(rs.is_legal(s, RockSample::kCheck0 + 0));
+  // West of x = 2 lie rocks 1 (0,1) and 7 (1,6): known bad or sampled -> no move west.
+  s.evidence[1] = -4.0f;
+  s.sampled = 1 << 7;
+  EXPECT_FALSE(rs.is_legal(s, RockSample::kWest));
+  EXPECT_TRUE(unpruned.is_legal(s, RockSample::kWest));
+  s.evidence[1] = 0.0f;
+  EXPECT_TRUE(rs.is_legal(s, RockSample::kWest));
+  EXPECT_TRUE(rs.is_legal(s, RockSample::kEast));  // the exit is always open
+}
+
 TEST(RockSample, SamplingAndExitRewards) {
   const RockSample rs;
   core::Rng rng(2);
@@ -154,6 +176,29 @@ TEST(Tag, TagRewardsAndBlockedMoves) {
   EXPECT_EQ(blocked.next_state.robot, c(0, 0));
   EXPECT_EQ(tag.step(Tag::State{c(4, 1), c(9, 1)}, Tag::kNorth, rng).next_state.robot, c(4, 1));
   EXPECT_EQ(tag.step(Tag::State{c(5, 1), c(9, 1)}, Tag::kNorth, rng).next_state.robot, c(5, 2));
+}
+
+TEST(Tag, TagIsLegalOnlyInTheOpponentsCellAndTheStartIsApart) {
+  const Tag tag;
+  EXPECT_TRUE(tag.is_legal(Tag::State{3, 3}, Tag::kTag));
+  EXPECT_FALSE(tag.is_legal(Tag::State{3, 4}, Tag::kTag));
+  EXPECT_TRUE(tag.is_legal(Tag::State{3, 4}, Tag::kNorth));
+  EXPECT_TRUE(Tag(false).is_legal(Tag::State{3, 4}, Tag::kTag));
+  core::Rng rng(8);
+  std::vector<int> seen(Tag::kCells, 0);
+  for (int i = 0; i < 2000; ++i) {
+    const auto s = tag.sample_initial_state(rng);
+    ASSERT_NE(s.robot, s.opponent);
+    ++seen[s.opponent];
+  }
+  for (int c = 0; c < Tag::kCells; ++c) {
+    EXPECT_GT(seen[c], 20) << "cell " << c;  // uniform: 69 expected
+  }
+  const auto belief = tag.initial_belief(Tag::State{5, 9}, 500, rng);
+  for (const auto& s : belief) {
+    ASSERT_EQ(s.robot, 5);
+    ASSERT_NE(s.opponent, 5);
+  }
 }
 
 TEST(Tag, OpponentMovesAwayWithProbabilityPointEight) {

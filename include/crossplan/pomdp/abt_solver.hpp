@@ -100,7 +100,7 @@ class AbtSolver {
     }
     PlanResult result;
     result.actions = root_statistics();
-    result.action = best_action(result.actions);
+    result.action = best_action(result.actions, root_legal_mask());
     result.value = result.actions[static_cast<std::size_t>(result.action)].q_value;
     result.episodes = episodes;
     result.belief_nodes = tree_.size();
@@ -318,16 +318,42 @@ class AbtSolver {
     return out;
   }
 
-  // argmax Q̂ over tried actions; ties -> more visits, then lower id. Action 0 if none was tried.
-  static Action best_action(const std::vector<ActionStatistics>& actions) {
-    const ActionStatistics* best = nullptr;
-    for (const ActionStatistics& st : actions) {
-      if (st.visits > 0 && (best == nullptr || st.q_value > best->q_value ||
-                            (st.q_value == best->q_value && st.visits > best->visits))) {
-        best = &st;
+  // legal[a]: action a is legal in every root particle.
+  std::vector<bool> root_legal_mask() const {
+    std::vector<bool> legal_everywhere(static_cast<std::size_t>(num_actions_), true);
+    if constexpr (HasLegality<M>) {
+      for (const State& s : root_particles_) {
+        for (Action a = 0; a < num_actions_; ++a) {
+          if (legal_everywhere[static_cast<std::size_t>(a)] && !model_.is_legal(s, a)) {
+            legal_everywhere[static_cast<std::size_t>(a)] = false;
+          }
+        }
       }
     }
-    return best == nullptr ? 0 : best->action;
+    return legal_everywhere;
+  }
+
+  // argmax Q̂ over tried actions legal in every root particle (over all tried actions if there
+  // is none); ties -> more visits, then lower id. Action 0 if nothing was tried.
+  static Action best_action(const std::vector<ActionStatistics>& actions,
+                            const std::vector<bool>& legal_everywhere) {
+    for (const bool only_legal : {true, false}) {
+      const ActionStatistics* best = nullptr;
+      for (const ActionStatistics& st : actions) {
+        if (st.visits == 0 ||
+            (only_legal && !legal_everywhere[static_cast<std::size_t>(st.action)])) {
+          continue;
+        }
+        if (best == nullptr || st.q_value > best->q_value ||
+            (st.q_value == best->q_value && st.visits > best->visits)) {
+          best = &st;
+        }
+      }
+      if (best != nullptr) {
+        return best->action;
+      }
+    }
+    return 0;
   }
 
   const M& model_;

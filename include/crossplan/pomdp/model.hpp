@@ -12,6 +12,10 @@
 //   State sample_initial_state(core::Rng&) const;   one particle of the initial belief
 // [Optional] (detected at compile time; the default in brackets)
 //   bool is_legal(const State&, Action) const;       [every action is legal]
+//                                                    should depend only on what the agent knows
+//                                                    (equal for all particles of a belief); the
+//                                                    solver's chosen action is one legal in every
+//                                                    root particle when there is such a tried one
 //   double heuristic_value(const State&, core::Rng&) const;
 //                                                    [0] value estimate of a non-terminal leaf
 //   std::optional<State> generate_particle(Action, const Observation&, core::Rng&) const;

@@ -16,7 +16,8 @@ struct ActionStatistics {
 };
 
 struct PlanResult {
-  Action action = 0;   // argmax Q̂ over the root's tried actions (ties: more visits, lower id)
+  Action action = 0;   // argmax Q̂ over the root's tried actions that are legal in every root
+                       // particle (ties: more visits, then lower id)
   double value = 0.0;  // Q̂ of that action
   std::vector<ActionStatistics> actions;  // every action 0 .. num_actions-1, in id order
   int episodes = 0;                       // episodes run by this plan() call

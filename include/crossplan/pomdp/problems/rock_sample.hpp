@@ -45,8 +45,15 @@ class RockSample {
   using Observation = int;     // Sensed
   using ObservationKey = int;  // the same
 
-  explicit RockSample(float visit_evidence = -1.0f, float direct_evidence = 3.0f)
-      : visit_evidence_(visit_evidence), direct_evidence_(direct_evidence) {
+  // prune: restrict the legal actions by the rover's knowledge (see is_legal); the thresholds
+  // are log-likelihood ratios: the heuristic visits rocks above visit_evidence and samples
+  // without a check above direct_evidence; |evidence| >= known_evidence counts as known.
+  explicit RockSample(bool prune = true, float visit_evidence = -1.0f, float direct_evidence = 3.0f,
+                      float known_evidence = 3.0f)
+      : prune_(prune),
+        visit_evidence_(visit_evidence),
+        direct_evidence_(direct_evidence),
+        known_evidence_(known_evidence) {
     rock_at_.fill(-1);
     for (int i = 0; i < kRocks; ++i) {
       rock_at_[cell(kRockX[i], kRockY[i])] = i;
@@ -90,21 +97,27 @@ class RockSample {
   }
 
   bool is_legal(const State& s, Action a) const {
+    if (!prune_) {
+      return on_grid_legal(s, a);
+    }
+    // Pruned by what the rover knows (identical in all particles of a belief node): moves only
+    // towards a rock that may be good (or east, to the exit); no sampling of a rock known bad;
+    // no checking of a rock already known either way.
     switch (a) {
       case kNorth:
-        return s.y < kSize - 1;
+      case kSouth:
+      case kWest:
+        return on_grid_legal(s, a) && worth_moving(s, a);
       case kEast:
         return true;
-      case kSouth:
-        return s.y > 0;
-      case kWest:
-        return s.x > 0;
       case kSample: {
         const int r = rock_at_[cell(s.x, s.y)];
-        return r >= 0 && !(s.sampled >> r & 1);
+        return r >= 0 && !(s.sampled >> r & 1) && s.evidence[r] > -known_evidence_;
       }
-      default:
-        return !(s.sampled >> (a - kCheck0) & 1);
+      default: {
+        const int r = a - kCheck0;
+        return !(s.sampled >> r & 1) && std::abs(s.evidence[r]) < known_evidence_;
+      }
     }
   }
 
@@ -200,6 +213,39 @@ class RockSample {
   }
 
  private:
+  bool on_grid_legal(const State& s, Action a) const {
+    switch (a) {
+      case kNorth:
+        return s.y < kSize - 1;
+      case kEast:
+        return true;
+      case kSouth:
+        return s.y > 0;
+      case kWest:
+        return s.x > 0;
+      case kSample: {
+        const int r = rock_at_[cell(s.x, s.y)];
+        return r >= 0 && !(s.sampled >> r & 1);
+      }
+      default:
+        return !(s.sampled >> (a - kCheck0) & 1);
+    }
+  }
+
+  // Is there an unsampled rock, not known bad, strictly in direction `a` (north/south/west)?
+  bool worth_moving(const State& s, Action a) const {
+    for (int i = 0; i < kRocks; ++i) {
+      if ((s.sampled >> i & 1) || s.evidence[i] <= -known_evidence_) {
+        continue;
+      }
+      if ((a == kNorth && kRockY[i] > s.y) || (a == kSouth && kRockY[i] < s.y) ||
+          (a == kWest && kRockX[i] < s.x)) {
+        return true;
+      }
+    }
+    return false;
+  }
+
   static constexpr int kRockX[kRocks] = {2, 0, 3, 6, 2, 3, 5, 1};
   static constexpr int kRockY[kRocks] = {0, 1, 1, 3, 4, 4, 5, 6};
   static constexpr double kHalfEfficiencyDistance = 20.0;
@@ -216,8 +262,10 @@ class RockSample {
 
   std::array<int, kSize * kSize> rock_at_{};      // rock index per cell, -1 = none
   std::array<double, 4 * kSize> pow_discount_{};  // γ^k
+  bool prune_;
   float visit_evidence_;
   float direct_evidence_;
+  float known_evidence_;
   std::array<std::array<Sensor, kRocks>, kSize * kSize> sensor_{};
 };
 

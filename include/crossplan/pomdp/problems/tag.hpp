@@ -9,6 +9,7 @@
 // when in the same column), along y likewise, stays with 0.2; a blocked move stays. Then the
 // robot moves. It observes its own cell and whether the opponent is in it. γ = 0.95.
 //
+// Legal actions (is_legal): tag only where the opponent is (known from the last observation).
 // Leaf heuristic: the optimal value of the fully observed problem, V*(robot, opponent), computed
 // once by value iteration in the constructor (an optimistic, QMDP-style estimate).
 
@@ -35,7 +36,8 @@ class Tag {
   using Observation = int;     // robot cell * 2 + (opponent seen in it)
   using ObservationKey = int;  // the same
 
-  Tag() {
+  // prune: tag is legal only in the opponent's cell (the robot observes whether it is there).
+  explicit Tag(bool prune = true) : prune_(prune) {
     int n = 0;
     for (int y = 0; y < kRows; ++y) {
       for (int x = 0; x < kColumns; ++x) {
@@ -72,16 +74,17 @@ class Tag {
   // V*(robot, opponent) of the fully observed problem.
   double fully_observed_value(int robot, int opponent) const { return value_[robot][opponent]; }
 
+  // Robot and opponent in two different random cells (in one cell the robot would see it).
   State sample_initial_state(core::Rng& rng) const {
-    return State{static_cast<std::uint8_t>(rng.below(kCells)),
-                 static_cast<std::uint8_t>(rng.below(kCells))};
+    const auto robot = static_cast<std::uint8_t>(rng.below(kCells));
+    return State{robot, other_cell(robot, rng)};
   }
 
-  // The robot knows its cell; the opponent is anywhere.
+  // The robot knows its cell and that the opponent is elsewhere, nothing more.
   std::vector<State> initial_belief(const State& truth, int n, core::Rng& rng) const {
     std::vector<State> out;
     for (int i = 0; i < n; ++i) {
-      out.push_back(State{truth.robot, static_cast<std::uint8_t>(rng.below(kCells))});
+      out.push_back(State{truth.robot, other_cell(truth.robot, rng)});
     }
     return out;
   }
@@ -101,6 +104,10 @@ class Tag {
 
   ObservationKey observation_key(Observation o) const { return o; }
 
+  bool is_legal(const State& s, Action a) const {
+    return !prune_ || a != kTag || s.robot == s.opponent;
+  }
+
   double heuristic_value(const State& s, core::Rng& /*rng*/) const {
     return value_[s.robot][s.opponent];
   }
@@ -118,6 +125,11 @@ class Tag {
     std::array<double, 5> cumulative{};
     std::array<double, 5> probability{};
   };
+
+  static std::uint8_t other_cell(int robot, core::Rng& rng) {
+    const auto c = static_cast<int>(rng.below(kCells - 1));
+    return static_cast<std::uint8_t>(c < robot ? c : c + 1);
+  }
 
   int neighbour(int c, int dir) const {
     const int n = cell_at(x_[c] + kDx[dir], y_[c] + kDy[dir]);
@@ -190,6 +202,7 @@ class Tag {
     }
   }
 
+  bool prune_;
   std::array<std::array<int, kColumns>, kRows> index_{};
   std::array<int, kCells> x_{};
   std::array<int, kCells> y_{};
