@@ -1,0 +1,113 @@
+// Observation model: mean, noise, likelihood (Mahalanobis) and the tree's discrete key.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <unordered_set>
+
+#include "crossplan/model/intersection_model.hpp"
+#include "model/support/synthetic_paths.hpp"
+
+namespace crossplan::model {
+namespace {
+
+OtherVehicle on_fork_turn(double p, double v) {
+  OtherVehicle o;
+  o.path = 1;
+  o.p_m = p;
+  o.v_mps = v;
+  return o;
+}
+
+TEST(Observation, MeanIsPathPositionVelocityHeading) {
+  const auto paths = testing::fork_paths();
+  const IntersectionModel model(paths, 2, ModelConfig{});
+  const OtherVehicle v = on_fork_turn(100.0, 6.0);
+  const auto z = model.expected_observation(v);
+  const auto& line = paths.paths[1].centreline;
+  // The model's table interpolates linearly between samples 0.5 m apart: on the 15 m radius
+  // the chord error is at most 0.5² / (8 * 15) = 2.1 mm.
+  EXPECT_NEAR(z.x_m, line.position(100.0).x(), 2.2e-3);
+  EXPECT_NEAR(z.y_m, line.position(100.0).y(), 2.2e-3);
+  EXPECT_NEAR(z.vx_mps, 6.0 * line.heading(100.0).x(), 1e-3);
+  EXPECT_NEAR(z.vy_mps, 6.0 * line.heading(100.0).y(), 1e-3);
+  EXPECT_NEAR(z.hx, line.heading(100.0).x(), 1e-3);
+  EXPECT_TRUE(z.present);
+}
+
+TEST(Observation, NoiseHasCovarianceR) {
+  const auto paths = testing::crossing_paths();
+  const IntersectionModel model(paths, 0, ModelConfig{});
+  State s;
+  s.num_others = 1;
+  s.others[0].path = 1;
+  s.others[0].p_m = 50.0;  // (0, -50), heading +y
+  s.others[0].v_mps = 5.0;
+  core::Rng rng(17);
+  const int n = 20000;
+  double sx = 0.0, sxx = 0.0, svy = 0.0, svyy = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const auto z = model.observe(s, rng).others[0];
+    sx += z.x_m;
+    sxx += static_cast<double>(z.x_m) * z.x_m;
+    svy += z.vy_mps;
+    svyy += static_cast<double>(z.vy_mps) * z.vy_mps;
+    ASSERT_EQ(z.hy, 1.0f);  // zero heading variance: noise-free
+  }
+  EXPECT_NEAR(sx / n, 0.0, 0.005);
+  EXPECT_NEAR(std::sqrt(sxx / n), 0.1, 0.003);
+  EXPECT_NEAR(svy / n, 5.0, 0.005);
+  EXPECT_NEAR(std::sqrt(svyy / n - (svy / n) * (svy / n)), 0.1, 0.003);
+}
+
+TEST(Observation, MahalanobisLeavesZeroVarianceOut) {
+  const auto paths = testing::crossing_paths();
+  const IntersectionModel model(paths, 0, ModelConfig{});
+  OtherVehicle v;
+  v.path = 1;
+  v.p_m = 50.0;
+  v.v_mps = 5.0;
+  VehicleMeasurement z;
+  z.position_m = {0.3, -50.0 + 0.4};  // 0.5 m off
+  z.velocity_mps = {0.0, 5.2};        // 0.2 m/s off
+  z.heading = {1.0, 0.0};             // 90° off, but R_heading = 0: ignored
+  EXPECT_NEAR(model.mahalanobis2(z, v), 0.25 / 0.01 + 0.04 / 0.01, 1e-9);
+  ModelConfig c;
+  c.r_heading = 0.5;
+  const IntersectionModel with_heading(paths, 0, c);
+  EXPECT_NEAR(with_heading.mahalanobis2(z, v), 25.0 + 4.0 + 2.0 / 0.5, 1e-9);
+}
+
+TEST(Observation, KeyBinsPositionAndSpeed) {
+  const auto paths = testing::crossing_paths();
+  const IntersectionModel model(paths, 0, ModelConfig{});  // 3 m cells, 2 m/s bins
+  Observation a;
+  a.num_others = 1;
+  a.others[0] = {0.2f, -50.2f, 0.0f, 5.1f, 0.0f, 1.0f, true};
+  Observation b = a;
+  b.others[0].y_m = -50.3f;  // same cell
+  b.others[0].vy_mps = 5.3f;
+  EXPECT_EQ(model.observation_key(a), model.observation_key(b));
+  b.others[0].y_m = -53.5f;  // next cell
+  EXPECT_NE(model.observation_key(a), model.observation_key(b));
+  b = a;
+  b.others[0].vy_mps = 6.5f;  // next speed bin
+  EXPECT_NE(model.observation_key(a), model.observation_key(b));
+  b = a;
+  b.others[0].present = false;
+  EXPECT_NE(model.observation_key(a), model.observation_key(b));
+  // Branching is useful, not per sample: 1000 noisy observations of one state fall into few keys.
+  State s;
+  s.num_others = 1;
+  s.others[0].path = 1;
+  s.others[0].p_m = 50.0;
+  s.others[0].v_mps = 5.0;
+  core::Rng rng(3);
+  std::unordered_set<ObservationKey> keys;
+  for (int i = 0; i < 1000; ++i) {
+    keys.insert(model.observation_key(model.observe(s, rng)));
+  }
+  EXPECT_LE(keys.size(), 8u);
+}
+
+}  // namespace
+}  // namespace crossplan::model
