@@ -126,6 +126,8 @@ struct Figures {
   std::vector<double> update_ms;
   long long episodes = 0;
   int runs = 0;
+  int advances = 0;  // real steps after a plan
+  int reused = 0;    // ... whose observation matched a child of the tree (subtree kept)
   double model_steps_per_s = 0.0;
 };
 
@@ -159,6 +161,8 @@ Figures bench(const model::IntersectionModel& m, const pomdp::SolverConfig& base
       belief.update(truth.ego_p_m, truth.ego_v_mps, m.action_accel_mps2(plan.action), zs, world);
       f.update_ms.push_back(ms_since(start));
       solver.advance(plan.action, belief.observation());
+      ++f.advances;
+      f.reused += solver.tree_size() > 1 ? 1 : 0;
       solver.set_root_particles(belief.particles());
     }
   }
@@ -251,11 +255,11 @@ int run_bench_model(const std::vector<std::string>& args) {
     std::cout << "  others " << others << ": plan ms/step median CPU " << std::setprecision(2)
               << quantile(f.plan_cpu_ms, 0.5) << " (p10 " << quantile(f.plan_cpu_ms, 0.1)
               << ", p90 " << quantile(f.plan_cpu_ms, 0.9) << "), wall " << quantile(f.plan_ms, 0.5)
-              << "; " << f.plan_ms.size() << " steps in " << f.runs
-              << " runs; belief update ms median " << std::setprecision(3)
-              << quantile(f.update_ms, 0.5) << "; model steps/s (CPU) " << std::setprecision(0)
-              << f.model_steps_per_s << " (" << std::setprecision(1) << 1e9 / f.model_steps_per_s
-              << " ns/step)\n";
+              << "; " << f.plan_ms.size() << " steps in " << f.runs << " runs; tree kept on "
+              << f.reused << "/" << f.advances << " advances; belief update ms median "
+              << std::setprecision(3) << quantile(f.update_ms, 0.5) << "; model steps/s (CPU) "
+              << std::setprecision(0) << f.model_steps_per_s << " (" << std::setprecision(1)
+              << 1e9 / f.model_steps_per_s << " ns/step)\n";
   }
   return 0;
 }
