@@ -57,17 +57,25 @@ bool brute_overlap(const Quad& a, const Quad& b) {
   return inside(a, b[0]) || inside(b, a[0]);
 }
 
-// Sampled boundary distance: an upper bound within the sampling step of the true distance.
-double sampled_distance(const Quad& a, const Quad& b, int per_edge) {
+// Distance from a point to a filled box, in closed form (box frame, clamp to the extents).
+double point_box_distance(const Vec2& p, const OrientedBox& box) {
+  const Vec2 u = core::unit_from_heading(box.heading_rad);
+  const Vec2 d = p - box.centre;
+  const double along = std::max(0.0, std::abs(d.dot(u)) - 0.5 * box.length_m);
+  const double across = std::max(0.0, std::abs(core::cross(u, d)) - 0.5 * box.width_m);
+  return std::hypot(along, across);
+}
+
+// Sampled distance: boundary points of each box against the other (filled) box. An upper bound
+// on the true distance, within one sampling step of it.
+double sampled_distance(const OrientedBox& a, const OrientedBox& b, int per_edge) {
   double best = 1e300;
-  for (size_t i = 0; i < 4; ++i) {
-    for (int s = 0; s <= per_edge; ++s) {
-      const Vec2 p = a[i] + (a[(i + 1) % 4] - a[i]) * (static_cast<double>(s) / per_edge);
-      for (size_t j = 0; j < 4; ++j) {
-        for (int t = 0; t <= per_edge; ++t) {
-          const Vec2 q = b[j] + (b[(j + 1) % 4] - b[j]) * (static_cast<double>(t) / per_edge);
-          best = std::min(best, (p - q).norm());
-        }
+  for (const auto& [from, to] : {std::pair{&a, &b}, std::pair{&b, &a}}) {
+    const Quad c = corners(*from);
+    for (size_t i = 0; i < 4; ++i) {
+      for (int s = 0; s <= per_edge; ++s) {
+        const Vec2 p = c[i] + (c[(i + 1) % 4] - c[i]) * (static_cast<double>(s) / per_edge);
+        best = std::min(best, point_box_distance(p, *to));
       }
     }
   }
@@ -142,17 +150,17 @@ TEST(OrientedBox, TouchingCountsJustMissingDoesNot) {
 
 TEST(OrientedBox, DistanceMatchesSampledBoundary) {
   core::Rng rng(99);
-  for (int i = 0; i < 300; ++i) {
+  for (int i = 0; i < 2000; ++i) {
     const OrientedBox a = random_box(rng, 6.0);
     const OrientedBox b = random_box(rng, 6.0);
     const double d = distance(a, b);
     EXPECT_EQ(d == 0.0, overlaps(a, b));
     EXPECT_EQ(distance(b, a), d);
     if (d > 0.0) {
-      const double sampled = sampled_distance(corners(a), corners(b), 120);
-      // The sampled distance is an upper bound, within one sampling step (<= 5 cm).
+      const double sampled = sampled_distance(a, b, 600);
+      // The sampled distance is an upper bound, within one sampling step (<= 1 cm).
       EXPECT_LE(d, sampled + 1e-12) << i;
-      EXPECT_GE(d, sampled - 0.05) << i;
+      EXPECT_GE(d, sampled - 0.01) << i;
     }
   }
 }

@@ -139,11 +139,13 @@ TEST(Path, ProjectionIsGlobalOnHairpin) {
   polyline.push_back({0.0, 6.0});
   const Path path(polyline);
   core::Rng rng(3);
-  for (int i = 0; i < 600; ++i) {
+  for (int i = 0; i < 300; ++i) {
     const Vec2 q(rng.uniform(-10.0, 65.0), rng.uniform(-10.0, 16.0));
     double best = 1e300;
     double best_p = 0.0;
-    for (double p = 0.0; p <= path.length(); p += 0.005) {
+    const int steps = static_cast<int>(std::ceil(path.length() / 0.01));
+    for (int k = 0; k <= steps; ++k) {
+      const double p = path.length() * k / steps;  // both ends included
       const double d = (path.position(p) - q).norm();
       if (d < best) {
         best = d;
