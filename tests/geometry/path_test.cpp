@@ -153,11 +153,13 @@ TEST(Path, ProjectionIsGlobalOnHairpin) {
       }
     }
     const Projection projection = path.project(q);
-    EXPECT_NEAR(projection.distance_m, best, 1e-3) << q.transpose();
+    // Never worse than the 1 cm brute force, and better by at most its half step.
+    EXPECT_LE(projection.distance_m, best + 1e-6) << q.transpose();
+    EXPECT_GE(projection.distance_m, best - 0.005) << q.transpose();
     EXPECT_NEAR((path.position(projection.p_m) - projection.point).norm(), 0.0, 1e-9);
     if (std::abs(projection.p_m - best_p) > 0.05) {
       // Only legitimate when two far-apart points are (almost) equally close.
-      EXPECT_NEAR((path.position(best_p) - q).norm(), projection.distance_m, 1e-3);
+      EXPECT_NEAR((path.position(best_p) - q).norm(), projection.distance_m, 5e-3);
     }
   }
 }
