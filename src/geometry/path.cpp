@@ -290,12 +290,19 @@ Projection Path::project(const Vec2& xy) const {
   double p = (static_cast<double>(best_segment) + best_fraction) * step_m_;
   const double lo = std::max(0.0, p - step_m_);
   const double hi = std::min(length_, p + step_m_);
-  for (int iteration = 0; iteration < 4; ++iteration) {
+  for (int iteration = 0; iteration < 6; ++iteration) {
     const Vec2 offset = position(p) - xy;
     const Vec2 tangent = heading(p);
     const Vec2 normal(-tangent.y(), tangent.x());
     const double g = offset.dot(tangent);
-    const double slope = 1.0 + curvature(p) * offset.dot(normal);
+    // The local (unsmoothed) curvature of the sample segment: the smoothed κ would slow Newton.
+    size_t i = 0;
+    double f = 0.0;
+    locate(p, i, f);
+    const Vec2& ta = samples_[i].tangent;
+    const Vec2& tb = samples_[i + 1].tangent;
+    const double local_curvature = std::atan2(core::cross(ta, tb), ta.dot(tb)) * inv_step_;
+    const double slope = 1.0 + local_curvature * offset.dot(normal);
     if (slope < 0.1) {
       break;  // near the centre of curvature: keep the chord estimate
     }
