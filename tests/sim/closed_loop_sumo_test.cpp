@@ -1,7 +1,12 @@
 // Closed loops with SUMO through the crossplan binary (one SUMO per process). Issue 5 § Tests.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <sstream>
 
 #include "sim/support/run_binary.hpp"
 
@@ -179,6 +184,46 @@ TEST(Outputs, SummaryIsConsistentWithTheTrajectory) {
   EXPECT_NE(ini.find("[model]"), std::string::npos);
   EXPECT_NE(ini.find("seed = 3"), std::string::npos);
   std::filesystem::remove_all(run.dir);
+}
+
+}  // namespace
+}  // namespace crossplan::sim::testing
+
+namespace crossplan::sim::testing {
+namespace {
+
+// A run killed halfway leaves valid files for the steps done: every complete trajectory line has
+// all columns, status.json parses and says how far the run got, and there is no stale summary.
+TEST(Outputs, KilledRunLeavesValidFiles) {
+  const auto dir = fresh_dir("killed");
+  const std::string command = "SUMO_HOME=/usr/share/sumo timeout -s KILL 2.5 '" +
+                              std::string(CROSSPLAN_BINARY_DIR) + "/crossplan' run '" +
+                              scenario_dir("roundabout").string() + "' --quiet --out '" +
+                              dir.string() + "' --set planner.episodes=30000 >/dev/null 2>&1";
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_EQ(WEXITSTATUS(status), 137) << "the run finished before it was killed";
+  EXPECT_FALSE(std::filesystem::exists(dir / "summary.json"));
+  const auto state = read_json(dir / "status.json");
+  EXPECT_EQ(state["status"], "running");
+  const std::string text = read_text(dir / "trajectory.csv");
+  std::istringstream lines(text);
+  std::string line;
+  int complete = 0;
+  int ego_rows = 0;
+  size_t consumed = 0;
+  while (std::getline(lines, line)) {
+    consumed += line.size() + 1;
+    if (consumed > text.size()) {
+      break;  // an unterminated last line may be cut anywhere
+    }
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 11) << line;
+    ego_rows += line.find(",ego,ego,") != std::string::npos;
+    ++complete;
+  }
+  EXPECT_GT(complete, 1);
+  EXPECT_GE(ego_rows, state["planning_steps"].get<int>() - 1);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
