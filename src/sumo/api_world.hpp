@@ -25,6 +25,7 @@
 #include "crossplan/sumo/frames.hpp"
 #include "crossplan/sumo/world.hpp"
 #include "output_capture.hpp"
+#include "sigpipe_guard.hpp"
 
 namespace crossplan::sumo::detail {
 
@@ -94,6 +95,27 @@ inline void validate_options(const WorldOptions& options) {
   }
 }
 
+// libtraci's console chatter while it waits for SUMO ("Could not connect to TraCI server at ...",
+// " Retrying in 1 second") removed from captured output, keeping what SUMO (or the shell that
+// started it) printed.
+inline std::string without_connection_retries(const std::string& text) {
+  std::string kept;
+  std::size_t begin = 0;
+  while (begin < text.size()) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string::npos) {
+      end = text.size();
+    }
+    const std::string line = text.substr(begin, end - begin);
+    if (line.rfind("Could not connect to TraCI server", 0) != 0 &&
+        line.rfind(" Retrying in", 0) != 0 && !line.empty()) {
+      kept += (kept.empty() ? "" : "\n") + line;
+    }
+    begin = end + 1;
+  }
+  return kept;
+}
+
 // Which embedded World holds libsumo's one simulation (nullptr: none).
 inline std::atomic<const void*>& libsumo_owner() {
   static std::atomic<const void*> owner{nullptr};
@@ -107,7 +129,7 @@ class ApiWorld final : public World {
   using Junction = typename Api::Junction;
   static constexpr bool kRemote = Api::kRemote;
   // libtraci: connection attempts, one second apart (the first usually fails while SUMO starts).
-  static constexpr int kConnectRetries = 20;
+  static constexpr int kConnectRetries = 10;
 
  public:
   ApiWorld() {
@@ -136,6 +158,7 @@ class ApiWorld final : public World {
       owns_libsumo_ = true;
     }
     const std::vector<std::string> args = crossplan_sumo_args(options);
+    const SigpipeGuard sigpipe(kRemote);
     OutputCapture sumo_stderr(2);  // SUMO prints its load errors there
     OutputCapture sumo_stdout(1);  // libtraci prints its connection retries there
     try {
@@ -153,9 +176,10 @@ class ApiWorld final : public World {
       sumo_stdout.finish();
       sumo_stderr.finish();
     } catch (const std::exception& e) {
-      sumo_stdout.finish();
       std::string message = e.what();
-      const std::string printed = sumo_stderr.finish();
+      std::string printed = without_connection_retries(sumo_stdout.finish());
+      const std::string printed_stderr = sumo_stderr.finish();
+      printed += (printed.empty() || printed_stderr.empty() ? "" : "\n") + printed_stderr;
       if (!printed.empty() && printed.find(message) == std::string::npos) {
         message = message == "Process Error" ? printed : message + "\n" + printed;
       }
@@ -164,7 +188,7 @@ class ApiWorld final : public World {
     }
     running_ = true;
     try {
-      translated("start", [&] {
+      call("start", [&] {
         step_length_s_ = Simulation::getDeltaT();
         time_s_ = Simulation::getTime();
         if constexpr (kRemote) {
@@ -186,7 +210,7 @@ class ApiWorld final : public World {
 
   void step() override {
     require_running("step");
-    translated("step", [&] {
+    call("step", [&] {
       activate();
       Simulation::step();
       time_s_ = Simulation::getTime();
@@ -237,7 +261,7 @@ class ApiWorld final : public World {
 
   std::vector<std::string> route_edges(const std::string& id) const override {
     require_vehicle("route_edges", id);
-    return translated("route_edges", [&] {
+    return call("route_edges", [&] {
       activate();
       return Vehicle::getRoute(id);
     });
@@ -245,7 +269,7 @@ class ApiWorld final : public World {
 
   void take_control(const std::string& id) override {
     require_vehicle("take_control", id);
-    translated("take_control", [&] {
+    call("take_control", [&] {
       activate();
       Vehicle::setSpeedMode(id, 32);
       Vehicle::setLaneChangeMode(id, 0);
@@ -258,7 +282,7 @@ class ApiWorld final : public World {
       throw core::Error("sumo: set_speed: speed " + format_number(speed_mps) + " m/s for '" + id +
                         "' must be finite and >= 0");
     }
-    translated("set_speed", [&] {
+    call("set_speed", [&] {
       activate();
       Vehicle::setSpeed(id, speed_mps);
     });
@@ -269,7 +293,7 @@ class ApiWorld final : public World {
     if constexpr (kRemote) {
       return remote_.at(id).acceleration_mps2;
     } else {
-      return translated("acceleration_mps2", [&] { return Vehicle::getAcceleration(id); });
+      return call("acceleration_mps2", [&] { return Vehicle::getAcceleration(id); });
     }
   }
 
@@ -284,7 +308,7 @@ class ApiWorld final : public World {
     arrived_.clear();
     if (was_running) {
       try {
-        translated("close", [&] {
+        call("close", [&] {
           activate();
           if constexpr (kRemote) {
             connected_ = false;
@@ -310,6 +334,13 @@ class ApiWorld final : public World {
   inline static const std::vector<int> kSnapshotVariables = {
       libsumo::VAR_POSITION, libsumo::VAR_ANGLE,   libsumo::VAR_SPEED,       libsumo::VAR_LENGTH,
       libsumo::VAR_WIDTH,    libsumo::VAR_LANE_ID, libsumo::VAR_ACCELERATION};
+
+  // A SUMO API call: errors become core::Error; libtraci calls run with SIGPIPE ignored.
+  template <class F>
+  static auto call(const std::string& what, F&& f) -> decltype(f()) {
+    [[maybe_unused]] const SigpipeGuard guard(kRemote);
+    return translated(what, std::forward<F>(f));
+  }
 
   void require_running(const char* what) const {
     if (!running_) {
@@ -341,6 +372,7 @@ class ApiWorld final : public World {
       if (connected_) {
         connected_ = false;
         try {
+          const SigpipeGuard guard(true);
           Simulation::switchConnection(label_);
           Simulation::close();
         } catch (...) {  // NOLINT(bugprone-empty-catch): the connection is gone either way
@@ -417,7 +449,7 @@ class ApiWorld final : public World {
     if constexpr (kRemote) {
       return remote_.at(id).snapshot;
     } else {
-      return translated("vehicle '" + id + "'", [&] {
+      return call("vehicle '" + id + "'", [&] {
         const libsumo::TraCIPosition front = Vehicle::getPosition(id);
         return make_snapshot(id, front.x, front.y, Vehicle::getAngle(id), Vehicle::getSpeed(id),
                              Vehicle::getLength(id), Vehicle::getWidth(id), Vehicle::getLaneID(id));
