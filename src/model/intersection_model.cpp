@@ -21,6 +21,45 @@ constexpr std::uint32_t kCellMax = 4095;  // 12 bits per grid axis
 constexpr std::uint32_t kSpeedMax = 127;  // 7 bits of speed bin
 constexpr std::uint32_t kPresentBit = 1u << 31;
 
+// v_des along a path on the grid p = i * step (i < count), see ModelConfig: the curve speed of
+// the mean |κ| over the window, capped at v_lim, then limited so that going from any point to
+// any other needs at most accel (v² may change by at most 2 accel Δp).
+std::vector<double> desired_speed_profile(const geometry::Path& path, double a_lat, double v_lim,
+                                          double window_m, double accel, std::size_t count,
+                                          double step_m) {
+  constexpr double kFine_m = 0.25;
+  const double length = path.length();
+  const auto n = static_cast<std::size_t>(std::ceil(length / kFine_m)) + 1;
+  std::vector<double> prefix(n + 1, 0.0);  // prefix sums of |κ| on the fine grid
+  for (std::size_t i = 0; i < n; ++i) {
+    const double p = std::min(length, static_cast<double>(i) * kFine_m);
+    prefix[i + 1] = prefix[i] + std::abs(path.curvature(p));
+  }
+  const auto half = static_cast<std::size_t>(0.5 * window_m / kFine_m);
+  std::vector<double> v(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t lo = i > half ? i - half : 0;
+    const std::size_t hi = std::min(n - 1, i + half);
+    const double mean_kappa = (prefix[hi + 1] - prefix[lo]) / static_cast<double>(hi - lo + 1);
+    v[i] = desired_speed(mean_kappa, a_lat, v_lim);
+  }
+  if (accel > 0.0) {
+    const double dv2 = 2.0 * accel * kFine_m;
+    for (std::size_t i = 1; i < n; ++i) {
+      v[i] = std::min(v[i], std::sqrt(v[i - 1] * v[i - 1] + dv2));
+    }
+    for (std::size_t i = n - 1; i-- > 0;) {
+      v[i] = std::min(v[i], std::sqrt(v[i + 1] * v[i + 1] + dv2));
+    }
+  }
+  std::vector<double> out(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    const double p = std::min(length, static_cast<double>(i) * step_m);
+    out[i] = v[std::min(n - 1, static_cast<std::size_t>(std::lround(p / kFine_m)))];
+  }
+  return out;
+}
+
 }  // namespace
 
 IntersectionModel::IntersectionModel(const road::PathSet& paths, int ego_path, ModelConfig config)
@@ -75,22 +114,9 @@ IntersectionModel::IntersectionModel(const road::PathSet& paths, int ego_path, M
                       " m/s; set model.speed_limit_mps or give the path a limit > 0");
   }
   const PathTable& ego_table = tables_[static_cast<std::size_t>(ego_path_)];
-  // κ averaged over the window: the heading change across it divided by its length (the
-  // integral of κ), which is robust to the spline's curvature ripples at shape vertices.
-  const double length = ego_table.length_m();
-  const double half_window = 0.5 * config_.curvature_window_m;
-  ego_v_des_.reserve(ego_table.samples().size());
-  for (std::size_t i = 0; i < ego_table.samples().size(); ++i) {
-    const double p = std::min(length, static_cast<double>(i) * ego_table.step_m());
-    const double lo = std::max(0.0, p - half_window);
-    const double hi = std::min(length, p + half_window);
-    const double kappa =
-        hi - lo > 1e-6
-            ? core::wrap_angle(ego.centreline.heading_rad(hi) - ego.centreline.heading_rad(lo)) /
-                  (hi - lo)
-            : ego.centreline.curvature(p);
-    ego_v_des_.push_back(desired_speed(kappa, config_.a_lat_max_mps2, v_lim));
-  }
+  ego_v_des_ = desired_speed_profile(ego.centreline, config_.a_lat_max_mps2, v_lim,
+                                     config_.curvature_window_m, config_.v_des_accel_mps2,
+                                     ego_table.samples().size(), ego_table.step_m());
   ego_goal_m_ = ego_table.length_m() - 0.5 * config_.ego_length_m;
   ego_half_diagonal_m_ = 0.5 * std::hypot(config_.ego_length_m, config_.ego_width_m);
 

@@ -94,6 +94,7 @@ constexpr DoubleField kDoubleFields[] = {
     {"r_crash", &ModelConfig::r_crash},
     {"a_lat_max_mps2", &ModelConfig::a_lat_max_mps2},
     {"curvature_window_m", &ModelConfig::curvature_window_m},
+    {"v_des_accel_mps2", &ModelConfig::v_des_accel_mps2},
     {"speed_limit_mps", &ModelConfig::speed_limit_mps},
     {"ego_length_m", &ModelConfig::ego_length_m},
     {"ego_width_m", &ModelConfig::ego_width_m},
@@ -167,6 +168,7 @@ void validate(const ModelConfig& c) {
   require_non_negative("r_crash", c.r_crash);
   require_positive("a_lat_max_mps2", c.a_lat_max_mps2);
   require_non_negative("curvature_window_m", c.curvature_window_m);
+  require_non_negative("v_des_accel_mps2", c.v_des_accel_mps2);
   require_non_negative("speed_limit_mps", c.speed_limit_mps);
   require_positive("ego_length_m", c.ego_length_m);
   require_positive("ego_width_m", c.ego_width_m);

@@ -132,3 +132,49 @@ TEST(Heuristic, ThreeStepLookaheadHoldsSpeed) {
 
 }  // namespace
 }  // namespace crossplan::model
+
+namespace crossplan::model {
+namespace {
+
+// Straight 50 m, right arc (r = 10 m, 60°), straight 10 m, left arc (r = 10 m, 60°), straight 50 m.
+road::PathSet s_bend() {
+  auto line = testing::straight({0.0, 0.0}, {50.0, 0.0});
+  testing::append_arc(line, 10.0, -std::acos(-1.0) / 3.0);
+  testing::append_straight(line, 10.0);
+  testing::append_arc(line, 10.0, std::acos(-1.0) / 3.0);
+  testing::append_straight(line, 50.0);
+  road::PathSet set = testing::crossing_paths();
+  set.paths[0].centreline = geometry::Path(line);
+  set.conflicts.clear();
+  return set;
+}
+
+TEST(Reward, DesiredSpeedProfileIsFollowable) {
+  const double arc = 10.0 * std::acos(-1.0) / 3.0;  // 10.47 m
+  const double middle_straight = 50.0 + arc + 5.0;
+  ModelConfig pointwise;
+  pointwise.v_des_accel_mps2 = 0.0;
+  const IntersectionModel raw(s_bend(), 0, pointwise);
+  // Pointwise (paper): back to v_lim on the 10 m straight between the arcs.
+  EXPECT_NEAR(raw.v_des(middle_straight), 10.0, 1e-6);
+  EXPECT_NEAR(raw.v_des(50.0 + 0.5 * arc), std::sqrt(0.5 * 10.0), 0.05);
+  const IntersectionModel smooth(s_bend(), 0, ModelConfig{});  // at most 1 m/s²
+  const double curve = std::sqrt(0.5 * 10.0);
+  EXPECT_NEAR(smooth.v_des(50.0 + 0.5 * arc), curve, 0.05);
+  // The straight's peak: what 1 m/s² reaches from the arc's end (5 m, plus the 4 m window
+  // that spreads the arc's curvature), far below v_lim.
+  EXPECT_LT(smooth.v_des(middle_straight), std::sqrt(curve * curve + 2.0 * 1.0 * (5.0 + 4.0)));
+  // Braking from v_lim = 10 to the curve speed at 1 m/s² takes (100 - 5) / 2 = 47.5 m.
+  EXPECT_NEAR(smooth.v_des(1.0), 10.0, 1e-6);
+  EXPECT_LT(smooth.v_des(10.0), 10.0);
+  // Followable: v² changes by at most 2 a Δp between neighbouring points (2% for the table's
+  // grid, which is not exactly 0.5 m).
+  for (double p = 0.0; p + 0.5 < 180.0; p += 0.5) {
+    const double a = smooth.v_des(p);
+    const double b = smooth.v_des(p + 0.5);
+    ASSERT_LE(std::abs(b * b - a * a), 1.02 * 2.0 * 1.0 * 0.5) << "p " << p;
+  }
+}
+
+}  // namespace
+}  // namespace crossplan::model

@@ -44,10 +44,14 @@ struct ModelConfig {
   double r_vel = 100.0;
   double r_crash = 10000.0;
   double a_lat_max_mps2 = 0.5;
-  // v_des uses the mean κ over this window centred on p (m; 0 = κ at p alone), i.e. the heading
-  // change across it over its length: the spline through a SUMO lane shape has curvature
-  // ripples at the shape's vertices.
+  // v_des(p) = min(sqrt(a_lat_max / |κ̄|), v_lim) with κ̄ the mean |κ| over this window centred
+  // on p (m; the spline through a SUMO lane shape has curvature ripples at its vertices), ...
   double curvature_window_m = 4.0;
+  // ... then limited so that following it needs at most this acceleration or deceleration
+  // (m/s²; 0 = off, v_des pointwise as in the paper). Without it v_des jumps to v_lim at every
+  // inflection of an S-bend (κ = 0), and the linear r_vel penalty there makes stopping in front
+  // of the jump look better than driving into it.
+  double v_des_accel_mps2 = 1.0;
   // v_lim of the ego; 0 = the ego path's speed limit from the path set.
   double speed_limit_mps = 0.0;
 
