@@ -64,6 +64,7 @@ EpisodeMode parse_mode(const std::string& text) {
 struct Summary {
   std::vector<double> returns;
   std::vector<double> step_ms;
+  std::vector<double> step_cpu_ms;
   long long episodes = 0;
   long long steps = 0;
   int terminal_runs = 0;
@@ -83,6 +84,8 @@ Summary run_all(const Problem& problem, const SolverConfig& config, int runs, in
     const auto run = pomdp::problems::simulate_run(problem, run_config, max_steps, world);
     summary.returns.push_back(run.discounted_return);
     summary.step_ms.insert(summary.step_ms.end(), run.plan_ms.begin(), run.plan_ms.end());
+    summary.step_cpu_ms.insert(summary.step_cpu_ms.end(), run.plan_cpu_ms.begin(),
+                               run.plan_cpu_ms.end());
     summary.episodes += run.episodes;
     summary.steps += run.steps;
     summary.terminal_runs += run.terminal ? 1 : 0;
@@ -227,6 +230,8 @@ int run_bench_pomdp(const std::vector<std::string>& args) {
     out["stderr"] = stderr_value;
     out["ms_per_step"] = ms_per_step;
     out["median_ms_per_step"] = median_ms;
+    out["cpu_ms_per_step"] = mean_of(summary.step_cpu_ms);
+    out["median_cpu_ms_per_step"] = median_of(summary.step_cpu_ms);
     out["episodes_per_second"] = episodes_per_second;
     out["seed"] = seed;
     out["max_steps"] = max_steps;
@@ -250,8 +255,10 @@ int run_bench_pomdp(const std::vector<std::string>& args) {
               << static_cast<double>(summary.steps) / runs << " (max " << max_steps << ", "
               << summary.terminal_runs << " runs terminal, " << summary.empty_belief_runs
               << " stopped on an empty belief)\nms per step             " << ms_per_step
-              << " mean, " << median_ms << " median\nepisodes per second     "
-              << std::setprecision(0) << episodes_per_second << "\n";
+              << " mean, " << median_ms << " median (wall clock)\ncpu ms per step         "
+              << mean_of(summary.step_cpu_ms) << " mean, " << median_of(summary.step_cpu_ms)
+              << " median (process CPU time)\nepisodes per second     " << std::setprecision(0)
+              << episodes_per_second << "\n";
   }
   return 0;
 }

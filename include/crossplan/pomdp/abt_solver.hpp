@@ -19,6 +19,7 @@
 // Deterministic: the same model, config (seed) and call sequence give the same results (the
 // deadline budget aside, which depends on the clock). Not thread-safe; one solver per thread.
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
@@ -100,7 +101,7 @@ class AbtSolver {
     }
     PlanResult result;
     result.actions = root_statistics();
-    result.action = best_action(result.actions, root_legal_mask());
+    result.action = best_action(result.actions);
     result.value = result.actions[static_cast<std::size_t>(result.action)].q_value;
     result.episodes = episodes;
     result.belief_nodes = tree_.size();
@@ -318,42 +319,39 @@ class AbtSolver {
     return out;
   }
 
-  // legal[a]: action a is legal in every root particle.
-  std::vector<bool> root_legal_mask() const {
-    std::vector<bool> legal_everywhere(static_cast<std::size_t>(num_actions_), true);
-    if constexpr (HasLegality<M>) {
-      for (const State& s : root_particles_) {
-        for (Action a = 0; a < num_actions_; ++a) {
-          if (legal_everywhere[static_cast<std::size_t>(a)] && !model_.is_legal(s, a)) {
-            legal_everywhere[static_cast<std::size_t>(a)] = false;
-          }
-        }
+  bool legal_in_every_root_particle(Action a) const {
+    for (const State& s : root_particles_) {
+      if (!legal(s, a)) {
+        return false;
       }
     }
-    return legal_everywhere;
+    return true;
   }
 
   // argmax Q̂ over tried actions legal in every root particle (over all tried actions if there
   // is none); ties -> more visits, then lower id. Action 0 if nothing was tried.
-  static Action best_action(const std::vector<ActionStatistics>& actions,
-                            const std::vector<bool>& legal_everywhere) {
-    for (const bool only_legal : {true, false}) {
-      const ActionStatistics* best = nullptr;
-      for (const ActionStatistics& st : actions) {
-        if (st.visits == 0 ||
-            (only_legal && !legal_everywhere[static_cast<std::size_t>(st.action)])) {
-          continue;
-        }
-        if (best == nullptr || st.q_value > best->q_value ||
-            (st.q_value == best->q_value && st.visits > best->visits)) {
-          best = &st;
-        }
-      }
-      if (best != nullptr) {
-        return best->action;
+  Action best_action(const std::vector<ActionStatistics>& actions) const {
+    std::vector<const ActionStatistics*> order;
+    for (const ActionStatistics& st : actions) {
+      if (st.visits > 0) {
+        order.push_back(&st);
       }
     }
-    return 0;
+    std::sort(order.begin(), order.end(), [](const ActionStatistics* a, const ActionStatistics* b) {
+      if (a->q_value != b->q_value) {
+        return a->q_value > b->q_value;
+      }
+      if (a->visits != b->visits) {
+        return a->visits > b->visits;
+      }
+      return a->action < b->action;
+    });
+    for (const ActionStatistics* st : order) {
+      if (legal_in_every_root_particle(st->action)) {
+        return st->action;
+      }
+    }
+    return order.empty() ? 0 : order.front()->action;
   }
 
   const M& model_;

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <ctime>
 #include <vector>
 
 #include "crossplan/core/rng.hpp"
@@ -19,10 +20,11 @@ struct RunResult {
   double discounted_return = 0.0;  // Σ_t γ^t r_t of the true rewards
   double undiscounted_return = 0.0;
   int steps = 0;
-  bool terminal = false;        // the truth reached a terminal state
-  bool belief_empty = false;    // the run stopped because advance() returned kEmpty
-  std::vector<double> plan_ms;  // elapsed_ms of every plan() call
-  long long episodes = 0;       // episodes run over the whole run
+  bool terminal = false;            // the truth reached a terminal state
+  bool belief_empty = false;        // the run stopped because advance() returned kEmpty
+  std::vector<double> plan_ms;      // elapsed_ms (wall clock) of every plan() call
+  std::vector<double> plan_cpu_ms;  // process CPU time of every plan() call (load-robust)
+  long long episodes = 0;           // episodes run over the whole run
 };
 
 // `config.seed` seeds the solver; `world_rng` drives the truth (initial state and steps).
@@ -35,7 +37,10 @@ RunResult simulate_run(const M& model, const SolverConfig& config, int max_steps
   solver.reset(model.initial_belief(truth, config.particles, world_rng));
   double weight = 1.0;
   for (int t = 0; t < max_steps; ++t) {
+    const std::clock_t cpu_start = std::clock();
     const PlanResult plan = solver.plan();
+    out.plan_cpu_ms.push_back(1000.0 * static_cast<double>(std::clock() - cpu_start) /
+                              CLOCKS_PER_SEC);
     out.plan_ms.push_back(plan.elapsed_ms);
     out.episodes += plan.episodes;
     auto step = model.step(truth, plan.action, world_rng);
