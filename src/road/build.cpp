@@ -135,7 +135,10 @@ struct Builder {
       } else if (k + 1 == lanes.size()) {
         piece.shape_to_m = std::min(length, options.run_out_m);
       }
-      const std::vector<Vec2> part = cut(lane.shape, piece.shape_from_m, piece.shape_to_m);
+      std::vector<Vec2> part = cut(lane.shape, piece.shape_from_m, piece.shape_to_m);
+      if (part.empty()) {
+        part.push_back(lane.shape.front());  // a degenerate (zero-length) lane shape
+      }
       // The piece starts at the joint (the previous piece's last point) when they coincide.
       const bool joined =
           !polyline.empty() && (part.front() - polyline.back()).norm() <= kJoinTolerance_m;
