@@ -135,6 +135,7 @@ int run_bench_pomdp(const std::vector<std::string>& args) {
   int horizon = 0;
   double ucb_c = -1.0;
   int particles = 0;
+  int max_node_particles = 0;
   bool quiet = false;
 
   po::options_description options("crossplan bench-pomdp options");
@@ -149,8 +150,10 @@ int run_bench_pomdp(const std::vector<std::string>& args) {
       "mode", po::value(&mode_text), "full-depth | node-expansion (default: per problem)")(
       "horizon", po::value(&horizon), "depth limit N (default: per problem)")(
       "ucb-c", po::value(&ucb_c), "UCB constant c (default: per problem)")(
-      "particles", po::value(&particles), "n_par (default: 1000)")("quiet", po::bool_switch(&quiet),
-                                                                   "no progress lines on stderr");
+      "particles", po::value(&particles), "n_par (default: 1000)")(
+      "max-node-particles", po::value(&max_node_particles)->default_value(max_node_particles),
+      "states kept per belief node (0 = all)")("quiet", po::bool_switch(&quiet),
+                                               "no progress lines on stderr");
   po::variables_map vm;
   po::store(po::command_line_parser(args).options(options).run(), vm);
   if (vm.count("help")) {
@@ -181,6 +184,7 @@ int run_bench_pomdp(const std::vector<std::string>& args) {
   config.horizon = vm.count("horizon") ? horizon : defaults.horizon;
   config.ucb_c = vm.count("ucb-c") ? ucb_c : defaults.ucb_c;
   config.particles = vm.count("particles") ? particles : defaults.particles;
+  config.max_node_particles = max_node_particles;
   try {
     pomdp::validate(config);
   } catch (const core::Error& e) {
@@ -243,7 +247,8 @@ int run_bench_pomdp(const std::vector<std::string>& args) {
                      {"ucb_c", config.ucb_c},
                      {"particles", config.particles},
                      {"discount", discount},
-                     {"replenish_attempts", config.replenish_attempts}};
+                     {"replenish_attempts", config.replenish_attempts},
+                     {"max_node_particles", config.max_node_particles}};
     std::cout << out.dump(2) << "\n";
   } else {
     std::cout << std::fixed << std::setprecision(3) << "problem                 " << problem_name

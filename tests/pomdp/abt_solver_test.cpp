@@ -320,6 +320,21 @@ TEST(AbtSolver, EnoughParticlesNeedNoReplenishment) {
   EXPECT_GE(solver.root_particles().size(), 50u);
 }
 
+TEST(AbtSolver, NodeParticleCapKeepsTheFirstArrivals) {
+  const Tiger tiger;
+  SolverConfig config = base_config(2000, 3);
+  config.particles = 3;
+  AbtSolver<Tiger> unlimited(tiger, config);
+  unlimited.plan();
+  unlimited.advance(Tiger::kListen, Tiger::kHearLeft);
+  EXPECT_GT(unlimited.root_particles().size(), 100u);
+  config.max_node_particles = 5;
+  AbtSolver<Tiger> capped(tiger, config);
+  capped.plan();
+  EXPECT_EQ(capped.advance(Tiger::kListen, Tiger::kHearLeft), BeliefStatus::kOk);
+  EXPECT_EQ(capped.root_particles().size(), 5u);
+}
+
 TEST(AbtSolver, ImpossibleObservationEndsWithAnEmptyBelief) {
   const Tiger tiger;
   SolverConfig config = base_config(200, 3);
@@ -417,6 +432,8 @@ TEST(SolverConfig, ValidateNamesTheBadField) {
   EXPECT_NE(with([](SolverConfig& c) { c.discount = 1.5; }).find("discount"), std::string::npos);
   EXPECT_NE(with([](SolverConfig& c) { c.particles = 0; }).find("particles"), std::string::npos);
   EXPECT_NE(with([](SolverConfig& c) { c.replenish_attempts = -1; }).find("replenish_attempts"),
+            std::string::npos);
+  EXPECT_NE(with([](SolverConfig& c) { c.max_node_particles = -1; }).find("max_node_particles"),
             std::string::npos);
   const Tiger tiger;
   SolverConfig bad;

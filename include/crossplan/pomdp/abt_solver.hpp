@@ -251,7 +251,11 @@ class AbtSolver {
       path_.push_back(PathStep{node, action_id, step.reward});
       const auto [child, created] =
           tree_.find_or_add_child(action_id, model_.observation_key(step.observation));
-      tree_.add_particle(child, step.next_state);
+      if (config_.max_node_particles == 0 ||
+          tree_.belief(child).particle_count <
+              static_cast<std::uint32_t>(config_.max_node_particles)) {
+        tree_.add_particle(child, step.next_state);
+      }
       state = std::move(step.next_state);
       node = child;
       if (step.terminal) {

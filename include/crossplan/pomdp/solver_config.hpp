@@ -23,6 +23,9 @@ struct SolverConfig {
   double discount = 1.0;           // γ in (0, 1]
   int particles = 300;             // n_par: root belief size kept by replenishment
   int replenish_attempts = 10000;  // bound on generation attempts per advance() (never a hang)
+  // States kept per non-root belief node (the first ones to arrive: an unbiased sample of the
+  // node's belief); 0 = keep all. Bounds memory and the copy on advance().
+  int max_node_particles = 0;
   EpisodeMode mode = EpisodeMode::kFullDepth;
   std::uint64_t seed = 0;  // the solver's own Rng stream
 };
@@ -60,6 +63,9 @@ inline void validate(const SolverConfig& config) {
   }
   if (config.replenish_attempts < 0) {
     bad("replenish_attempts", std::to_string(config.replenish_attempts), "must be >= 0");
+  }
+  if (config.max_node_particles < 0) {
+    bad("max_node_particles", std::to_string(config.max_node_particles), "must be >= 0");
   }
   if (config.mode != EpisodeMode::kFullDepth && config.mode != EpisodeMode::kNodeExpansion) {
     bad("mode", std::to_string(static_cast<int>(config.mode)), "unknown episode mode");
