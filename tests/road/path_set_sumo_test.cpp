@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <set>
 
 #include "crossplan/road/build.hpp"
@@ -183,34 +184,91 @@ TEST(PathSetSumo, RoundaboutEntriesYield) {
   EXPECT_EQ(default_area(net, {"in3", "r3r0", "out0"}).size(), 4u);
 }
 
+// The (entry lane, exit lane) pairs sumolib finds through the area (support/sumolib_paths.py).
+Pairs sumolib_pairs(const std::filesystem::path& net, const std::string& area) {
+  const std::string command =
+      "SUMO_HOME=/usr/share/sumo /usr/bin/python3 '" +
+      (testing::source_dir() / "tests/road/support/sumolib_paths.py").string() + "' '" +
+      net.string() + "' " + area;
+  Pairs pairs;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) {
+    ADD_FAILURE() << "cannot run " << command;
+    return pairs;
+  }
+  std::array<char, 256> line{};
+  while (fgets(line.data(), line.size(), pipe) != nullptr) {
+    const std::string text(line.data());
+    const auto space = text.find(' ');
+    EXPECT_NE(space, std::string::npos) << text;
+    if (space != std::string::npos) {
+      pairs.insert({text.substr(0, space), text.substr(space + 1, text.find('\n') - space - 1)});
+    }
+  }
+  EXPECT_EQ(pclose(pipe), 0) << command;
+  return pairs;
+}
+
+Pairs lane_pairs(const PathSet& set) {
+  Pairs pairs;
+  for (const RoadPath& path : set.paths) {
+    pairs.insert({path.lanes.front(), path.lanes.back()});
+  }
+  return pairs;
+}
+
+TEST(PathSetSumo, TwoLaneGridMatchesSumolib) {
+  TempDir dir("grid");
+  const auto net_file = dir.path() / "grid.net.xml";
+  const std::string command =
+      "SUMO_HOME=/usr/share/sumo netgenerate --no-warnings true --grid --grid.number=3 "
+      "--grid.length=100 --grid.attach-length=60 --default.lanenumber=2 "
+      "--default-junction-type=priority -o '" +
+      net_file.string() + "' > /dev/null 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  const Net net = read_net(net_file);
+  testing::expect_lengths_are_shape_lengths(net);
+  for (const std::vector<std::string>& area :
+       std::vector<std::vector<std::string>>{{"B1"}, {"B1", "C1"}}) {
+    std::string ids;
+    for (const std::string& id : area) {
+      ids += (ids.empty() ? "" : ",") + id;
+    }
+    const PathSet set = build_path_set(net, area);
+    testing::expect_well_formed(net, set);
+    const Pairs expected = sumolib_pairs(net_file, ids);
+    EXPECT_FALSE(expected.empty()) << ids;
+    EXPECT_EQ(lane_pairs(set), expected) << ids;
+    int crossings = 0;
+    for (const Conflict& c : set.conflicts) {
+      if (c.kind == ConflictKind::kCross) {
+        ++crossings;
+        if (area.size() > 1) {
+          continue;  // in a multi-node area a path may loop back and cross its parallel twin
+        }
+        // At one junction, the paths between the same two edges on parallel lanes never cross.
+        EXPECT_NE(net.lane(set.paths[static_cast<size_t>(c.a)].lanes.front()).edge +
+                      net.lane(set.paths[static_cast<size_t>(c.a)].lanes.back()).edge,
+                  net.lane(set.paths[static_cast<size_t>(c.b)].lanes.front()).edge +
+                      net.lane(set.paths[static_cast<size_t>(c.b)].lanes.back()).edge)
+            << ids;
+      }
+    }
+    EXPECT_GT(crossings, 0) << ids;
+  }
+}
+
 TEST(PathSetSumo, BolognaMatchesSumolib) {
   const auto file = testing::shared_dir() / "real_scenarios/bologna_acosta/acosta_buslanes.net.xml";
   if (!std::filesystem::exists(file)) {
     GTEST_SKIP() << "shared Bologna scenario not found at " << file << " (needs ../shared)";
   }
-  const std::string area = "20a,20b,20c,39,39a,40,41,42";
-  const std::string command =
-      "SUMO_HOME=/usr/share/sumo /usr/bin/python3 '" +
-      (testing::source_dir() / "tests/road/support/sumolib_paths.py").string() + "' '" +
-      file.string() + "' " + area;
-  FILE* pipe = popen(command.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  Pairs expected;
-  std::array<char, 256> line{};
-  while (fgets(line.data(), line.size(), pipe) != nullptr) {
-    const std::string text(line.data());
-    const auto space = text.find(' ');
-    ASSERT_NE(space, std::string::npos) << text;
-    expected.insert({text.substr(0, space), text.substr(space + 1, text.find('\n') - space - 1)});
-  }
-  ASSERT_EQ(pclose(pipe), 0) << command;
+  const Pairs expected = sumolib_pairs(file, "20a,20b,20c,39,39a,40,41,42");
   ASSERT_FALSE(expected.empty());
   const Net net = read_net(file);
   const PathSet set = build_path_set(net, {"20a", "20b", "20c", "39", "39a", "40", "41", "42"});
-  Pairs actual;
-  for (const RoadPath& path : set.paths) {
-    actual.insert({path.lanes.front(), path.lanes.back()});
-  }
+  testing::expect_well_formed(net, set);
+  const Pairs actual = lane_pairs(set);
   EXPECT_EQ(actual, expected);
 }
 
