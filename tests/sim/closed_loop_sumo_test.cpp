@@ -52,7 +52,8 @@ TEST_P(RoundaboutSeed, YieldsSafelyAndReachesTheGoal) {
   EXPECT_EQ(s["outcome"], "goal") << describe(run);
   EXPECT_TRUE(s["reached_goal"].get<bool>()) << describe(run);
   EXPECT_LT(s["min_ego_speed_mps"].get<double>(), 5.0) << describe(run);
-  EXPECT_GT(s["min_gap_m"].get<double>(), 0.0) << describe(run);
+  // It did not cut them off: a clear gap to every vehicle throughout.
+  EXPECT_GT(s["min_gap_m"].get<double>(), 2.0) << describe(run);
   std::filesystem::remove_all(run.dir);
 }
 
