@@ -53,3 +53,7 @@ crossplan_warnings(crossplan)
 if(CROSSPLAN_TESTS)
   crossplan_tests(app DEPS crossplan::sim)
 endif()
+# The sim sumo tests run the crossplan binary (one SUMO per process): build it with them.
+if(CROSSPLAN_TESTS AND TARGET sim_sumo_tests)
+  add_dependencies(sim_sumo_tests crossplan)
+endif()
