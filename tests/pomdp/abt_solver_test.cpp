@@ -285,11 +285,33 @@ TEST(AbtSolver, TreeReuseKeepsTheChildStatistics) {
   EXPECT_EQ(total_visits(solver.plan()), before + 5000);
 }
 
+TEST(AbtSolver, AdvanceWithAPosteriorKeepsTheTreeAndTakesTheParticles) {
+  const Tiger tiger;
+  SolverConfig config = base_config(3000, 4);
+  config.ucb_c = 100.0;
+  AbtSolver<Tiger> solver(tiger, config);
+  solver.plan();
+  const auto child = solver.child_statistics(Tiger::kListen, Tiger::kHearLeft);
+  ASSERT_TRUE(child.has_value());
+  const std::vector<Tiger::State> posterior(7, Tiger::State{true});
+  EXPECT_EQ(solver.advance(Tiger::kListen, Tiger::kHearLeft, posterior), BeliefStatus::kOk);
+  EXPECT_EQ(solver.root_particles(), posterior);
+  EXPECT_EQ(solver.root_statistics()[Tiger::kListen].visits, (*child)[Tiger::kListen].visits);
+  EXPECT_EQ(solver.advance(Tiger::kListen, Tiger::kHearLeft, {}), BeliefStatus::kEmpty);
+}
+
 TEST(AbtSolver, AdvanceToAnUnknownChildStartsAFreshTree) {
   const Tiger tiger;
   AbtSolver<Tiger> solver(tiger, base_config(50, 4));
   solver.plan();
   EXPECT_FALSE(solver.child_statistics(Tiger::kOpenLeft, Tiger::kHearLeft).has_value());
+  const std::vector<Tiger::State> posterior(3, Tiger::State{false});
+  EXPECT_EQ(solver.advance(Tiger::kOpenLeft, Tiger::kHearLeft, posterior), BeliefStatus::kOk);
+  EXPECT_EQ(solver.tree_size(), 1u);
+  for (const auto& st : solver.root_statistics()) {
+    EXPECT_EQ(st.visits, 0);
+  }
+  EXPECT_EQ(solver.plan().episodes, 50);
 }
 
 TEST(AbtSolver, ReplenishesByRejectionToThePosterior) {

@@ -115,24 +115,25 @@ class AbtSolver {
   BeliefStatus advance(Action a, const Observation& o) {
     check_action(a, "advance");
     const ObservationKey key = model_.observation_key(o);
-    const NodeId first = tree_.belief(0).first_action;
-    const NodeId child =
-        first == Tree::kNone ? Tree::kNone : tree_.find_child(first + static_cast<NodeId>(a), key);
     previous_root_.swap(root_particles_);
     root_particles_.clear();
-    if (child == Tree::kNone) {
-      tree_.clear(num_actions_);
-    } else {
-      tree_.copy_subtree(child, spare_, copy_queue_);
-      std::swap(tree_, spare_);
-      tree_.for_each_particle(0, [&](const State& s) { root_particles_.push_back(s); });
-      tree_.clear_particles(0);
-    }
+    descend(a, key, true);
     if (root_particles_.size() >= static_cast<std::size_t>(config_.particles)) {
       return BeliefStatus::kOk;
     }
     replenish(a, o, key);
     return root_particles_.empty() ? BeliefStatus::kEmpty : BeliefStatus::kReplenished;
+  }
+
+  // The real step with the caller's own posterior (e.g. a particle filter's): tree reuse as
+  // above, then `particles` become the root belief; no replenishment (the same as advance(a, o)
+  // followed by set_root_particles, without the wasted replenishment work). kEmpty if
+  // `particles` is empty, else kOk.
+  BeliefStatus advance(Action a, const Observation& o, std::vector<State> particles) {
+    check_action(a, "advance");
+    descend(a, model_.observation_key(o), false);
+    root_particles_ = std::move(particles);
+    return root_particles_.empty() ? BeliefStatus::kEmpty : BeliefStatus::kOk;
   }
 
   // Replaces the root belief (e.g. by a particle filter's posterior); the tree is kept.
@@ -180,6 +181,24 @@ class AbtSolver {
       throw core::Error(std::string("AbtSolver::") + where + ": action " + std::to_string(a) +
                         " is not in 0.." + std::to_string(num_actions_ - 1));
     }
+  }
+
+  // Makes the child of (root, a, key) the root (a fresh tree if there is none); with
+  // `take_particles`, its states are appended to root_particles_.
+  void descend(Action a, const ObservationKey& key, bool take_particles) {
+    const NodeId first = tree_.belief(0).first_action;
+    const NodeId child =
+        first == Tree::kNone ? Tree::kNone : tree_.find_child(first + static_cast<NodeId>(a), key);
+    if (child == Tree::kNone) {
+      tree_.clear(num_actions_);
+      return;
+    }
+    tree_.copy_subtree(child, spare_, copy_queue_);
+    std::swap(tree_, spare_);
+    if (take_particles) {
+      tree_.for_each_particle(0, [&](const State& s) { root_particles_.push_back(s); });
+    }
+    tree_.clear_particles(0);
   }
 
   bool legal(const State& s, Action a) const {
