@@ -57,7 +57,7 @@ TEST_P(RoundaboutSeed, YieldsSafelyAndReachesTheGoal) {
   std::filesystem::remove_all(run.dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(Seeds, RoundaboutSeed, ::testing::Range(1, 11));
+INSTANTIATE_TEST_SUITE_P(ClosedLoop, RoundaboutSeed, ::testing::Range(1, 11));
 
 class ThreewaySeed : public ::testing::TestWithParam<int> {};
 
@@ -69,7 +69,7 @@ TEST_P(ThreewaySeed, ReachesTheGoal) {
   std::filesystem::remove_all(run.dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(Seeds, ThreewaySeed, ::testing::Range(1, 6));
+INSTANTIATE_TEST_SUITE_P(ClosedLoop, ThreewaySeed, ::testing::Range(1, 6));
 
 class FourwaySeed : public ::testing::TestWithParam<int> {};
 
@@ -85,7 +85,7 @@ TEST_P(FourwaySeed, DoesNotCrash) {
   std::filesystem::remove_all(run.dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(Seeds, FourwaySeed, ::testing::Range(1, 6));
+INSTANTIATE_TEST_SUITE_P(ClosedLoop, FourwaySeed, ::testing::Range(1, 6));
 
 // The detectors can fail: an ego that holds its speed cuts the ring vehicles off.
 TEST(ConstantBaseline, CrashesOrForcesHardBrakesInMostSeeds) {
