@@ -74,6 +74,71 @@ class EgoTracker {
   double goal_m_;
 };
 
+// The rows of one planning step (see run_output.hpp), flushed.
+void write_step_rows(TrajectoryWriter& trajectory, const road::PathSet& paths,
+                     const model::Belief& belief, double time_s, const sumo::VehicleSnapshot& e,
+                     const std::vector<sumo::VehicleSnapshot>& others,
+                     const std::optional<Decision>& decision, std::optional<double> reward) {
+  TrajectoryRow ego_row;
+  ego_row.time_s = time_s;
+  ego_row.id = e.id;
+  ego_row.ego = true;
+  ego_row.x_m = e.centre_m.x();
+  ego_row.y_m = e.centre_m.y();
+  ego_row.heading_rad = e.heading_rad;
+  ego_row.speed_mps = e.speed_mps;
+  ego_row.reward = reward;
+  if (decision) {
+    ego_row.action_mps2 = decision->accel_mps2;
+    ego_row.plan_ms = decision->plan_ms;
+    ego_row.tracked = decision->tracked;
+  }
+  trajectory.write(ego_row);
+  const auto& tracked = belief.tracked_ids();
+  for (const auto& v : others) {
+    TrajectoryRow row;
+    row.time_s = time_s;
+    row.id = v.id;
+    row.x_m = v.centre_m.x();
+    row.y_m = v.centre_m.y();
+    row.heading_rad = v.heading_rad;
+    row.speed_mps = v.speed_mps;
+    if (std::find(tracked.begin(), tracked.end(), v.id) != tracked.end()) {
+      const auto probabilities = belief.intention_probabilities(v.id);
+      for (size_t k = 0; k < probabilities.size(); ++k) {
+        if (probabilities[k] > 0.0) {
+          row.intentions.emplace_back(paths.paths[k].id, probabilities[k]);
+        }
+      }
+    }
+    trajectory.write(row);
+  }
+  trajectory.flush();
+}
+
+std::vector<sumo::VehicleSnapshot> others_of(const std::vector<sumo::VehicleSnapshot>& all,
+                                             const std::string& ego) {
+  std::vector<sumo::VehicleSnapshot> out;
+  for (const auto& v : all) {
+    if (v.id != ego) {
+      out.push_back(v);
+    }
+  }
+  return out;
+}
+
+// Closes the world however the episode ends (errors included).
+class CloseOnExit {
+ public:
+  explicit CloseOnExit(sumo::World& world) : world_(world) {}
+  ~CloseOnExit() { world_.close(); }
+  CloseOnExit(const CloseOnExit&) = delete;
+  CloseOnExit& operator=(const CloseOnExit&) = delete;
+
+ private:
+  sumo::World& world_;
+};
+
 }  // namespace
 
 RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const RunOptions& options,
@@ -110,6 +175,7 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
   world_options.step_length_s = config.sumo_step_s;
   world_options.seed = seed;
   world.start(world_options);
+  const CloseOnExit close_world(world);
   const double dt_sumo = world.step_length_s();
   const int substeps = static_cast<int>(std::lround(config.planner.dt_s / dt_sumo));
   CROSSPLAN_ASSERT(substeps >= 1, "planning period shorter than a SUMO step");
@@ -118,7 +184,6 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
   std::optional<sumo::VehicleSnapshot> ego = world.vehicle(spec.ego);
   while (!ego) {
     if (world.time_s() >= spec.end_s) {
-      world.close();
       throw core::Error("ego '" + spec.ego + "' did not enter the simulation before end_s = " +
                         std::to_string(spec.end_s) + " s (" + spec.ini_file.string() + ")");
     }
@@ -140,55 +205,6 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
   const double ego_length = ego->length_m;
   const double v_start = ego->speed_mps;
 
-  auto others_of = [&](const std::vector<sumo::VehicleSnapshot>& all) {
-    std::vector<sumo::VehicleSnapshot> out;
-    for (const auto& v : all) {
-      if (v.id != spec.ego) {
-        out.push_back(v);
-      }
-    }
-    return out;
-  };
-  auto write_rows = [&](double time_s, const sumo::VehicleSnapshot& e,
-                        const std::vector<sumo::VehicleSnapshot>& others,
-                        const std::optional<Decision>& decision, std::optional<double> reward) {
-    TrajectoryRow ego_row;
-    ego_row.time_s = time_s;
-    ego_row.id = e.id;
-    ego_row.ego = true;
-    ego_row.x_m = e.centre_m.x();
-    ego_row.y_m = e.centre_m.y();
-    ego_row.heading_rad = e.heading_rad;
-    ego_row.speed_mps = e.speed_mps;
-    ego_row.reward = reward;
-    if (decision) {
-      ego_row.action_mps2 = decision->accel_mps2;
-      ego_row.plan_ms = decision->plan_ms;
-      ego_row.tracked = decision->tracked;
-    }
-    trajectory.write(ego_row);
-    const auto& tracked = controller.belief().tracked_ids();
-    for (const auto& v : others) {
-      TrajectoryRow row;
-      row.time_s = time_s;
-      row.id = v.id;
-      row.x_m = v.centre_m.x();
-      row.y_m = v.centre_m.y();
-      row.heading_rad = v.heading_rad;
-      row.speed_mps = v.speed_mps;
-      if (std::find(tracked.begin(), tracked.end(), v.id) != tracked.end()) {
-        const auto probabilities = controller.belief().intention_probabilities(v.id);
-        for (size_t k = 0; k < probabilities.size(); ++k) {
-          if (probabilities[k] > 0.0) {
-            row.intentions.emplace_back(area.paths.paths[k].id, probabilities[k]);
-          }
-        }
-      }
-      trajectory.write(row);
-    }
-    trajectory.flush();
-  };
-
   if (tracker.at_goal(ego_p, ego_length)) {
     outcome = Outcome::kGoal;  // spawned past the area: nothing to plan
     goal_time = t_start;
@@ -197,7 +213,7 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
     // --- observe, update, plan ---
     const double t_k = world.time_s();
     const sumo::VehicleSnapshot ego_k = *ego;
-    const std::vector<sumo::VehicleSnapshot> others_k = others_of(world.vehicles());
+    const std::vector<sumo::VehicleSnapshot> others_k = others_of(world.vehicles(), spec.ego);
     std::vector<model::VehicleMeasurement> measurements;
     measurements.reserve(others_k.size());
     for (const auto& v : others_k) {
@@ -241,7 +257,7 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
       ego_p = tracker.progress_m(*ego);
       const geometry::OrientedBox ego_box = box_of(*ego);
       std::vector<FoeSample> foes;
-      for (const auto& v : others_of(world.vehicles())) {
+      for (const auto& v : others_of(world.vehicles(), spec.ego)) {
         FoeSample foe{v.id, box_of(v), world.acceleration_mps2(v.id),
                       area.lanes.count(v.lane_id) > 0};
         if (geometry::overlaps(ego_box, foe.box)) {
@@ -269,14 +285,15 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
                           model.acceleration_reward(decision.accel_mps2) +
                           (step_crash ? -model_config.r_crash : 0.0);
     reward_sum += reward;
-    write_rows(t_k, ego_k, others_k, decision, reward);
+    write_step_rows(trajectory, area.paths, controller.belief(), t_k, ego_k, others_k, decision,
+                    reward);
     write_status(dir / "status.json", "running", world.time_s(), static_cast<int>(plan_ms.size()));
   }
   if (ego) {
-    write_rows(world.time_s(), *ego, others_of(world.vehicles()), std::nullopt, std::nullopt);
+    write_step_rows(trajectory, area.paths, controller.belief(), world.time_s(), *ego,
+                    others_of(world.vehicles(), spec.ego), std::nullopt, std::nullopt);
   }
   const double t_end = world.time_s();
-  world.close();
 
   RunSummary summary;
   summary.scenario = spec.name;
