@@ -127,10 +127,13 @@ IntersectionModel::IntersectionModel(const road::PathSet& paths, int ego_path, M
       throw core::Error("IntersectionModel: conflict between paths " + std::to_string(c.a) +
                         " and " + std::to_string(c.b) + " does not name two paths of the set");
     }
+    const double margin = config_.priority_margin_m;
+    const double b_margin = c.priority == road::Priority::kB ? margin : 0.0;
+    const double a_margin = c.priority == road::Priority::kA ? margin : 0.0;
     buckets[static_cast<std::size_t>(c.a * m + c.b)].push_back(
-        {c.kind, c.a_from_m, c.a_to_m, c.b_from_m, c.b_to_m});
+        {c.kind, c.a_from_m, c.a_to_m, c.b_from_m, c.b_to_m, b_margin});
     buckets[static_cast<std::size_t>(c.b * m + c.a)].push_back(
-        {c.kind, c.b_from_m, c.b_to_m, c.a_from_m, c.a_to_m});
+        {c.kind, c.b_from_m, c.b_to_m, c.a_from_m, c.a_to_m, a_margin});
   }
   relation_spans_.resize(buckets.size());
   for (std::size_t i = 0; i < buckets.size(); ++i) {
@@ -208,17 +211,27 @@ IntersectionModel::Lead IntersectionModel::find_lead(const Body* bodies, int cou
           break;
         }
         case road::ConflictKind::kMerge: {
+          bool ahead = false;
           if (o.p_m + o.half_length_m >= r->other_from_m &&
               o.p_m - o.half_length_m <= r->other_to_m) {
             const double projected = r->own_to_m - (r->other_to_m - o.p_m);
             if (projected > me.p_m) {
+              ahead = true;
               consider(projected - me.p_m - me.half_length_m - o.half_length_m, o.v_mps, who);
             }
+          }
+          // A priority vehicle at (or within the margin before) the merge, not ahead of i: i
+          // waits at the zone start.
+          if (r->other_margin_m > 0.0 && !ahead && front_m < r->own_from_m &&
+              o.p_m + o.half_length_m >= r->other_from_m - r->other_margin_m &&
+              o.p_m - o.half_length_m <= r->other_to_m) {
+            consider(r->own_from_m - front_m, 0.0, who);
           }
           break;
         }
         case road::ConflictKind::kCross: {
-          if (front_m < r->own_from_m && o.p_m + o.half_length_m >= r->other_from_m &&
+          if (front_m < r->own_from_m &&
+              o.p_m + o.half_length_m >= r->other_from_m - r->other_margin_m &&
               o.p_m - o.half_length_m <= r->other_to_m) {
             consider(r->own_from_m - front_m, 0.0, who);
           }

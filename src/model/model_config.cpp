@@ -88,6 +88,7 @@ constexpr DoubleField kDoubleFields[] = {
     {"others_a_max_mps2", &ModelConfig::others_a_max_mps2},
     {"others_a_min_mps2", &ModelConfig::others_a_min_mps2},
     {"others_emergency_decel_mps2", &ModelConfig::others_emergency_decel_mps2},
+    {"priority_margin_m", &ModelConfig::priority_margin_m},
     {"others_desired_speed_mps", &ModelConfig::others_desired_speed_mps},
     {"r_acc", &ModelConfig::r_acc},
     {"r_vel", &ModelConfig::r_vel},
@@ -162,6 +163,7 @@ void validate(const ModelConfig& c) {
     bad("others_a_min_mps2", c.others_a_min_mps2, "must be < 0 (a deceleration)");
   }
   require_positive("others_emergency_decel_mps2", c.others_emergency_decel_mps2);
+  require_non_negative("priority_margin_m", c.priority_margin_m);
   require_non_negative("others_desired_speed_mps", c.others_desired_speed_mps);
   require_non_negative("r_acc", c.r_acc);
   require_non_negative("r_vel", c.r_vel);

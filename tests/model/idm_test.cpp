@@ -89,6 +89,31 @@ TEST(LeadSearch, EgoIsNoLeadBeforeItEntersTheZone) {
   EXPECT_EQ(model.find_lead(s, 0).vehicle, IntersectionModel::kNone);
 }
 
+TEST(LeadSearch, PriorityVehicleJustBeforeTheZoneIsWaitedFor) {
+  // The ego drives path 1, which has priority over path 0 at the crossing (zone [98.4, 101.6]).
+  State s;
+  s.ego_p_m = 94.4;  // front at 96.9: 1.5 m before the zone, standing
+  s.num_others = 1;
+  s.others[0] = other(0, 80.0, 5.0);  // on the yielding path, front at 82.5
+  const IntersectionModel with_margin(testing::crossing_paths(), 1, quiet_config());
+  const auto lead = with_margin.find_lead(s, 0);
+  EXPECT_EQ(lead.vehicle, IntersectionModel::kEgo);
+  EXPECT_NEAR(lead.gap_m, 98.4 - 82.5, 1e-12);
+  EXPECT_EQ(lead.v_mps, 0.0);
+  s.ego_p_m = 92.8;  // front 3.1 m before the zone: beyond the 3 m margin
+  EXPECT_EQ(with_margin.find_lead(s, 0).vehicle, IntersectionModel::kNone);
+  // Margin 0: the DESIGN's pure occupancy rule.
+  ModelConfig pure = quiet_config();
+  pure.priority_margin_m = 0.0;
+  const IntersectionModel occupancy(testing::crossing_paths(), 1, pure);
+  s.ego_p_m = 94.4;
+  EXPECT_EQ(occupancy.find_lead(s, 0).vehicle, IntersectionModel::kNone);
+  // Without priority (the ego on path 0, the other on priority path 1) there is no margin.
+  const IntersectionModel no_priority(testing::crossing_paths(), 0, quiet_config());
+  s.others[0] = other(1, 80.0, 5.0);
+  EXPECT_EQ(no_priority.find_lead(s, 0).vehicle, IntersectionModel::kNone);
+}
+
 TEST(LeadSearch, SharedPartProjects) {
   const IntersectionModel model(testing::fork_paths(), 2, quiet_config());
   State s;

@@ -12,10 +12,16 @@
 //   - vehicles inside a kShare or kMerge zone of μ_i with their path, projected onto μ_i (share:
 //     aligned at the zone start, merge: aligned at the zone end) and ahead of i;
 //   - vehicles whose box occupies a kCross zone that i has not entered yet (front bumper before
-//     the zone start): a standing lead (v = 0) at the zone start.
+//     the zone start): a standing lead (v = 0) at the zone start. A vehicle whose path has
+//     priority over μ_i in the zone occupies it already when its box is within
+//     priority_margin_m before it (ModelConfig; 0 = occupancy only); the same holds at a kMerge
+//     zone for a priority vehicle within that margin or in the zone but not ahead of i.
 // The ego takes part like any other vehicle, so others ignore the ego until its box is inside a
-// zone they are about to enter (they do not yield to an approaching ego). Conflict priorities
-// play no part in the others' behaviour. A vehicle past the end of its path becomes inactive.
+// zone they are about to enter (they do not yield to an approaching ego), except that where the
+// ego has priority (e.g. it is on a roundabout's ring and they are entering) they also wait for
+// an ego standing or creeping within priority_margin_m of the zone: without that, an ego that
+// stopped just short of a merge waits for vehicles that in SUMO wait for it (a deadlock seen in
+// closed loop). A vehicle past the end of its path becomes inactive.
 //
 // Reward of a step (s, a) -> s': r_vel(v_des(p'_0), v'_0) + r_acc(a) + r_crash(s'). Crash (the
 // ego's box overlaps an active other's, checked crash_checks_per_step times within the step) and
@@ -132,6 +138,9 @@ class IntersectionModel {
     double own_to_m = 0.0;
     double other_from_m = 0.0;
     double other_to_m = 0.0;
+    // How far before other_from_m a vehicle on the other path already counts as occupying the
+    // zone for this one: priority_margin_m when the other path has priority here, else 0.
+    double other_margin_m = 0.0;
   };
   struct Span {
     std::uint32_t begin = 0;

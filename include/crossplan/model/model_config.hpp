@@ -36,6 +36,10 @@ struct ModelConfig {
   // The deterministic IDM term a_max ρ is floored at -others_emergency_decel_mps2 (SUMO's
   // default emergency deceleration): ρ is unbounded below when a gap closes.
   double others_emergency_decel_mps2 = 9.0;
+  // In a kCross or kMerge zone, a vehicle whose path has priority counts as occupying the zone
+  // for the yielding path's vehicles from this distance before it (m; 0 = only once inside, the
+  // DESIGN's pure occupancy rule). See intersection_model.hpp.
+  double priority_margin_m = 3.0;
   // IDM desired speed of the others; 0 = their path's speed limit from the path set.
   double others_desired_speed_mps = 0.0;
 
