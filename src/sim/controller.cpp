@@ -45,8 +45,9 @@ Decision Controller::decide(double ego_p_m, double ego_v_mps,
     const bool same_vehicles =
         last_ && last_->action >= 0 && belief_.tracked_ids() == last_tracked_;
     if (same_vehicles) {
-      solver_->advance(last_->action, belief_.observation());
-      solver_->set_root_particles(belief_.particles());
+      // Tree reuse with the filter's posterior as the new root belief (no replenishment by
+      // rejection, whose particles the posterior would replace anyway).
+      solver_->advance(last_->action, belief_.observation(), belief_.particles());
     } else {
       solver_->reset(belief_.particles());
       decision.tree_reset = true;
