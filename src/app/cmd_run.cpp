@@ -9,10 +9,10 @@
 
 #include "command.hpp"
 #include "crossplan/core/error.hpp"
+#include "crossplan/core/text.hpp"
 #include "crossplan/sim/episode.hpp"
 #include "crossplan/sim/run_config.hpp"
 #include "crossplan/sim/scenario.hpp"
-#include "crossplan/sim/text.hpp"
 #include "crossplan/sumo/world.hpp"
 
 namespace crossplan::app {
@@ -25,7 +25,7 @@ std::pair<std::string, std::string> split_assignment(const std::string& text) {
   if (eq == std::string::npos || eq == 0) {
     throw core::Error("--set " + text + ": expected key=value (e.g. planner.episodes=1000)");
   }
-  return {sim::trim(text.substr(0, eq)), sim::trim(text.substr(eq + 1))};
+  return {core::trim(text.substr(0, eq)), core::trim(text.substr(eq + 1))};
 }
 
 int run_run(const std::vector<std::string>& args) {
@@ -90,7 +90,7 @@ int run_run(const std::vector<std::string>& args) {
         "wrote %s\n",
         summary.scenario.c_str(), static_cast<unsigned long long>(summary.seed),
         sim::to_string(summary.outcome).c_str(), summary.planning_steps, summary.normalized_reward,
-        summary.min_gap_m ? sim::format_double(*summary.min_gap_m).c_str() : "-",
+        summary.min_gap_m ? core::format_double(*summary.min_gap_m).c_str() : "-",
         run_options.out_dir.string().c_str());
   }
   return 0;

@@ -1,13 +1,13 @@
 // ModelConfig text I/O and validation.
 #include "crossplan/model/model_config.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <functional>
 #include <string>
 
 #include "crossplan/core/error.hpp"
+#include "crossplan/core/text.hpp"
 
 namespace crossplan::model {
 namespace {
@@ -18,27 +18,14 @@ std::string key_name(std::string_view key) {
   return name;
 }
 
-// Shortest text that parses back to exactly the same double.
-std::string format_double(double value) {
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  return std::string(buffer, result.ptr);
-}
+using core::format_double;
 
 double parse_double(std::string_view key, std::string_view text) {
-  while (!text.empty() && text.front() == ' ') {
-    text.remove_prefix(1);
-  }
-  while (!text.empty() && text.back() == ' ') {
-    text.remove_suffix(1);
-  }
-  double value = 0.0;
-  const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (text.empty() || result.ec != std::errc() || result.ptr != text.data() + text.size() ||
-      !std::isfinite(value)) {
+  const std::optional<double> value = core::to_double(text);
+  if (!value) {
     throw core::Error(key_name(key) + " = '" + std::string(text) + "': not a finite number");
   }
-  return value;
+  return *value;
 }
 
 int parse_int(std::string_view key, std::string_view text) {

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "crossplan/core/error.hpp"
+#include "crossplan/core/text.hpp"
 
 namespace crossplan::road {
 namespace {
@@ -52,17 +53,11 @@ class Reader {
       return fallback;
     }
     const std::string text = a.as_string();
-    std::size_t used = 0;
-    double value = 0.0;
-    try {
-      value = std::stod(text, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != text.size() || !std::isfinite(value)) {
+    const std::optional<double> value = core::to_double(text);
+    if (!value) {
       fail(node, std::string("attribute '") + attribute + "' = '" + text + "' is not a number");
     }
-    return value;
+    return *value;
   }
 
   int integer(const pugi::xml_node& node, const char* attribute) const {
@@ -76,23 +71,21 @@ class Reader {
   std::vector<core::Vec2> shape(const pugi::xml_node& node) const {
     std::vector<core::Vec2> points;
     for (const std::string& pair : split_words(node.attribute("shape").as_string())) {
+      // "x,y" or "x,y,z" (z is ignored).
       const auto comma = pair.find(',');
-      double x = 0.0;
-      double y = 0.0;
-      bool ok = comma != std::string::npos;
-      if (ok) {
-        try {
-          x = std::stod(pair.substr(0, comma));
-          // A third coordinate (z) may follow.
-          y = std::stod(pair.substr(comma + 1));
-        } catch (const std::exception&) {
-          ok = false;
-        }
-      }
-      if (!ok || !std::isfinite(x) || !std::isfinite(y)) {
+      const auto second = comma == std::string::npos ? comma : pair.find(',', comma + 1);
+      const std::optional<double> x =
+          comma == std::string::npos ? std::nullopt : core::to_double(pair.substr(0, comma));
+      const std::optional<double> y =
+          comma == std::string::npos
+              ? std::nullopt
+              : core::to_double(pair.substr(comma + 1, second == std::string::npos
+                                                           ? std::string::npos
+                                                           : second - comma - 1));
+      if (!x || !y) {
         fail(node, "malformed shape point '" + pair + "'");
       }
-      points.emplace_back(x, y);
+      points.emplace_back(*x, *y);
     }
     return points;
   }

@@ -3,9 +3,16 @@
 #include <cmath>
 
 #include "crossplan/core/error.hpp"
-#include "crossplan/sim/text.hpp"
+#include "crossplan/core/text.hpp"
 
 namespace crossplan::sim {
+
+using core::format_double;
+using core::parse_double;
+using core::parse_int;
+using core::parse_uint64;
+using core::trim;
+
 namespace {
 
 std::string name_of(const std::string& key) {

@@ -1,9 +1,14 @@
 #include "crossplan/sim/run_config.hpp"
 
 #include "crossplan/core/error.hpp"
-#include "crossplan/sim/text.hpp"
+#include "crossplan/core/text.hpp"
 
 namespace crossplan::sim {
+
+using core::format_double;
+using core::parse_double;
+using core::trim;
+
 namespace {
 
 void validate_model(const model::ModelConfig& model, const PlannerConfig& planner) {

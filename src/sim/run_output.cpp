@@ -7,9 +7,12 @@
 #include <system_error>
 
 #include "crossplan/core/error.hpp"
-#include "crossplan/sim/text.hpp"
+#include "crossplan/core/text.hpp"
 
 namespace crossplan::sim {
+
+using core::format_double;
+
 namespace {
 
 nlohmann::ordered_json optional_number(const std::optional<double>& value) {

@@ -10,20 +10,13 @@
 #include <sstream>
 
 #include "crossplan/core/error.hpp"
+#include "crossplan/core/text.hpp"
 
 namespace crossplan::sim {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string trim(const std::string& text) {
-  const auto begin = text.find_first_not_of(" \t\r\n");
-  if (begin == std::string::npos) {
-    return "";
-  }
-  const auto end = text.find_last_not_of(" \t\r\n");
-  return text.substr(begin, end - begin + 1);
-}
+using core::trim;
 
 std::vector<std::string> split_list(const std::string& text, const std::string& separators) {
   std::vector<std::string> items;
@@ -43,17 +36,11 @@ std::vector<std::string> split_list(const std::string& text, const std::string& 
 }
 
 double parse_number(const std::string& text, const fs::path& file, const std::string& key) {
-  std::size_t used = 0;
-  double value = 0.0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !std::isfinite(value)) {
+  const std::optional<double> value = core::to_double(text);
+  if (!value) {
     throw core::Error(file.string() + ": [scenario] " + key + " = '" + text + "' is not a number");
   }
-  return value;
+  return *value;
 }
 
 fs::path existing_file(const fs::path& path, const std::string& what) {

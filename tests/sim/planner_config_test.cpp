@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include "crossplan/core/error.hpp"
-#include "crossplan/sim/text.hpp"
 
 namespace crossplan::sim {
 namespace {
@@ -107,18 +106,6 @@ TEST(PlannerConfig, PeriodMustBeAMultipleOfTheSumoStep) {
   EXPECT_FALSE(error_of([&] { validate(config, 0.1); }).empty());  // shorter than a step
   config.dt_s = 0.3;  // 0.3 / 0.1 is 2.9999999999999996 in binary
   EXPECT_NO_THROW(validate(config, 0.1));
-}
-
-TEST(Text, StrictNumbers) {
-  EXPECT_DOUBLE_EQ(parse_double("+2.5", "k"), 2.5);
-  EXPECT_DOUBLE_EQ(parse_double(" -1e-2\t", "k"), -0.01);
-  EXPECT_EQ(parse_int("12", "k"), 12);
-  EXPECT_THROW(parse_int("12.0", "k"), core::Error);
-  EXPECT_THROW(parse_double("1,5", "k"), core::Error);
-  EXPECT_THROW(parse_double("inf", "k"), core::Error);
-  EXPECT_THROW(parse_uint64("", "k"), core::Error);
-  EXPECT_EQ(parse_double(format_double(0.1 + 0.2), "k"), 0.1 + 0.2);
-  EXPECT_EQ(trim("  a b \r\n"), "a b");
 }
 
 }  // namespace

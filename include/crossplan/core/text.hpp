@@ -1,0 +1,28 @@
+#pragma once
+// Strict text-to-number conversions for settings and data files: after trimming blanks, the
+// whole text must be the number (an optional leading '+', no trailing characters, not empty,
+// finite). The to_* forms return nullopt on bad text, for callers that word their own error;
+// the parse_* forms throw core::Error "<what>: '<text>' is not a number" (resp. integer).
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace crossplan::core {
+
+std::optional<double> to_double(std::string_view text);
+std::optional<int> to_int(std::string_view text);
+std::optional<std::uint64_t> to_uint64(std::string_view text);
+
+double parse_double(std::string_view text, const std::string& what);
+int parse_int(std::string_view text, const std::string& what);
+std::uint64_t parse_uint64(std::string_view text, const std::string& what);
+
+// Shortest text that parses back to exactly the same double.
+std::string format_double(double value);
+
+// The text without leading and trailing blanks (spaces, tabs, CR, LF).
+std::string trim(std::string_view text);
+
+}  // namespace crossplan::core
