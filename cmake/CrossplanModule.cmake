@@ -3,6 +3,11 @@ function(crossplan_warnings target)
   get_target_property(type ${target} TYPE)
   if(NOT type STREQUAL "INTERFACE_LIBRARY")
     target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror)
+    if(CROSSPLAN_SANITIZE)
+      # GCC 12 reports false "may be used uninitialized" inside libstdc++ (<regex>,
+      # std::function) once ASan instruments it; the release build keeps it as an error.
+      target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+    endif()
   endif()
 endfunction()
 
