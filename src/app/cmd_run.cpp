@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,7 @@ int run_run(const std::vector<std::string>& args) {
   std::uint64_t seed = 1;
   std::vector<std::string> sets;
   std::string out_dir;
+  std::string world_kind = "libsumo";
   options.add_options()("help,h", "this help")(
       "seed", po::value(&seed)->default_value(1),
       "seed of SUMO, the measurement noise and the planner")(
@@ -40,7 +42,10 @@ int run_run(const std::vector<std::string>& args) {
       "override a setting, key=value (planner.dt_s, planner.episodes, model.r_crash, ...); "
       "repeatable")("out", po::value(&out_dir),
                     "output directory (default runs/<scenario>-seed<S>)")(
-      "quiet,q", "no progress line per planning step");
+      "quiet,q", "no progress line per planning step")(
+      "world", po::value(&world_kind)->default_value(world_kind),
+      "how SUMO is reached: libsumo (embedded) or libtraci (a sumo process over TraCI)")(
+      "gui", "watch the run in sumo-gui (implies --world libtraci; needs a display)");
   po::options_description hidden;
   std::string scenario_dir;
   hidden.add_options()("scenario", po::value(&scenario_dir));
@@ -82,7 +87,20 @@ int run_run(const std::vector<std::string>& args) {
       std::fflush(stdout);
     };
   }
-  auto world = sumo::make_libsumo_world();
+  const bool gui = vm.count("gui") > 0;
+  if (gui) {
+    world_kind = "libtraci";
+    run_options.sumo_binary = "sumo-gui";
+    run_options.sumo_extra_args = {"--start", "--quit-on-end"};
+  }
+  std::unique_ptr<sumo::World> world;
+  if (world_kind == "libsumo") {
+    world = sumo::make_libsumo_world();
+  } else if (world_kind == "libtraci") {
+    world = sumo::make_libtraci_world();
+  } else {
+    throw core::Error("--world " + world_kind + ": expected libsumo or libtraci");
+  }
   const sim::RunSummary summary = sim::run_episode(spec, config, run_options, *world);
   if (!quiet) {
     std::printf(

@@ -174,6 +174,8 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
   world_options.sumocfg = spec.sumocfg;
   world_options.step_length_s = config.sumo_step_s;
   world_options.seed = seed;
+  world_options.sumo_binary = options.sumo_binary;
+  world_options.extra_args = options.sumo_extra_args;
   world.start(world_options);
   const CloseOnExit close_world(world);
   const double dt_sumo = world.step_length_s();

@@ -108,6 +108,23 @@ TEST(ConstantBaseline, CrashesOrForcesHardBrakesInMostSeeds) {
   RecordProperty("crashes_seen_by_both", crashes_both);
 }
 
+// The remote port (a sumo process over TraCI, as used for sumo-gui) drives the same closed loop:
+// same seed, same decisions, so the same outcome at the same time as embedded libsumo.
+TEST(ClosedLoopWorlds, LibtraciRunMatchesLibsumo) {
+  const RunResult embedded = run_scenario("threeway", 2);
+  const RunResult remote = run_scenario("threeway", 2, {"--world", "libtraci"});
+  ASSERT_EQ(embedded.process.exit_status, 0) << embedded.process.err;
+  ASSERT_EQ(remote.process.exit_status, 0) << remote.process.err;
+  EXPECT_EQ(remote.summary["outcome"], embedded.summary["outcome"]) << describe(remote);
+  EXPECT_EQ(remote.summary["time_to_goal_s"], embedded.summary["time_to_goal_s"])
+      << describe(remote);
+  EXPECT_EQ(remote.summary["planning_steps"], embedded.summary["planning_steps"])
+      << describe(remote);
+  EXPECT_DOUBLE_EQ(remote.summary["normalized_reward"].get<double>(),
+                   embedded.summary["normalized_reward"].get<double>())
+      << describe(remote);
+}
+
 // Outputs: the summary's keys, and its figures recomputed from trajectory.csv.
 TEST(Outputs, SummaryIsConsistentWithTheTrajectory) {
   const RunResult run = run_scenario("threeway", 3);

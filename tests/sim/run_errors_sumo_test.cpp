@@ -38,6 +38,10 @@ void expect_error(const ProcessResult& r, const std::string& needle) {
   EXPECT_NE(r.err.find(needle), std::string::npos) << "want '" << needle << "' in: " << r.err;
 }
 
+TEST(RunErrors, UnknownWorldIsNamed) {
+  expect_error(run_dir(broken_copy("world", kGoodIni), {"--world", "carla"}), "--world carla");
+}
+
 TEST(RunErrors, MissingScenarioIni) {
   const auto dir = fresh_dir("missing_ini");
   expect_error(run_dir(dir), "scenario.ini");

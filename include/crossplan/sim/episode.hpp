@@ -15,6 +15,8 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <string>
+#include <vector>
 
 #include "crossplan/sim/run_config.hpp"
 #include "crossplan/sim/run_output.hpp"
@@ -37,6 +39,10 @@ struct RunOptions {
   std::uint64_t seed = 1;  // SUMO's seed, the measurement noise's, and (unless planner.seed) ABT's
   std::filesystem::path out_dir = "run";
   std::function<void(const StepReport&)> on_step;  // optional; called after each decision
+  // For a World that starts its own SUMO process (libtraci): the binary and extra SUMO options
+  // (e.g. "sumo-gui" with "--start", "--quit-on-end"). Ignored by embedded libsumo.
+  std::string sumo_binary = "sumo";
+  std::vector<std::string> sumo_extra_args;
 };
 
 // Runs one episode in `world` (started and closed here). Throws core::Error for bad input (net,
