@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <map>
 #include <sstream>
 
 #include "sim/support/run_binary.hpp"
@@ -38,6 +39,45 @@ std::string describe(const RunResult& run) {
   return run.process.err + (run.summary.is_null() ? "" : run.summary.dump());
 }
 
+// Yielding, read off the trajectories: the time the ego enters the ring (its centre comes within
+// `ring_radius_m` + 1.5 m of `centre`), where, and the time each other vehicle passes closest to
+// that entry point (only vehicles that come within 3 m of it).
+struct RingEntry {
+  double ego_time_s = -1.0;
+  std::map<std::string, double> foe_pass_time_s;
+};
+
+RingEntry ring_entry(const std::filesystem::path& trajectory, double centre_x, double centre_y,
+                     double ring_radius_m) {
+  const auto rows = read_csv(trajectory);
+  RingEntry entry;
+  double ex = 0.0;
+  double ey = 0.0;
+  for (const auto& r : rows) {
+    const double x = std::stod(r.at("x_m"));
+    const double y = std::stod(r.at("y_m"));
+    if (r.at("role") == "ego" && std::hypot(x - centre_x, y - centre_y) < ring_radius_m + 1.5) {
+      entry.ego_time_s = std::stod(r.at("time_s"));
+      ex = x;
+      ey = y;
+      break;
+    }
+  }
+  std::map<std::string, double> closest_m;
+  for (const auto& r : rows) {
+    if (r.at("role") == "ego" || entry.ego_time_s < 0.0) {
+      continue;
+    }
+    const double d = std::hypot(std::stod(r.at("x_m")) - ex, std::stod(r.at("y_m")) - ey);
+    const std::string& id = r.at("id");
+    if (d < 3.0 && (!closest_m.count(id) || d < closest_m[id])) {
+      closest_m[id] = d;
+      entry.foe_pass_time_s[id] = std::stod(r.at("time_s"));
+    }
+  }
+  return entry;
+}
+
 class RoundaboutSeed : public ::testing::TestWithParam<int> {};
 
 // Defaults: no crash (ours or SUMO's), no foe hard brake, goal reached, and the ego yielded to
@@ -54,6 +94,14 @@ TEST_P(RoundaboutSeed, YieldsSafelyAndReachesTheGoal) {
   EXPECT_LT(s["min_ego_speed_mps"].get<double>(), 5.0) << describe(run);
   // It did not cut them off: a clear gap to every vehicle throughout.
   EXPECT_GT(s["min_gap_m"].get<double>(), 2.0) << describe(run);
+  // It let both ring vehicles pass its entry before entering (sumo_scenarios/roundabout: ring of
+  // radius 20 m around (0, 0)); a constant-speed ego arrives between them.
+  const RingEntry entry = ring_entry(run.dir / "trajectory.csv", 0.0, 0.0, 20.0);
+  ASSERT_GT(entry.ego_time_s, 0.0) << "the ego never entered the ring";
+  EXPECT_EQ(entry.foe_pass_time_s.size(), 2u) << "ring vehicles passing the ego's entry";
+  for (const auto& [id, time_s] : entry.foe_pass_time_s) {
+    EXPECT_LT(time_s, entry.ego_time_s) << id << " passed the entry after the ego entered";
+  }
   std::filesystem::remove_all(run.dir);
 }
 
