@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "command_line.hpp"
 #include "crossplan/core/error.hpp"
 #include "crossplan/sim/scenario.hpp"
 #include "crossplan/sumo/world.hpp"
@@ -90,15 +91,7 @@ int run_bench_world(const std::vector<std::string>& args) {
       "repeat", po::value(&repeat)->default_value(repeat), "runs per world (median reported)")(
       "seconds", po::value(&seconds), "simulated seconds per run (default: the scenario's end_s)")(
       "seed", po::value(&seed)->default_value(seed), "SUMO seed");
-  po::options_description hidden;
-  hidden.add_options()("scenario", po::value(&scenario));
-  po::options_description all;
-  all.add(options).add(hidden);
-  po::positional_options_description positional;
-  positional.add("scenario", 1);
-  po::variables_map vm;
-  po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
-  po::notify(vm);
+  const po::variables_map vm = parse_with_positional(args, options, scenario);
   if (vm.count("help")) {
     std::cout << options << "\n";
     return 0;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "command_line.hpp"
 #include "crossplan/core/error.hpp"
 #include "crossplan/road/build.hpp"
 #include "crossplan/road/net.hpp"
@@ -160,16 +161,8 @@ int run_paths(const std::vector<std::string>& args) {
       "metres of the entry lane before the area")(
       "run-out", po::value(&build.run_out_m)->default_value(build.run_out_m),
       "metres of the exit lane after the area");
-  po::options_description hidden;
   std::string input;
-  hidden.add_options()("input", po::value(&input));
-  po::options_description all;
-  all.add(options).add(hidden);
-  po::positional_options_description positional;
-  positional.add("input", 1);
-  po::variables_map vm;
-  po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
-  po::notify(vm);
+  const po::variables_map vm = parse_with_positional(args, options, input);
   if (vm.count("help")) {
     std::cout << options
               << "\nNET_OR_SCENARIO_DIR: a .net.xml (then --junctions is required) or a scenario "

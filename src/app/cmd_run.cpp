@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "command_line.hpp"
 #include "crossplan/core/error.hpp"
 #include "crossplan/core/text.hpp"
 #include "crossplan/sim/episode.hpp"
@@ -46,16 +47,8 @@ int run_run(const std::vector<std::string>& args) {
       "world", po::value(&world_kind)->default_value(world_kind),
       "how SUMO is reached: libsumo (embedded) or libtraci (a sumo process over TraCI)")(
       "gui", "watch the run in sumo-gui (implies --world libtraci; needs a display)");
-  po::options_description hidden;
   std::string scenario_dir;
-  hidden.add_options()("scenario", po::value(&scenario_dir));
-  po::options_description all;
-  all.add(options).add(hidden);
-  po::positional_options_description positional;
-  positional.add("scenario", 1);
-  po::variables_map vm;
-  po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
-  po::notify(vm);
+  const po::variables_map vm = parse_with_positional(args, options, scenario_dir);
   if (vm.count("help")) {
     std::cout << options
               << "\nWrites DIR/summary.json, trajectory.csv, config.ini, paths.json "
