@@ -178,25 +178,7 @@ TEST(Outputs, SummaryIsConsistentWithTheTrajectory) {
   const RunResult run = run_scenario("threeway", 3);
   ASSERT_EQ(run.process.exit_status, 0) << run.process.err;
   const auto& s = run.summary;
-  const std::vector<std::string> keys = {"scenario",
-                                         "seed",
-                                         "dt_s",
-                                         "outcome",
-                                         "crashed",
-                                         "sumo_collisions",
-                                         "reached_goal",
-                                         "time_to_goal_s",
-                                         "normalized_reward",
-                                         "min_gap_m",
-                                         "foe_hard_brakes",
-                                         "max_foe_decel_mps2",
-                                         "min_ego_speed_mps",
-                                         "planning_steps",
-                                         "planning_ms_median",
-                                         "planning_ms_p95",
-                                         "planning_ms_max",
-                                         "realtime_factor",
-                                         "peak_rss_mb"};
+  const std::vector<std::string>& keys = issue_summary_keys();
   EXPECT_EQ(s.size(), keys.size());
   for (const auto& key : keys) {
     EXPECT_TRUE(s.contains(key)) << key;

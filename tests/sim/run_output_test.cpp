@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "sim/support/run_binary.hpp"
+
 // RoadPath has no default constructor (Path), and fields are being added: tests name the ones
 // they need.
 #pragma GCC diagnostic ignored "-Wmissing-field-initializers"
@@ -36,25 +38,7 @@ TEST(RunSummary, HasExactlyTheIssueKeysInOrder) {
   for (const auto& item : j.items()) {
     keys.push_back(item.key());
   }
-  const std::vector<std::string> expected = {"scenario",
-                                             "seed",
-                                             "dt_s",
-                                             "outcome",
-                                             "crashed",
-                                             "sumo_collisions",
-                                             "reached_goal",
-                                             "time_to_goal_s",
-                                             "normalized_reward",
-                                             "min_gap_m",
-                                             "foe_hard_brakes",
-                                             "max_foe_decel_mps2",
-                                             "min_ego_speed_mps",
-                                             "planning_steps",
-                                             "planning_ms_median",
-                                             "planning_ms_p95",
-                                             "planning_ms_max",
-                                             "realtime_factor",
-                                             "peak_rss_mb"};
+  const std::vector<std::string>& expected = testing::issue_summary_keys();
   EXPECT_EQ(keys, expected);
   EXPECT_EQ(j["outcome"], "ego_lost");
   EXPECT_TRUE(j["time_to_goal_s"].is_null());

@@ -98,4 +98,27 @@ std::vector<std::map<std::string, std::string>> read_csv(const std::filesystem::
   return rows;
 }
 
+const std::vector<std::string>& issue_summary_keys() {
+  static const std::vector<std::string> keys = {"scenario",
+                                                "seed",
+                                                "dt_s",
+                                                "outcome",
+                                                "crashed",
+                                                "sumo_collisions",
+                                                "reached_goal",
+                                                "time_to_goal_s",
+                                                "normalized_reward",
+                                                "min_gap_m",
+                                                "foe_hard_brakes",
+                                                "max_foe_decel_mps2",
+                                                "min_ego_speed_mps",
+                                                "planning_steps",
+                                                "planning_ms_median",
+                                                "planning_ms_p95",
+                                                "planning_ms_max",
+                                                "realtime_factor",
+                                                "peak_rss_mb"};
+  return keys;
+}
+
 }  // namespace crossplan::sim::testing

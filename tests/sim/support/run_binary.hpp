@@ -29,6 +29,10 @@ std::filesystem::path fresh_dir(const std::string& name);
 // A bundled scenario directory, sumo_scenarios/<name>.
 std::filesystem::path scenario_dir(const std::string& name);
 
+// The keys of summary.json, in order, as issue 5 lists them (the tests' oracle; deliberately not
+// taken from the production code).
+const std::vector<std::string>& issue_summary_keys();
+
 // trajectory.csv as rows of column name -> text.
 std::vector<std::map<std::string, std::string>> read_csv(const std::filesystem::path& path);
 
