@@ -14,8 +14,10 @@
 #include <algorithm>
 #include <atomic>
 #include <charconv>
+#include <chrono>
 #include <cmath>
 #include <string>
+#include <thread>
 #include <unordered_map>
 #include <unordered_set>
 #include <utility>
@@ -177,6 +179,14 @@ class ApiWorld final : public World {
       sumo_stderr.finish();
     } catch (const std::exception& e) {
       std::string message = e.what();
+      if constexpr (kRemote) {
+        // A sumo child that fails to load may drop the TraCI connection before it prints why:
+        // give it a moment (bounded) to write its message.
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+        while (sumo_stderr.peek().empty() && std::chrono::steady_clock::now() < deadline) {
+          std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        }
+      }
       std::string printed = without_connection_retries(sumo_stdout.finish());
       const std::string printed_stderr = sumo_stderr.finish();
       printed += (printed.empty() || printed_stderr.empty() ? "" : "\n") + printed_stderr;

@@ -63,4 +63,19 @@ std::string OutputCapture::finish() {
   return text_;
 }
 
+std::string OutputCapture::peek() const {
+  std::string text;
+  if (saved_fd_ < 0) {
+    return text;
+  }
+  char buffer[4096];
+  off_t offset = 0;
+  ssize_t n = 0;
+  while ((n = ::pread(file_fd_, buffer, sizeof buffer, offset)) > 0) {
+    text.append(buffer, static_cast<std::size_t>(n));
+    offset += n;
+  }
+  return text;
+}
+
 }  // namespace crossplan::sumo::detail

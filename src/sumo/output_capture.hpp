@@ -21,6 +21,9 @@ class OutputCapture {
   // Restores the descriptor and returns everything captured (trailing whitespace removed).
   std::string finish();
 
+  // What has been captured so far, while capturing (empty after finish()).
+  std::string peek() const;
+
  private:
   int fd_;
   int saved_fd_ = -1;
