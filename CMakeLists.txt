@@ -17,6 +17,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(SUMO REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(ZLIB REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PUGIXML REQUIRED IMPORTED_TARGET pugixml)
 if(CROSSPLAN_TESTS)
@@ -36,7 +37,7 @@ set(CROSSPLAN_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The proje
 include(cmake/CrossplanModule.cmake)
 
 # Modules, lowest first; dependencies point downwards only.
-crossplan_module(core DEPS Eigen3::Eigen)
+crossplan_module(core DEPS Eigen3::Eigen ZLIB::ZLIB)
 crossplan_module(geometry DEPS crossplan::core)
 crossplan_module(pomdp DEPS crossplan::core)
 crossplan_module(road DEPS crossplan::geometry PkgConfig::PUGIXML)

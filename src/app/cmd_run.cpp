@@ -1,5 +1,6 @@
-// `crossplan run SCENARIO_DIR [--seed S] [--set key=value ...] [--out DIR] [--quiet]`: one closed
-// loop with SUMO (issue 5). Exit 0 when the run completed, whatever its outcome.
+// `crossplan run SCENARIO_DIR [--seed S] [--set key=value ...] [--out DIR] [--quiet]` or
+// `crossplan run --sumocfg FILE --ego ID [--junctions IDS] ...`: one closed loop with SUMO
+// (issues 5, 9). Exit 0 when the run completed, whatever its outcome.
 #include <boost/program_options.hpp>
 #include <cstdio>
 #include <filesystem>
@@ -31,7 +32,12 @@ std::pair<std::string, std::string> split_assignment(const std::string& text) {
 }
 
 int run_run(const std::vector<std::string>& args) {
-  po::options_description options("crossplan run SCENARIO_DIR [options]");
+  po::options_description options(
+      "crossplan run SCENARIO_DIR [options]\n"
+      "crossplan run --sumocfg FILE --ego VEHICLE_ID [--junctions IDS] [options]");
+  std::string sumocfg;
+  std::string ego;
+  std::string junctions;
   std::uint64_t seed = 1;
   std::vector<std::string> sets;
   std::string out_dir;
@@ -46,7 +52,14 @@ int run_run(const std::vector<std::string>& args) {
       "quiet,q", "no progress line per planning step")(
       "world", po::value(&world_kind)->default_value(world_kind),
       "how SUMO is reached: libsumo (embedded) or libtraci (a sumo process over TraCI)")(
-      "gui", "watch the run in sumo-gui (implies --world libtraci; needs a display)");
+      "gui", "watch the run in sumo-gui (implies --world libtraci; needs a display)")(
+      "sumocfg", po::value(&sumocfg), "run this SUMO configuration (no scenario.ini needed)")(
+      "ego", po::value(&ego),
+      "the vehicle crossplan drives: a <vehicle>, <trip> or <flow> vehicle (id f.N)")(
+      "junctions", po::value(&junctions),
+      "the area's junction ids, comma-separated (default: the first junction on the ego's "
+      "route where it must yield)")(
+      "continue", "after the goal, let SUMO drive the ego on to the end of the scenario");
   std::string scenario_dir;
   const po::variables_map vm = parse_with_positional(args, options, scenario_dir);
   if (vm.count("help")) {
@@ -55,11 +68,23 @@ int run_run(const std::vector<std::string>& args) {
                  "and status.json; tools/plot_run DIR draws the run.\n";
     return 0;
   }
-  if (scenario_dir.empty()) {
-    throw core::Error("missing SCENARIO_DIR (e.g. crossplan run sumo_scenarios/roundabout)");
+  if (scenario_dir.empty() && sumocfg.empty()) {
+    throw core::Error(
+        "missing SCENARIO_DIR or --sumocfg FILE --ego ID (e.g. crossplan run "
+        "sumo_scenarios/roundabout)");
   }
-
-  const sim::ScenarioSpec spec = sim::read_scenario(scenario_dir);
+  if (!scenario_dir.empty() && !sumocfg.empty()) {
+    throw core::Error("give either SCENARIO_DIR or --sumocfg, not both");
+  }
+  sim::ScenarioSpec spec =
+      sumocfg.empty() ? sim::read_scenario(scenario_dir)
+                      : sim::scenario_from_sumocfg(sumocfg, ego, sim::split_ids(junctions));
+  if (!ego.empty()) {
+    spec.ego = ego;  // overrides the scenario.ini's
+  }
+  if (vm.count("junctions")) {
+    spec.junctions = sim::split_ids(junctions);
+  }
   std::vector<std::pair<std::string, std::string>> overrides;
   for (const auto& text : sets) {
     overrides.push_back(split_assignment(text));
@@ -68,9 +93,11 @@ int run_run(const std::vector<std::string>& args) {
 
   sim::RunOptions run_options;
   run_options.seed = seed;
+  const std::string run_name =
+      spec.name + (sumocfg.empty() ? "" : "-" + spec.ego) + "-seed" + std::to_string(seed);
   run_options.out_dir =
-      out_dir.empty() ? std::filesystem::path("runs") / (spec.name + "-seed" + std::to_string(seed))
-                      : std::filesystem::path(out_dir);
+      out_dir.empty() ? std::filesystem::path("runs") / run_name : std::filesystem::path(out_dir);
+  run_options.continue_after_goal = vm.count("continue") > 0;
   const bool quiet = vm.count("quiet") > 0;
   if (!quiet) {
     run_options.on_step = [](const sim::StepReport& r) {

@@ -10,25 +10,40 @@ bool signalized(const std::string& type) {
   return type.rfind("traffic_light", 0) == 0 || type == "rail_signal" || type == "rail_crossing";
 }
 
-bool has_any_bit(const std::string& bits) {
-  return bits.find('1') != std::string::npos;
-}
-
-// Must a vehicle taking this connection yield to someone there?
-bool must_yield(const Junction& junction, const Connection& connection) {
-  const Request* request = nullptr;
-  if (connection.link_index >= 0 &&
-      connection.link_index < static_cast<int>(junction.requests.size())) {
-    request = &junction.requests[static_cast<size_t>(connection.link_index)];
+// Must a vehicle taking this connection yield to other vehicles there? Only the junction's
+// vehicle links count (indices below junction.links.size()); a pedestrian crossing's links come
+// after them in the <request> rows, and a turn that only yields to pedestrians is no area.
+bool yields_to_vehicles(const Junction& junction, const Connection& connection) {
+  if (connection.link_index < 0 ||
+      connection.link_index >= static_cast<int>(junction.requests.size())) {
+    return false;
   }
-  const bool has_foes = request != nullptr && has_any_bit(request->foes);
-  const bool yields = request != nullptr && has_any_bit(request->response);
-  static const std::string kMinorStates = "m=swZ";
-  const bool minor_state = kMinorStates.find(connection.state) != std::string::npos;
-  return has_foes && (yields || minor_state);
+  const Request& request = junction.requests[static_cast<size_t>(connection.link_index)];
+  // A stop sign (s) or all-way stop (w) makes every vehicle foe count; otherwise the response
+  // bits say whom it yields to (state m alone may come from a crossing's pedestrians).
+  const bool stop = connection.state == 's' || connection.state == 'w';
+  for (int k = 0; k < static_cast<int>(junction.links.size()); ++k) {
+    if (Request::bit(request.response, k) || (stop && Request::bit(request.foes, k))) {
+      return true;
+    }
+  }
+  return false;
 }
 
 }  // namespace
+
+std::vector<std::string> route_junctions(const Net& net,
+                                         const std::vector<std::string>& route_edges) {
+  std::vector<std::string> junctions;
+  for (size_t i = 0; i + 1 < route_edges.size(); ++i) {
+    if (!net.has_edge(route_edges[i])) {
+      throw core::Error(net.file.string() + ": route edge '" + route_edges[i] +
+                        "' is not in the net");
+    }
+    junctions.push_back(net.edge(route_edges[i]).to);
+  }
+  return junctions;
+}
 
 std::vector<std::string> default_area(const Net& net, const std::vector<std::string>& route_edges) {
   for (const std::string& id : route_edges) {
@@ -36,6 +51,7 @@ std::vector<std::string> default_area(const Net& net, const std::vector<std::str
       throw core::Error(net.file.string() + ": route edge '" + id + "' is not in the net");
     }
   }
+  std::string crossed;  // "J (type), ..." for the error below
   for (size_t i = 0; i + 1 < route_edges.size(); ++i) {
     const Edge& from = net.edge(route_edges[i]);
     const std::string& to = route_edges[i + 1];
@@ -49,7 +65,7 @@ std::vector<std::string> default_area(const Net& net, const std::vector<std::str
           continue;
         }
         connected = true;
-        yields = yields || (!signalized(junction.type) && must_yield(junction, connection));
+        yields = yields || (!signalized(junction.type) && yields_to_vehicles(junction, connection));
       }
     }
     if (!connected) {
@@ -62,13 +78,12 @@ std::vector<std::string> default_area(const Net& net, const std::vector<std::str
       }
       return {junction.id};
     }
+    crossed += (crossed.empty() ? "" : ", ") + junction.id + " (" + junction.type + ")";
   }
-  std::string route;
-  for (const std::string& id : route_edges) {
-    route += (route.empty() ? "" : " ") + id;
-  }
-  throw core::Error(net.file.string() + ": no unsignalized junction where the route must yield (" +
-                    route + ")");
+  throw core::Error(net.file.string() +
+                    ": no unsignalized junction where the route must yield to other vehicles; "
+                    "it crosses " +
+                    (crossed.empty() ? std::string("no junction") : crossed));
 }
 
 }  // namespace crossplan::road

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "crossplan/core/error.hpp"
+#include "crossplan/core/file.hpp"
 #include "crossplan/core/text.hpp"
 
 namespace crossplan::road {
@@ -163,7 +164,8 @@ Net read_net(const std::filesystem::path& file) {
     throw core::Error("net file '" + file.string() + "' does not exist");
   }
   pugi::xml_document doc;
-  const pugi::xml_parse_result parsed = doc.load_file(file.c_str());
+  const std::string text = core::read_file(file);  // plain or gzipped
+  const pugi::xml_parse_result parsed = doc.load_buffer(text.data(), text.size());
   if (!parsed) {
     throw core::Error(file.string() + ": malformed XML at byte " + std::to_string(parsed.offset) +
                       ": " + parsed.description());

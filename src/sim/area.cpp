@@ -66,30 +66,95 @@ int find_route_path(const road::PathSet& paths, const std::vector<std::string>& 
 }  // namespace crossplan::sim
 
 namespace crossplan::sim {
+namespace {
 
-Area build_area(const ScenarioSpec& spec, const std::vector<std::string>& route_edges) {
-  const road::Net net = road::read_net(spec.net_file);
-  std::vector<std::string> junctions = spec.junctions;
+// The named junctions that lie on the route; core::Error when none does.
+void require_on_route(const road::Net& net, const std::vector<std::string>& junctions,
+                      const std::string& ego, const std::vector<std::string>& route_edges,
+                      const std::string& context) {
+  const std::vector<std::string> crossed = road::route_junctions(net, route_edges);
+  for (const std::string& j : junctions) {
+    if (std::find(crossed.begin(), crossed.end(), j) != crossed.end()) {
+      return;
+    }
+  }
+  throw core::Error(context + ": junctions " + join(junctions, ",") +
+                    ": none lies on the route of ego '" + ego + "' (it crosses " +
+                    (crossed.empty() ? std::string("no junction") : join(crossed, ", ")) + ")");
+}
+
+}  // namespace
+
+Area build_area(const road::Net& net, const std::vector<std::string>& named_junctions,
+                const std::string& ego, const std::vector<std::string>& route_edges,
+                const std::string& context, const std::string& ego_lane) {
+  std::vector<std::string> junctions = named_junctions;
   if (junctions.empty()) {
-    junctions = road::default_area(net, route_edges);
+    try {
+      junctions = road::default_area(net, route_edges);
+    } catch (const core::Error& e) {
+      throw core::Error(context + ": ego '" + ego + "': " + e.what());
+    }
+  } else {
+    for (const std::string& j : junctions) {
+      if (!net.junction_index.contains(j)) {
+        throw core::Error(context + ": junction '" + j + "' is not in " + net.file.string());
+      }
+    }
+    require_on_route(net, junctions, ego, route_edges, context);
   }
   Area area;
   try {
     area.paths = road::build_path_set(net, junctions);
   } catch (const core::Error& e) {
-    throw core::Error(spec.ini_file.string() + ": junctions " + join(junctions, ",") + " in " +
-                      spec.net_file.string() + ": " + e.what());
+    throw core::Error(context + ": junctions " + join(junctions, ",") + " in " + net.file.string() +
+                      ": " + e.what());
   }
-  area.ego_path = find_route_path(area.paths, route_edges);
+  area.ego_path = find_route_path(area.paths, route_edges, ego_lane);
   if (area.ego_path < 0) {
-    throw core::Error(spec.ini_file.string() + ": no path through the area " +
-                      join(junctions, ",") + " follows the route of ego '" + spec.ego + "' (" +
-                      join(route_edges, " ") + ")");
+    throw core::Error(context + ": no path through the area " + join(junctions, ",") +
+                      " follows the route of ego '" + ego + "' (" + join(route_edges, " ") + ")");
   }
-  for (const auto& path : area.paths.paths) {
+  for (size_t i = 0; i < area.paths.paths.size(); ++i) {
+    const auto& path = area.paths.paths[i];
     area.lanes.insert(path.lanes.begin(), path.lanes.end());
+    area.entry_lane_length_m.push_back(net.lane(path.lanes.front()).length_m);
+    if (follows_route(path, route_edges)) {
+      area.route_paths.push_back(static_cast<int>(i));
+    }
+  }
+  for (const std::string& j : junctions) {
+    area.centre_m += net.junction(j).position / static_cast<double>(junctions.size());
+  }
+  for (const std::string& j : junctions) {
+    area.radius_m = std::max(area.radius_m, (net.junction(j).position - area.centre_m).norm());
   }
   return area;
+}
+
+Area build_area(const ScenarioSpec& spec, const std::vector<std::string>& route_edges) {
+  return build_area(road::read_net(spec.net_file), spec.junctions, spec.ego, route_edges,
+                    spec.ini_file.string());
+}
+
+double tracking_range_m(const Area& area) {
+  constexpr double kHeadwayS = 2.0;
+  constexpr double kDecelMps2 = 2.0;
+  constexpr double kMinimumM = 60.0;
+  double v_max = 0.0;
+  for (const auto& path : area.paths.paths) {
+    v_max = std::max(v_max, path.speed_limit_mps);
+  }
+  return std::max(kMinimumM, v_max * kHeadwayS + v_max * v_max / (2.0 * kDecelMps2));
+}
+
+int path_for_lane(const Area& area, const std::string& lane, int current) {
+  for (const int i : area.route_paths) {
+    if (area.paths.paths[static_cast<size_t>(i)].lanes.front() == lane) {
+      return i;
+    }
+  }
+  return current;
 }
 
 }  // namespace crossplan::sim

@@ -44,9 +44,18 @@ void apply_setting(RunConfig& target, const std::string& raw_key, const std::str
     if (!(config.sumo_step_s > 0.0 && config.sumo_step_s <= 1.0)) {
       throw core::Error(key + ": must be in (0, 1] s, got " + trim(value));
     }
+  } else if (key == "run.handover_m" && trim(value) == "auto") {
+    config.handover_m.reset();
+  } else if (key == "run.handover_m" || key == "run.stuck_s") {
+    const double v = parse_double(value, key);
+    if (!(v > 0.0)) {
+      throw core::Error(key + ": must be > 0, got " + trim(value));
+    }
+    (key == "run.stuck_s" ? config.stuck_s : config.handover_m.emplace()) = v;
   } else {
     throw core::Error("unknown setting '" + key +
-                      "' (settings are planner.<key>, model.<key> or run.sumo_step_s; see "
+                      "' (settings are planner.<key>, model.<key> or run.<key> (sumo_step_s, "
+                      "handover_m, stuck_s); see "
                       "config.ini of a run)");
   }
   target = config;
@@ -100,6 +109,8 @@ std::vector<std::pair<std::string, std::string>> effective_settings(const Scenar
       {"scenario.end_s", format_double(spec.end_s)},
       {"run.seed", std::to_string(seed)},
       {"run.sumo_step_s", format_double(config.sumo_step_s)},
+      {"run.handover_m", config.handover_m ? format_double(*config.handover_m) : "auto"},
+      {"run.stuck_s", format_double(config.stuck_s)},
   };
   PlannerConfig planner = config.planner;
   planner.seed = solver_seed(config.planner, seed);

@@ -39,6 +39,8 @@ std::string to_string(Outcome outcome) {
       return "timeout";
     case Outcome::kEgoLost:
       return "ego_lost";
+    case Outcome::kEgoStuck:
+      return "ego_stuck";
   }
   return "unknown";
 }
@@ -64,6 +66,8 @@ nlohmann::ordered_json to_json(const RunSummary& s) {
   j["planning_ms_max"] = s.planning_ms_max;
   j["realtime_factor"] = s.realtime_factor;
   j["peak_rss_mb"] = s.peak_rss_mb;
+  j["handover_time_s"] = s.handover_time_s;
+  j["startup_s"] = s.startup_s;
   return j;
 }
 

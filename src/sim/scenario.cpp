@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "crossplan/core/error.hpp"
+#include "crossplan/core/file.hpp"
 #include "crossplan/core/text.hpp"
 
 namespace crossplan::sim {
@@ -53,7 +54,8 @@ fs::path existing_file(const fs::path& path, const std::string& what) {
 
 pugi::xml_document load_xml(const fs::path& file) {
   pugi::xml_document doc;
-  const pugi::xml_parse_result result = doc.load_file(file.c_str());
+  const std::string text = core::read_file(file);  // plain or gzipped
+  const pugi::xml_parse_result result = doc.load_buffer(text.data(), text.size());
   if (!result) {
     throw core::Error(file.string() + ": malformed XML at byte " + std::to_string(result.offset) +
                       ": " + result.description());
@@ -163,6 +165,25 @@ ScenarioSpec read_scenario(const fs::path& dir_or_ini) {
   }
   read_sumocfg(spec);
   return spec;
+}
+
+ScenarioSpec scenario_from_sumocfg(const fs::path& sumocfg, const std::string& ego,
+                                   const std::vector<std::string>& junctions) {
+  ScenarioSpec spec;
+  spec.sumocfg = existing_file(sumocfg, "sumocfg");
+  spec.dir = spec.sumocfg.parent_path();
+  spec.name = spec.dir.filename().string();
+  spec.ego = trim(ego);
+  if (spec.ego.empty()) {
+    throw core::Error("no ego vehicle given (--ego ID) for " + spec.sumocfg.string());
+  }
+  spec.junctions = junctions;
+  read_sumocfg(spec);
+  return spec;
+}
+
+std::vector<std::string> split_ids(const std::string& text) {
+  return split_list(text, ", ");
 }
 
 std::vector<std::string> ego_route_edges(const ScenarioSpec& spec) {

@@ -16,6 +16,7 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <thread>
 #include <unordered_map>
@@ -240,6 +241,7 @@ class ApiWorld final : public World {
       }
       teleported_ = Simulation::getStartingTeleportIDList();
       arrived_ = Simulation::getArrivedIDList();
+      departed_ = Simulation::getDepartedIDList();
       refresh();
     });
   }
@@ -252,9 +254,21 @@ class ApiWorld final : public World {
     std::vector<VehicleSnapshot> result;
     result.reserve(ids_.size());
     for (const auto& id : ids_) {
+      if (view_radius_m_ && !in_view(id)) {
+        continue;
+      }
       result.push_back(snapshot(id));
     }
     return result;
+  }
+
+  void set_view(core::Vec2 centre_m, double radius_m) override {
+    if (!std::isfinite(radius_m) || radius_m < 0.0 || !centre_m.allFinite()) {
+      throw core::Error("sumo: set_view: radius " + format_number(radius_m) +
+                        " m must be finite and >= 0, the centre finite");
+    }
+    view_centre_m_ = centre_m;
+    view_radius_m_ = radius_m;
   }
 
   std::optional<VehicleSnapshot> vehicle(const std::string& id) const override {
@@ -268,6 +282,35 @@ class ApiWorld final : public World {
   std::vector<CollisionReport> collisions() const override { return collisions_; }
   std::vector<std::string> teleported() const override { return teleported_; }
   std::vector<std::string> arrived() const override { return arrived_; }
+  std::vector<std::string> departed() const override { return departed_; }
+
+  std::optional<double> end_time_s() const override {
+    require_running("end_time_s");
+    const double end = call("end_time_s", [&] {
+      activate();
+      return Simulation::getEndTime();
+    });
+    return end < 0.0 ? std::nullopt : std::optional<double>(end);
+  }
+
+  int expected_vehicles() const override {
+    require_running("expected_vehicles");
+    return call("expected_vehicles", [&] {
+      activate();
+      return Simulation::getMinExpectedNumber();
+    });
+  }
+
+  std::optional<double> driving_distance_m(const std::string& id, const std::string& edge,
+                                           double pos_m) const override {
+    require_vehicle("driving_distance_m", id);
+    const double d = call("driving_distance_m", [&] {
+      activate();
+      return Vehicle::getDrivingDistance(id, edge, pos_m);
+    });
+    // SUMO answers INVALID_DOUBLE_VALUE (a large negative number) when the place is not ahead.
+    return d < -1e6 ? std::nullopt : std::optional<double>(d);
+  }
 
   std::vector<std::string> route_edges(const std::string& id) const override {
     require_vehicle("route_edges", id);
@@ -277,13 +320,31 @@ class ApiWorld final : public World {
     });
   }
 
-  void take_control(const std::string& id) override {
+  void take_control(const std::string& id, LaneChanges lanes) override {
     require_vehicle("take_control", id);
     call("take_control", [&] {
       activate();
+      if (sumo_modes_.count(id) == 0) {
+        sumo_modes_[id] = {Vehicle::getSpeedMode(id), Vehicle::getLaneChangeMode(id)};
+      }
       Vehicle::setSpeedMode(id, 32);
-      Vehicle::setLaneChangeMode(id, 0);
+      Vehicle::setLaneChangeMode(id, lanes == LaneChanges::kStrategic ? 513 : 0);
     });
+  }
+
+  void release_control(const std::string& id) override {
+    require_vehicle("release_control", id);
+    const auto it = sumo_modes_.find(id);
+    if (it == sumo_modes_.end()) {
+      throw core::Error("sumo: release_control: vehicle '" + id + "' is not under control");
+    }
+    call("release_control", [&] {
+      activate();
+      Vehicle::setSpeed(id, -1.0);
+      Vehicle::setSpeedMode(id, it->second.first);
+      Vehicle::setLaneChangeMode(id, it->second.second);
+    });
+    sumo_modes_.erase(it);
   }
 
   void set_speed(const std::string& id, double speed_mps) override {
@@ -316,6 +377,9 @@ class ApiWorld final : public World {
     collisions_.clear();
     teleported_.clear();
     arrived_.clear();
+    departed_.clear();
+    sumo_modes_.clear();
+    view_radius_m_.reset();
     if (was_running) {
       try {
         call("close", [&] {
@@ -455,6 +519,25 @@ class ApiWorld final : public World {
     return v;
   }
 
+  // Whether the vehicle's centre is within the view (the centre from its front bumper).
+  bool in_view(const std::string& id) const {
+    if constexpr (kRemote) {
+      return (remote_.at(id).snapshot.centre_m - view_centre_m_).norm() <= *view_radius_m_;
+    } else {
+      return call("vehicle '" + id + "'", [&] {
+        const libsumo::TraCIPosition front = Vehicle::getPosition(id);
+        // The centre is within half a length of the front: test the front against a radius
+        // enlarged by the vehicle's length, then the exact centre.
+        const core::Vec2 f(front.x, front.y);
+        const double length = Vehicle::getLength(id);
+        if ((f - view_centre_m_).norm() > *view_radius_m_ + length) {
+          return false;
+        }
+        return (snapshot(id).centre_m - view_centre_m_).norm() <= *view_radius_m_;
+      });
+    }
+  }
+
   VehicleSnapshot snapshot(const std::string& id) const {
     if constexpr (kRemote) {
       return remote_.at(id).snapshot;
@@ -480,6 +563,10 @@ class ApiWorld final : public World {
   std::vector<CollisionReport> collisions_;
   std::vector<std::string> teleported_;
   std::vector<std::string> arrived_;
+  std::vector<std::string> departed_;
+  std::unordered_map<std::string, std::pair<int, int>> sumo_modes_;  // id -> (speed, lane-change)
+  core::Vec2 view_centre_m_ = core::Vec2::Zero();
+  std::optional<double> view_radius_m_;  // nullopt: every vehicle is in view
 };
 
 }  // namespace crossplan::sumo::detail

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <set>
 
+#include "crossplan/core/error.hpp"
 #include "crossplan/road/build.hpp"
 #include "support/nets.hpp"
 #include "support/path_set_checks.hpp"
@@ -270,6 +271,48 @@ TEST(PathSetSumo, BolognaMatchesSumolib) {
   testing::expect_well_formed(net, set);
   const Pairs actual = lane_pairs(set);
   EXPECT_EQ(actual, expected);
+}
+
+// A T junction whose major road (W-E) has a prioritized pedestrian crossing over its west arm:
+// a car going straight east -> west yields to pedestrians only, which makes no planning area.
+TEST(DefaultAreaSumo, PedestrianCrossingIsNoArea) {
+  TempDir dir("crossing");
+  const std::string nodes = R"(<nodes>
+  <node id="C" x="0" y="0" type="priority"/><node id="W" x="-100" y="0" type="dead_end"/>
+  <node id="E" x="100" y="0" type="dead_end"/><node id="S" x="0" y="-100" type="dead_end"/>
+</nodes>)";
+  std::string edges = "<edges>\n";
+  for (const char* arm : {"W", "E", "S"}) {
+    const std::string a = arm;
+    const std::string priority = a == "S" ? "1" : "2";
+    edges += "<edge id=\"" + a + "C\" from=\"" + a + "\" to=\"C\" priority=\"" + priority +
+             "\" numLanes=\"1\" speed=\"13.89\" sidewalkWidth=\"2\"/>\n";
+    edges += "<edge id=\"C" + a + "\" from=\"C\" to=\"" + a + "\" priority=\"" + priority +
+             "\" numLanes=\"1\" speed=\"13.89\" sidewalkWidth=\"2\"/>\n";
+  }
+  edges += "</edges>\n";
+  const auto connections =
+      dir.write("t.con.xml",
+                R"(<connections><crossing node="C" edges="WC CW" priority="true"/></connections>)");
+  const Net net = read_net(
+      netconvert(dir, nodes, edges,
+                 "--no-turnarounds true --connection-files '" + connections.string() + "'"));
+  // The crossing is there, and the straight link yields to it (its response bit is set).
+  bool has_crossing = false;
+  for (const Edge& e : net.edges) {
+    has_crossing = has_crossing || e.function == "crossing";
+  }
+  ASSERT_TRUE(has_crossing);
+  std::string error;
+  try {
+    default_area(net, {"EC", "CW"});
+  } catch (const core::Error& e) {
+    error = e.what();
+  }
+  EXPECT_NE(error.find("must yield to other vehicles"), std::string::npos) << error;
+  EXPECT_NE(error.find("it crosses C (priority)"), std::string::npos) << error;
+  // The minor road still yields to the cars on the major road.
+  EXPECT_EQ(default_area(net, {"SC", "CW"}), (std::vector<std::string>{"C"}));
 }
 
 }  // namespace

@@ -41,6 +41,7 @@ class ScriptedWorld : public sumo::World {
       v_ = v_cmd_;
     } else if (t_ >= depart_s_ - 1e-9) {
       present_ = true;
+      v_ = v_cmd_ = v0;
     }
     if (teleport_at_s_now()) {
       present_ = false;
@@ -73,12 +74,33 @@ class ScriptedWorld : public sumo::World {
     return teleport_at_s_now() ? std::vector<std::string>{"ego"} : std::vector<std::string>{};
   }
   std::vector<std::string> arrived() const override { return {}; }
-  std::vector<std::string> route_edges(const std::string&) const override { return {}; }
-  void take_control(const std::string& id) override {
+  std::vector<std::string> departed() const override { return {}; }
+  void set_view(core::Vec2, double) override {}
+  std::optional<double> end_time_s() const override { return std::nullopt; }
+  int expected_vehicles() const override { return 1; }
+  std::vector<std::string> route_edges(const std::string&) const override {
+    return {"S_in", "ring_SE", "ring_EN", "N_out"};  // the bundled roundabout's ego route
+  }
+  // The entry lane ends at the path's area_entry_m.
+  std::optional<double> driving_distance_m(const std::string& id, const std::string& edge,
+                                           double) const override {
+    EXPECT_EQ(id, "ego");
+    EXPECT_EQ(edge, path_.from_edge);
+    const double d = path_.area_entry_m - (p_ + 2.5);
+    return d >= 0.0 ? std::optional<double>(d) : std::nullopt;
+  }
+  void take_control(const std::string& id, LaneChanges) override {
     EXPECT_EQ(id, "ego");
     EXPECT_TRUE(present_);
     controlled_ = true;
   }
+  void release_control(const std::string& id) override {
+    EXPECT_EQ(id, "ego");
+    EXPECT_TRUE(controlled_);
+    released = true;
+  }
+  bool released = false;
+  double v0 = 8.0;  // the ego's speed at departure
   void set_speed(const std::string& id, double speed_mps) override {
     EXPECT_EQ(id, "ego");
     EXPECT_TRUE(controlled_);
@@ -141,6 +163,7 @@ TEST(Episode, ConstantEgoReachesTheGoalWhenExpected) {
   ScriptedWorld world(s.ego_path(), 10.0, 0.3);
   const RunSummary summary = run_episode(s.spec, s.config, s.options, world);
   EXPECT_TRUE(world.closed);
+  EXPECT_TRUE(world.released);  // SUMO's driver takes the ego back after the goal
   EXPECT_EQ(summary.outcome, Outcome::kGoal);
   EXPECT_TRUE(summary.reached_goal);
   EXPECT_FALSE(summary.crashed);
@@ -162,9 +185,9 @@ TEST(Episode, ConstantEgoReachesTheGoalWhenExpected) {
 TEST(Episode, PlannerAccelerationIsIntegratedEverySumoStep) {
   // The ego starts at 0 m/s; every ABT action is integrated over the 5 SUMO steps of Δt.
   EpisodeSetup s("integrate", {{"planner.episodes", "50"}, {"planner.particles", "20"}});
-  s.spec.ego_speed_mps = 0.0;
-  s.spec.end_s = 3.0;
+  s.spec.end_s = 2.9;  // from the departure at 0.1 s
   ScriptedWorld world(s.ego_path(), 10.0, 0.1);
+  world.v0 = 0.0;
   const RunSummary summary = run_episode(s.spec, s.config, s.options, world);
   EXPECT_EQ(summary.outcome, Outcome::kTimeout);
   const auto rows = testing::read_csv(s.options.out_dir / "trajectory.csv");
@@ -234,7 +257,7 @@ TEST(Episode, TeleportedEgoIsLost) {
 
 TEST(Episode, EndTimeIsATimeout) {
   EpisodeSetup s("timeout");
-  s.spec.end_s = 4.0;
+  s.spec.end_s = 3.9;  // from the departure at 0.1 s
   ScriptedWorld world(s.ego_path(), 10.0, 0.1);
   const RunSummary summary = run_episode(s.spec, s.config, s.options, world);
   EXPECT_EQ(summary.outcome, Outcome::kTimeout);

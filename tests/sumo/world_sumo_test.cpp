@@ -172,6 +172,64 @@ TEST(LibsumoWorld, SetSpeedUnderTakeControlIsExactAndPositionUpdateIsBallistic) 
   }
 }
 
+TEST(LibsumoWorld, HandoverAndReleaseRestoreSumosDriver) {
+  TempDir dir("handover");
+  auto world = make_libsumo_world();
+  world->start({write_lines_net(dir), 0.1, 1, {}});
+  EXPECT_FALSE(world->end_time_s().has_value());  // the sumocfg has no end
+  EXPECT_EQ(world->expected_vehicles(), 1);
+  EXPECT_FALSE(world->vehicle("v"));
+  world->step();
+  EXPECT_EQ(world->departed(), std::vector<std::string>{"v"});
+  const int sumo_speed_mode = libsumo::Vehicle::getSpeedMode("v");
+  const int sumo_lane_mode = libsumo::Vehicle::getLaneChangeMode("v");
+  world->take_control("v", World::LaneChanges::kStrategic);
+  EXPECT_EQ(libsumo::Vehicle::getSpeedMode("v"), 32);
+  EXPECT_EQ(libsumo::Vehicle::getLaneChangeMode("v"), 513);
+  world->set_speed("v", 2.0);
+  world->step();
+  EXPECT_TRUE(world->departed().empty());
+  world->release_control("v");
+  EXPECT_EQ(libsumo::Vehicle::getSpeedMode("v"), sumo_speed_mode);
+  EXPECT_EQ(libsumo::Vehicle::getLaneChangeMode("v"), sumo_lane_mode);
+  // SUMO's driver accelerates again (accel 2.6 m/s² by default) instead of holding 2 m/s.
+  world->step();
+  EXPECT_NEAR(world->vehicle("v")->speed_mps, 2.0 + 2.6 * 0.1, 1e-9);
+  EXPECT_THROW(world->release_control("v"), core::Error);  // no longer under control
+}
+
+TEST(LibsumoWorld, DrivingDistanceAlongTheRoute) {
+  TempDir dir("distance");
+  auto world = make_libsumo_world();
+  world->start({write_lines_net(dir), 0.1, 1, {}});
+  world->step();
+  const double pos = libsumo::Vehicle::getLanePosition("v");
+  const double ab = libsumo::Lane::getLength("AB_0");
+  const auto d = world->driving_distance_m("v", "AB", ab);
+  ASSERT_TRUE(d.has_value());
+  EXPECT_NEAR(*d, ab - pos, 1e-6);
+  // Further on BC: the internal lane at B lies between (SUMO counts its length).
+  const double internal =
+      libsumo::Lane::getLength(libsumo::Lane::getLinks("AB_0")[0].approachedInternal);
+  EXPECT_NEAR(*world->driving_distance_m("v", "BC", 10.0), ab - pos + internal + 10.0, 1e-6);
+  EXPECT_FALSE(world->driving_distance_m("v", "AB", 0.0).has_value());  // behind it
+}
+
+TEST(LibsumoWorld, ViewKeepsOnlyVehiclesNearItsCentre) {
+  TempDir dir("view");
+  auto world = make_libsumo_world();
+  world->start({write_lines_net(dir), 0.1, 1, {}});
+  world->step();
+  const auto v = world->vehicle("v");
+  ASSERT_TRUE(v);
+  EXPECT_EQ(world->vehicles().size(), 1u);
+  world->set_view(v->centre_m + core::Vec2(3.0, 4.0), 5.0 + 1e-6);  // the centre just inside
+  EXPECT_EQ(world->vehicles().size(), 1u);
+  world->set_view(v->centre_m + core::Vec2(3.0, 4.0), 5.0 - 1e-6);  // just outside
+  EXPECT_TRUE(world->vehicles().empty());
+  EXPECT_TRUE(world->vehicle("v").has_value());  // single lookups are not restricted
+}
+
 TEST(LibsumoWorld, ForcedJunctionCrashIsReported) {
   TempDir dir("crash");
   auto world = make_libsumo_world();

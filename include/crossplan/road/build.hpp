@@ -28,10 +28,18 @@ struct BuildOptions {
 PathSet build_path_set(const Net& net, const std::vector<std::string>& junctions,
                        const BuildOptions& options = {});
 
-// The default area for a route: the first unsignalized junction on the route where the route's
-// connection must yield (state m, =, s, w, Z or a non-empty response, with foes), expanded to
-// all nodes of its <roundabout> if it is part of one. Throws core::Error for an unknown route
-// edge, two consecutive route edges without a connection, or no such junction on the route.
+// The default area for a route: the first junction on the route that is not traffic-light
+// controlled and where the route's connection must yield to other vehicles (a response bit of a
+// vehicle link, or a stop sign s / all-way stop w with vehicle foes; pedestrian crossings do
+// not count),
+// expanded to all nodes of its <roundabout> if it is part of one. Throws core::Error for an
+// unknown route edge, two consecutive route edges without a connection, or no such junction on
+// the route (the error lists the junctions the route crosses, with their types).
 std::vector<std::string> default_area(const Net& net, const std::vector<std::string>& route_edges);
+
+// The junctions a route crosses, in order (the `to` junction of every edge but the last).
+// Throws core::Error for an unknown route edge.
+std::vector<std::string> route_junctions(const Net& net,
+                                         const std::vector<std::string>& route_edges);
 
 }  // namespace crossplan::road

@@ -6,6 +6,8 @@
 #include <unordered_set>
 #include <vector>
 
+#include "crossplan/core/vec2.hpp"
+#include "crossplan/road/net.hpp"
 #include "crossplan/road/path_set.hpp"
 #include "crossplan/sim/scenario.hpp"
 
@@ -15,6 +17,13 @@ struct Area {
   road::PathSet paths;
   int ego_path = -1;                      // index into paths.paths
   std::unordered_set<std::string> lanes;  // every lane of every path (what "in the area" means)
+  // The paths that follow the ego's route (ego_path among them): parallel entry lanes. Until the
+  // ego enters the area, its path is the one starting on the lane it drives on.
+  std::vector<int> route_paths;
+  // Per path: the length (m) of its entry lane (the area's entry is that lane's end).
+  std::vector<double> entry_lane_length_m;
+  core::Vec2 centre_m = core::Vec2::Zero();  // mean position of the area's junctions
+  double radius_m = 0.0;                     // largest distance of a junction from centre_m
 };
 
 // The edge of a SUMO lane id ("E1_0" -> "E1", ":J_3_0" -> ":J_3").
@@ -26,9 +35,25 @@ std::string edge_of_lane(const std::string& lane_id);
 int find_route_path(const road::PathSet& paths, const std::vector<std::string>& route_edges,
                     const std::string& preferred_lane = "");
 
-// Reads the scenario's net, builds the path set of its junctions (spec.junctions, or the default
-// area on the ego route when empty) and finds the ego's path. Throws core::Error naming the
-// junction id not in the net, or the ego and its route when no path of the area follows it.
+// Builds the path set of `junctions` (or, when empty, road::default_area on the ego's route) and
+// finds the ego's path (the one starting on ego_lane if several follow the route). Throws
+// core::Error (prefixed with `context`, e.g. the scenario file) naming: a junction id not in the
+// net; named junctions none of which lies on the route (listing those it crosses); a route that
+// meets no junction where it must yield; no path of the area following the route.
+Area build_area(const road::Net& net, const std::vector<std::string>& junctions,
+                const std::string& ego, const std::vector<std::string>& route_edges,
+                const std::string& context, const std::string& ego_lane = "");
+
+// The same on the scenario's net and junctions (offline tools: the route from the route files).
 Area build_area(const ScenarioSpec& spec, const std::vector<std::string>& route_edges);
+
+// How far from the area (m) other vehicles matter to the ego: the distance a vehicle at the
+// area's highest speed limit covers in 2 s plus its stopping distance at 2 m/s², at least 60 m.
+// (A simple stand-in for the belief's tracking range, see findings.md.)
+double tracking_range_m(const Area& area);
+
+// The path the ego drives while it is on `lane`: among area.route_paths the one whose entry lane
+// it is; `current` otherwise (the ego has not reached the entry lane, or is past it).
+int path_for_lane(const Area& area, const std::string& lane, int current);
 
 }  // namespace crossplan::sim

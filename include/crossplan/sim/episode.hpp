@@ -1,16 +1,15 @@
 #pragma once
-// One closed-loop run with SUMO (issue 5 § The loop):
-//   - SUMO loads the scenario; control starts at the first step where the ego exists (it departs
-//     from the route file at the scenario's start speed) and SUMO hands it to crossplan.
-//   - Every planning period Δt: noisy measurements of the other vehicles (R of the model,
-//     seeded) -> Controller (filter, ABT) -> the ego applies the chosen acceleration over the
-//     next Δt, v += a dt_sumo (clamped at 0) commanded with set_speed every SUMO step.
-//   - After every SUMO step: our box-overlap crash check, SUMO's collisions involving the ego,
-//     and the safety metrics.
-//   - The run ends at goal (the ego's box has left the area past its exit, or its front reached
-//     the end of its path), crash (ours or SUMO's), ego_lost (teleported, or gone from SUMO
-//     before the goal) or timeout (simulation time >= end_s).
-// Outputs in options.out_dir: see run_output.hpp.
+// One closed-loop run with SUMO (issue 5 § The loop, issue 9 § Handover):
+//   1. SUMO loads the scenario and runs it until the ego departs (any <vehicle>, <flow> vehicle
+//      "f.N" or <trip>); the ego's route is read from SUMO then, and the area is the named
+//      junctions or the first junction/roundabout on that route where it must yield to vehicles.
+//   2. SUMO's own driver drives the ego until it is within run.handover_m of the area's entry.
+//   3. crossplan takes over its longitudinal control (control_phase.hpp: planning period, crash
+//      checks, outcomes goal, crash, ego_lost, ego_stuck, timeout; end_s counts from the ego's
+//      departure).
+//   4. After the goal SUMO's driver takes it back; the run ends (RunOptions::continue_after_goal:
+//      SUMO drives on to the end of the scenario first).
+// Time to goal counts from the handover. Outputs in options.out_dir: see run_output.hpp.
 
 #include <cstdint>
 #include <filesystem>
@@ -27,7 +26,7 @@ namespace crossplan::sim {
 
 // One planning step, for progress lines.
 struct StepReport {
-  double time_s = 0.0;
+  double time_s = 0.0;  // since the handover
   double ego_p_m = 0.0;
   double ego_speed_mps = 0.0;
   double action_mps2 = 0.0;
@@ -43,6 +42,7 @@ struct RunOptions {
   // (e.g. "sumo-gui" with "--start", "--quit-on-end"). Ignored by embedded libsumo.
   std::string sumo_binary = "sumo";
   std::vector<std::string> sumo_extra_args;
+  bool continue_after_goal = false;  // --continue: SUMO drives the ego on after the goal
 };
 
 // Runs one episode in `world` (started and closed here). Throws core::Error for bad input (net,

@@ -1,10 +1,11 @@
 #pragma once
 // Everything a closed-loop run is configured with, from scenario.ini and `--set key=value`:
 // planner.* keys (sim::PlannerConfig), model.* keys (model::ModelConfig) and run.sumo_step_s
-// (SUMO's step). The model's Δt is always the planner's (planner.dt_s), so model.dt_s cannot be
-// set on its own.
+// (SUMO's step), run.handover_m, run.stuck_s. The model's Δt is always the planner's
+// (planner.dt_s), so model.dt_s cannot be set on its own.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -22,6 +23,10 @@ struct RunConfig {
   PlannerConfig planner;
   model::ModelConfig model;
   double sumo_step_s = kSumoStepS;  // run.sumo_step_s, in (0, 1]; planner.dt_s is a multiple
+  // run.handover_m (> 0): SUMO's driver drives the ego until it is this close (along its route)
+  // to the area's entry; unset ("auto"): the area's tracking range (sim::tracking_range_m).
+  std::optional<double> handover_m;
+  double stuck_s = 60.0;  // run.stuck_s (> 0): outcome ego_stuck after standing this long
 };
 
 // Sets one "planner.<key>", "model.<key>" or "run.sumo_step_s". Throws core::Error naming the

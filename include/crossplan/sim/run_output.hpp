@@ -32,7 +32,7 @@
 
 namespace crossplan::sim {
 
-enum class Outcome { kGoal, kCrash, kTimeout, kEgoLost };
+enum class Outcome { kGoal, kCrash, kTimeout, kEgoLost, kEgoStuck };
 std::string to_string(Outcome outcome);
 
 struct RunSummary {
@@ -43,7 +43,7 @@ struct RunSummary {
   bool crashed = false;     // our box-overlap check
   int sumo_collisions = 0;  // distinct SUMO collision pairs involving the ego
   bool reached_goal = false;
-  std::optional<double> time_to_goal_s;  // from control start; null unless the goal was reached
+  std::optional<double> time_to_goal_s;  // from the handover; null unless the goal was reached
   double normalized_reward = 0.0;        // Δt Σ r
   std::optional<double> min_gap_m;       // null when no other vehicle was ever present
   int foe_hard_brakes = 0;
@@ -55,9 +55,13 @@ struct RunSummary {
   double planning_ms_max = 0.0;
   double realtime_factor = 0.0;  // planning time / controlled simulated time
   double peak_rss_mb = 0.0;
+  // Issue 9: when crossplan took the ego over from SUMO's driver (simulation time, s), and the
+  // wall time from the start of the run to the first planning step (s).
+  double handover_time_s = 0.0;
+  double startup_s = 0.0;
 };
 
-// Exactly the keys of issue 5, in its order.
+// Exactly the keys of issue 5, in its order, then those of issue 9 (handover_time_s, startup_s).
 nlohmann::ordered_json to_json(const RunSummary& summary);
 
 // Writes text to path atomically (path.tmp, then rename). Throws core::Error naming the path.

@@ -5,8 +5,8 @@
 //   ego            required: vehicle id in the route files that the planner drives
 //   junctions      comma-separated area junction ids; empty/absent = road::default_area on the
 //                  ego route
-//   ego_speed_mps  the ego's speed when it enters the simulation (default 8)
-//   end_s          simulated time limit (default 60)
+//   ego_speed_mps  the ego's start speed for bench-world (a run takes the ego at its speed)
+//   end_s          simulated time limit after the ego's departure (default 60)
 // Any other section ([planner], [model], ...): keys kept verbatim as "section.key" = value.
 // Unknown keys in [scenario] are rejected (named); keys of other sections are validated by
 // whoever consumes them (sim::apply_planner_setting, ...).
@@ -38,7 +38,17 @@ struct ScenarioSpec {
 // sumocfg/ego, a sumocfg without net-file, a file that does not exist, a bad number.
 ScenarioSpec read_scenario(const std::filesystem::path& dir_or_ini);
 
-// The edges of the ego's route: <vehicle id=ego> with a nested <route edges=...> or a route="id"
+// A scenario without a scenario.ini (`crossplan run --sumocfg FILE --ego ID`): name = the
+// sumocfg's directory name, dir = that directory, ini_file empty, the defaults for the rest.
+// Throws core::Error like read_scenario for a missing or malformed sumocfg, or an empty ego.
+ScenarioSpec scenario_from_sumocfg(const std::filesystem::path& sumocfg, const std::string& ego,
+                                   const std::vector<std::string>& junctions);
+
+// Comma- or blank-separated ids ("J1,J2" -> {"J1", "J2"}).
+std::vector<std::string> split_ids(const std::string& text);
+
+// The edges of the ego's route (offline tools: `crossplan paths`, bench-model; a run reads the
+// route from SUMO): <vehicle id=ego> with a nested <route edges=...> or a route="id"
 // reference to a <route id=... edges=...> in any of the route files. Throws core::Error when the
 // ego or its route is not found (naming the ego and the route files).
 std::vector<std::string> ego_route_edges(const ScenarioSpec& spec);

@@ -67,17 +67,44 @@ class World {
   // The vehicle, or nullopt when it is not (or no longer) in the net.
   virtual std::optional<VehicleSnapshot> vehicle(const std::string& id) const = 0;
 
+  // Restricts vehicles() to the vehicles whose centre lies within radius_m of centre_m (the
+  // vehicles near the planning area; a whole town has thousands). vehicle(id) and the per-vehicle
+  // calls are not restricted. Until called (and after start), vehicles() returns every vehicle.
+  virtual void set_view(core::Vec2 centre_m, double radius_m) = 0;
+
   // Events of the last step.
   virtual std::vector<CollisionReport> collisions() const = 0;
   virtual std::vector<std::string> teleported() const = 0;  // started teleporting
   virtual std::vector<std::string> arrived() const = 0;     // left the net (or were removed)
+  virtual std::vector<std::string> departed() const = 0;    // entered the net
+
+  // The configuration's end time (s; SUMO's --end), nullopt when it has none. SUMO does not stop
+  // there by itself while a client steps it.
+  virtual std::optional<double> end_time_s() const = 0;
+  // Vehicles running or still to depart (SUMO's minimum expected number): 0 when no vehicle is
+  // left in the scenario.
+  virtual int expected_vehicles() const = 0;
 
   // The edges of the vehicle's route. The per-vehicle calls below throw core::Error naming
   // the id when that vehicle is not in the net (not departed yet, or gone).
   virtual std::vector<std::string> route_edges(const std::string& id) const = 0;
+  // How far (m) the vehicle's front bumper still has to drive along its route to the position
+  // pos_m on `edge` (its first occurrence ahead); nullopt when that position is not ahead of it
+  // on its route.
+  virtual std::optional<double> driving_distance_m(const std::string& id, const std::string& edge,
+                                                   double pos_m) const = 0;
+
+  enum class LaneChanges {
+    kNone,       // lane-change mode 0: the vehicle stays on its lane
+    kStrategic,  // mode 513: only the changes its route needs, never into a conflict with others
+  };
   // Hands the vehicle's longitudinal control to crossplan: speed mode 32 (SUMO checks nothing),
-  // lane-change mode 0.
-  virtual void take_control(const std::string& id) = 0;
+  // lane changes as given (strategic: SUMO still changes lanes to follow its route). Remembers
+  // SUMO's modes of the vehicle for release_control; calling it again only changes the lanes.
+  virtual void take_control(const std::string& id, LaneChanges lanes = LaneChanges::kNone) = 0;
+  // Gives the vehicle back to SUMO's driver: the speed and lane-change modes it had before
+  // take_control, and setSpeed(-1) (SUMO's own speed choice again).
+  virtual void release_control(const std::string& id) = 0;
   // The speed the vehicle drives in the next step (persists until changed); >= 0.
   virtual void set_speed(const std::string& id, double speed_mps) = 0;
   // SUMO's acceleration of the vehicle in the last step (m/s²).

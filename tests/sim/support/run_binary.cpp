@@ -117,7 +117,9 @@ const std::vector<std::string>& issue_summary_keys() {
                                                 "planning_ms_p95",
                                                 "planning_ms_max",
                                                 "realtime_factor",
-                                                "peak_rss_mb"};
+                                                "peak_rss_mb",
+                                                "handover_time_s",
+                                                "startup_s"};
   return keys;
 }
 

@@ -1,0 +1,304 @@
+#include "control_phase.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <set>
+#include <utility>
+
+#include "crossplan/core/error.hpp"
+#include "crossplan/core/rng.hpp"
+#include "crossplan/model/intersection_model.hpp"
+#include "crossplan/sim/controller.hpp"
+#include "ego_progress.hpp"
+#include "episode_outputs.hpp"
+
+namespace crossplan::sim {
+namespace {
+
+geometry::OrientedBox box_of(const sumo::VehicleSnapshot& v) {
+  return {v.centre_m, v.heading_rad, v.length_m, v.width_m};
+}
+
+// z = [position, velocity, heading] + N(0, R), R from the model configuration.
+model::VehicleMeasurement measure(const sumo::VehicleSnapshot& v, const model::ModelConfig& c,
+                                  core::Rng& rng) {
+  model::VehicleMeasurement z;
+  z.id = v.id;
+  const core::Vec2 heading = core::unit_from_heading(v.heading_rad);
+  const double sd_p = std::sqrt(c.r_position_m2);
+  const double sd_v = std::sqrt(c.r_velocity_m2ps2);
+  const double sd_h = std::sqrt(c.r_heading);
+  z.position_m = v.centre_m + core::Vec2(rng.normal(0.0, sd_p), rng.normal(0.0, sd_p));
+  z.velocity_mps = v.speed_mps * heading + core::Vec2(rng.normal(0.0, sd_v), rng.normal(0.0, sd_v));
+  z.heading = heading;
+  if (sd_h > 0.0) {
+    const core::Vec2 noisy = heading + core::Vec2(rng.normal(0.0, sd_h), rng.normal(0.0, sd_h));
+    if (noisy.norm() > 1e-9) {
+      z.heading = noisy.normalized();
+    }
+  }
+  z.length_m = v.length_m;
+  z.width_m = v.width_m;
+  return z;
+}
+
+// The model, controller and progress tracker of the ego's current path; rebuilt when the path
+// changes before the area's entry (a lane change onto another entry lane).
+class EgoPlanner {
+ public:
+  EgoPlanner(const Area& area, const RunConfig& config, std::uint64_t seed)
+      : area_(area), config_(config), seed_(seed) {
+    model_config_ = config.model;
+    model_config_.dt_s = config.planner.dt_s;
+    use_path(area.ego_path);
+  }
+  void use_path(int path) {
+    if (model_ && path == progress_->path()) {
+      return;
+    }
+    controller_.reset();
+    model_ = std::make_unique<model::IntersectionModel>(area_.paths, path, model_config_);
+    controller_ =
+        std::make_unique<Controller>(*model_, config_.planner, solver_seed(config_.planner, seed_),
+                                     seed_ * 0xd1b54a32d192ed03ULL + 17);
+    progress_ = std::make_unique<EgoProgress>(area_, path, model_->ego_goal_m());
+  }
+  const model::IntersectionModel& model() const { return *model_; }
+  Controller& controller() { return *controller_; }
+  const EgoProgress& progress() const { return *progress_; }
+  const model::ModelConfig& model_config() const { return model_config_; }
+
+ private:
+  const Area& area_;
+  const RunConfig& config_;
+  std::uint64_t seed_;
+  model::ModelConfig model_config_;
+  std::unique_ptr<model::IntersectionModel> model_;
+  std::unique_ptr<Controller> controller_;
+  std::unique_ptr<EgoProgress> progress_;
+};
+
+// Is another vehicle ahead of the ego on its lane or on its path? (ego_stuck needs none.)
+bool something_ahead(const EgoPlanner& planner, const Area& area, const sumo::VehicleSnapshot& ego,
+                     double ego_p_m, const std::vector<sumo::VehicleSnapshot>& others) {
+  const road::RoadPath& path = area.paths.paths.at(static_cast<size_t>(planner.progress().path()));
+  const core::Vec2 heading = core::unit_from_heading(ego.heading_rad);
+  for (const auto& v : others) {
+    if (v.lane_id == ego.lane_id && (v.centre_m - ego.centre_m).dot(heading) > 0.0) {
+      return true;
+    }
+    const bool on_path =
+        std::find(path.lanes.begin(), path.lanes.end(), v.lane_id) != path.lanes.end();
+    if (on_path && path.centreline.project(v.centre_m).p_m > ego_p_m) {
+      return true;
+    }
+  }
+  return false;
+}
+
+class ControlLoop {
+ public:
+  ControlLoop(sumo::World& world, const ControlInputs& in)
+      : world_(world),
+        in_(in),
+        planner_(in.area, in.config, in.options.seed),
+        noise_rng_(in.options.seed * 0xa0761d6478bd642fULL + 3) {}
+
+  ControlResult run() {
+    ego_ = world_.vehicle(in_.ego);
+    CROSSPLAN_ASSERT(ego_.has_value(), "control phase without the ego");
+    v_cmd_ = ego_->speed_mps;  // SUMO's driver hands over at its current speed
+    result_.v_start_mps = v_cmd_;
+    ego_length_m_ = ego_->length_m;
+    choose_path();
+    ego_p_ = planner_.progress().progress_m(world_, *ego_);
+    if (planner_.progress().at_goal(ego_p_, ego_->length_m)) {
+      outcome_ = Outcome::kGoal;  // handed over past the area: nothing to plan
+      result_.goal_time_s = world_.time_s();
+    }
+    last_moving_s_ = world_.time_s();
+    t_start_ = world_.time_s();
+    while (!outcome_) {
+      period();
+    }
+    if (ego_) {
+      write_step_rows(in_.trajectory, in_.area.paths, planner_.controller().belief(),
+                      world_.time_s(), *ego_, others_of(world_.vehicles(), in_.ego), std::nullopt,
+                      std::nullopt);
+    }
+    result_.outcome = *outcome_;
+    result_.sumo_collisions = static_cast<int>(sumo_pairs_.size());
+    result_.ego_path = planner_.progress().path();
+    return std::move(result_);
+  }
+
+ private:
+  // Before the entry: the path of the lane the ego is on; at the entry, lane changes end.
+  void choose_path() {
+    if (entered_) {
+      return;
+    }
+    if (planner_.progress().entered(*ego_)) {
+      entered_ = true;
+      world_.take_control(in_.ego, sumo::World::LaneChanges::kNone);
+      return;
+    }
+    planner_.use_path(path_for_lane(in_.area, ego_->lane_id, planner_.progress().path()));
+  }
+
+  // One planning period: observe, decide, act over Δt, reward, log.
+  void period() {
+    const double t_k = world_.time_s();
+    const sumo::VehicleSnapshot ego_k = *ego_;
+    const std::vector<sumo::VehicleSnapshot> others_k = others_of(world_.vehicles(), in_.ego);
+    std::vector<model::VehicleMeasurement> measurements;
+    measurements.reserve(others_k.size());
+    for (const auto& v : others_k) {
+      measurements.push_back(measure(v, planner_.model_config(), noise_rng_));
+    }
+    const Decision decision = planner_.controller().decide(ego_p_, ego_k.speed_mps, measurements);
+    if (result_.plan_ms.empty()) {
+      result_.startup_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - in_.run_start).count();
+    }
+    result_.plan_ms.push_back(decision.plan_ms);
+    if (in_.options.on_step) {
+      in_.options.on_step({t_k - t_start_, ego_p_, ego_k.speed_mps, decision.accel_mps2,
+                           decision.plan_ms,
+                           static_cast<int>(planner_.controller().belief().tracked_ids().size())});
+    }
+    // The rows describe the period with the belief and path it was decided with.
+    const road::PathSet& paths = in_.area.paths;
+    const bool step_crash = act(decision.accel_mps2);
+
+    model::State end_state;
+    end_state.ego_p_m = ego_p_;
+    end_state.ego_v_mps = ego_ ? ego_->speed_mps : v_cmd_;
+    const double reward = planner_.model().velocity_reward(end_state) +
+                          planner_.model().acceleration_reward(decision.accel_mps2) +
+                          (step_crash ? -planner_.model_config().r_crash : 0.0);
+    result_.reward_sum += reward;
+    write_step_rows(in_.trajectory, paths, planner_.controller().belief(), t_k, ego_k, others_k,
+                    decision, reward);
+    write_status(in_.options.out_dir / "status.json", "running", world_.time_s(),
+                 static_cast<int>(result_.plan_ms.size()));
+    if (!outcome_ && ego_) {
+      choose_path();
+      ego_p_ = planner_.progress().progress_m(world_, *ego_);
+    }
+  }
+
+  // Applies the acceleration over one planning period, checking every SUMO step; returns whether
+  // the ego crashed.
+  bool act(double accel_mps2) {
+    const double dt_sumo = world_.step_length_s();
+    const int substeps = static_cast<int>(std::lround(in_.config.planner.dt_s / dt_sumo));
+    CROSSPLAN_ASSERT(substeps >= 1, "planning period shorter than a SUMO step");
+    bool crash = false;
+    for (int i = 0; i < substeps && !outcome_; ++i) {
+      v_cmd_ = std::max(0.0, v_cmd_ + accel_mps2 * dt_sumo);
+      world_.set_speed(in_.ego, v_cmd_);
+      world_.step();
+      crash = sumo_collision() || crash;
+      if (!follow_ego(dt_sumo, crash)) {
+        break;
+      }
+      crash = check_step(crash);
+    }
+    return crash;
+  }
+
+  bool sumo_collision() {
+    bool hit = false;
+    for (const auto& c : world_.collisions()) {
+      if (c.collider == in_.ego || c.victim == in_.ego) {
+        sumo_pairs_.emplace(c.collider, c.victim);
+        hit = true;
+      }
+    }
+    return hit;
+  }
+
+  // Reads the ego after a step; false (with the outcome set) when it is gone or teleported.
+  bool follow_ego(double dt_sumo, bool crash) {
+    const auto teleported = world_.teleported();
+    const auto arrived = world_.arrived();
+    ego_ = world_.vehicle(in_.ego);
+    const bool ego_teleported =
+        std::find(teleported.begin(), teleported.end(), in_.ego) != teleported.end();
+    if (ego_ && !ego_teleported) {
+      ego_p_ = planner_.progress().progress_m(world_, *ego_);
+      return true;
+    }
+    const bool arrived_ok = !ego_teleported && !crash &&
+                            std::find(arrived.begin(), arrived.end(), in_.ego) != arrived.end() &&
+                            planner_.progress().at_goal(ego_p_ + v_cmd_ * dt_sumo, ego_length_m_);
+    outcome_ = crash ? Outcome::kCrash : (arrived_ok ? Outcome::kGoal : Outcome::kEgoLost);
+    if (arrived_ok) {
+      result_.goal_time_s = world_.time_s();
+    }
+    if (ego_teleported) {
+      ego_.reset();
+    }
+    return false;
+  }
+
+  // Our crash check, the safety metrics and the outcome after one SUMO step.
+  bool check_step(bool crash) {
+    const geometry::OrientedBox ego_box = box_of(*ego_);
+    const std::vector<sumo::VehicleSnapshot> others = others_of(world_.vehicles(), in_.ego);
+    std::vector<FoeSample> foes;
+    foes.reserve(others.size());
+    for (const auto& v : others) {
+      FoeSample foe{v.id, box_of(v), world_.acceleration_mps2(v.id),
+                    in_.area.lanes.count(v.lane_id) > 0};
+      if (geometry::overlaps(ego_box, foe.box)) {
+        result_.crashed = true;
+        crash = true;
+      }
+      foes.push_back(std::move(foe));
+    }
+    result_.safety.observe(ego_box, ego_->speed_mps, foes);
+    if (ego_->speed_mps > kStandingMps ||
+        something_ahead(planner_, in_.area, *ego_, ego_p_, others)) {
+      last_moving_s_ = world_.time_s();
+    }
+    if (crash) {
+      outcome_ = Outcome::kCrash;
+    } else if (planner_.progress().at_goal(ego_p_, ego_->length_m)) {
+      outcome_ = Outcome::kGoal;
+      result_.goal_time_s = world_.time_s();
+    } else if (world_.time_s() - last_moving_s_ >= in_.config.stuck_s - 1e-9) {
+      outcome_ = Outcome::kEgoStuck;
+    } else if (world_.time_s() >= in_.end_time_s - 1e-9) {
+      outcome_ = Outcome::kTimeout;
+    }
+    return crash;
+  }
+
+  static constexpr double kStandingMps = 0.1;
+
+  sumo::World& world_;
+  const ControlInputs& in_;
+  EgoPlanner planner_;
+  core::Rng noise_rng_;
+  ControlResult result_;
+  std::optional<sumo::VehicleSnapshot> ego_;
+  std::optional<Outcome> outcome_;
+  std::set<std::pair<std::string, std::string>> sumo_pairs_;
+  double v_cmd_ = 0.0;
+  double ego_p_ = 0.0;
+  double last_moving_s_ = 0.0;
+  double ego_length_m_ = 0.0;
+  double t_start_ = 0.0;  // the handover
+  bool entered_ = false;
+};
+
+}  // namespace
+
+ControlResult run_control_phase(sumo::World& world, const ControlInputs& in) {
+  return ControlLoop(world, in).run();
+}
+
+}  // namespace crossplan::sim

@@ -1,0 +1,59 @@
+#pragma once
+// Phase 3 of a run (see handover.hpp): crossplan drives the ego through the area, one planning
+// period Δt at a time (private to src/sim):
+//   - observe: the ego's progress on its path, noisy measurements of the vehicles in view
+//     (R of the model, seeded) -> Controller (filter, ABT) -> an acceleration;
+//   - act: v += a dt_sumo (clamped at 0) commanded with set_speed every SUMO step, from the ego's
+//     speed at the handover; after every step: our box-overlap crash check, SUMO's collisions
+//     involving the ego, the safety metrics, and the outcome;
+//   - until the ego enters the area its path follows the lane SUMO's lane-change model put it on
+//     (the model and controller are rebuilt when that changes), and SUMO may still change lanes
+//     strategically; inside the area, lane changes are off and the path is fixed.
+// Outcomes: goal (the ego's box has left the area past its exit, or its front reached the end of
+// its path), crash (ours or SUMO's), ego_lost (teleported, or gone from SUMO before the goal),
+// ego_stuck (it stood for run.stuck_s with nothing ahead on its path), timeout (end_time_s).
+
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "crossplan/sim/area.hpp"
+#include "crossplan/sim/episode.hpp"
+#include "crossplan/sim/metrics.hpp"
+#include "crossplan/sim/run_config.hpp"
+#include "crossplan/sim/run_output.hpp"
+#include "crossplan/sumo/world.hpp"
+
+namespace crossplan::sim {
+
+struct ControlInputs {
+  const Area& area;
+  const RunConfig& config;
+  const RunOptions& options;
+  std::string ego;
+  double end_time_s = 0.0;                          // simulation time limit (timeout)
+  std::chrono::steady_clock::time_point run_start;  // for startup_s
+  TrajectoryWriter& trajectory;
+};
+
+struct ControlResult {
+  Outcome outcome = Outcome::kTimeout;
+  std::optional<double> goal_time_s;  // simulation time of the goal
+  std::vector<double> plan_ms;        // per decision
+  SafetyMetrics safety;
+  int sumo_collisions = 0;  // distinct SUMO collision pairs involving the ego
+  bool crashed = false;     // our box check
+  double reward_sum = 0.0;
+  double startup_s = 0.0;    // wall time from run_start to the first decision
+  int ego_path = -1;         // the path the ego drove last
+  double v_start_mps = 0.0;  // the ego's speed at the handover
+};
+
+// Runs from the handover (the ego in the net, world stepped to that moment) to an outcome. The
+// ego must already be under control (World::take_control with strategic lane changes).
+ControlResult run_control_phase(sumo::World& world, const ControlInputs& in);
+
+}  // namespace crossplan::sim

@@ -1,0 +1,44 @@
+#pragma once
+// Where the ego is on its path through the area, and when it has reached the goal (private to
+// src/sim; the episode runner's phases share it).
+
+#include <optional>
+#include <string>
+
+#include "crossplan/sim/area.hpp"
+#include "crossplan/sumo/world.hpp"
+
+namespace crossplan::sim {
+
+// How far (m) the ego's front bumper is from the area's entry (the end of its path's entry lane)
+// along its route; nullopt once that place is behind it.
+std::optional<double> distance_to_entry_m(const sumo::World& world, const Area& area, int path,
+                                          const std::string& ego);
+
+class EgoProgress {
+ public:
+  // path: index into area.paths.paths; goal_m: the model's goal arc length on it.
+  EgoProgress(const Area& area, int path, double goal_m);
+
+  // Arc length of the ego's centre along its path. Before the area's entry: the path's entry arc
+  // length minus the remaining route distance to the entry (negative upstream of the path's
+  // start, where SUMO's driver may have brought it from far away). Inside: the projection onto
+  // the centreline, extrapolated along the end tangent past the end.
+  double progress_m(const sumo::World& world, const sumo::VehicleSnapshot& ego) const;
+
+  // Goal: the whole box is past the area's exit, or the front bumper reached the path's goal.
+  bool at_goal(double p_m, double length_m) const;
+
+  // Whether the ego is inside the area (on one of its path's lanes after the entry lane): from
+  // then on its path is fixed.
+  bool entered(const sumo::VehicleSnapshot& ego) const;
+
+  int path() const { return path_; }
+
+ private:
+  const Area& area_;
+  int path_;
+  double goal_m_;
+};
+
+}  // namespace crossplan::sim
