@@ -271,11 +271,12 @@ TEST(AbtSolver, TreeReuseKeepsTheChildStatistics) {
   solver.advance(Tiger::kListen, Tiger::kHearLeft);
   const auto root = solver.root_statistics();
   ASSERT_EQ(root.size(), child->size());
+  // The same episodes (their Q̂ change: they are continued to the full horizon, see below).
   for (std::size_t a = 0; a < root.size(); ++a) {
     EXPECT_EQ(root[a].visits, (*child)[a].visits);
-    EXPECT_DOUBLE_EQ(root[a].q_value, (*child)[a].q_value);
   }
-  EXPECT_LT(solver.tree_size(), size_before);
+  // (The kept subtree has grown by one level: its episodes were continued to depth N.)
+  EXPECT_NE(solver.tree_size(), size_before);
   EXPECT_GT(solver.tree_size(), 1u);
   // The kept subtree grows on: the next plan adds exactly its episodes.
   int before = 0;
@@ -283,6 +284,46 @@ TEST(AbtSolver, TreeReuseKeepsTheChildStatistics) {
     before += st.visits;
   }
   EXPECT_EQ(total_visits(solver.plan()), before + 5000);
+}
+
+// A corridor: one state sequence, one observation, reward -1 per step, leaf value -10: every
+// episode of horizon N returns exactly -(1 - γ^N) / (1 - γ) + γ^N (-10), whatever it does.
+struct Corridor {
+  using State = int;
+  using Observation = int;
+  using ObservationKey = int;
+  int num_actions() const { return 2; }
+  State sample_initial_state(core::Rng& /*rng*/) const { return 0; }
+  StepResult<State, Observation> step(const State& s, Action /*a*/, core::Rng& /*rng*/) const {
+    return {s + 1, 0, -1.0, false};
+  }
+  ObservationKey observation_key(Observation o) const { return o; }
+  double heuristic_value(const State& /*s*/, core::Rng& /*rng*/) const { return -10.0; }
+};
+
+// Issue 8 item 3: after advance, the kept episodes covered only N - 1 steps from the new root
+// (reused Q̂ biased upwards here by one step's cost); they are continued to depth N.
+TEST(AbtSolver, ReusedStatisticsCoverTheSameHorizonAsFreshOnes) {
+  const Corridor corridor;
+  SolverConfig config = base_config(400, 5);
+  config.discount = 0.9;
+  const double g5 = std::pow(0.9, 5);
+  const double exact = -(1.0 - g5) / (1.0 - 0.9) + g5 * -10.0;
+  AbtSolver<Corridor> solver(corridor, config);
+  const PlanResult fresh = solver.plan();
+  for (const auto& st : fresh.actions) {
+    EXPECT_NEAR(st.q_value, exact, 1e-9) << "action " << st.action;
+  }
+  for (int step = 0; step < 3; ++step) {
+    solver.advance(fresh.action, 0);
+    for (const auto& st : solver.root_statistics()) {
+      ASSERT_GT(st.visits, 0);
+      EXPECT_NEAR(st.q_value, exact, 1e-9) << "kept, step " << step << ", action " << st.action;
+    }
+    for (const auto& st : solver.plan().actions) {
+      EXPECT_NEAR(st.q_value, exact, 1e-9) << "replanned, step " << step;
+    }
+  }
 }
 
 TEST(AbtSolver, AdvanceWithAPosteriorKeepsTheTreeAndTakesTheParticles) {

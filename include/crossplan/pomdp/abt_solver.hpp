@@ -5,16 +5,27 @@
 // plan() runs one step's budget of episodes from the root belief. An episode starts from a
 // uniformly drawn root particle; at each belief node it takes an untried legal action (uniformly
 // among them) if any, else the legal action maximising Q̂ + c sqrt(log Σ|H| / |H|); it steps the
-// model, follows (or creates) the child for the observation key and adds the new state to that
-// child's particles. It ends at a terminal state (value 0), at depth N (leaf value from the
-// model's heuristic, else 0) or, in kNodeExpansion mode, at the first node it created (heuristic
-// there). The discounted return is backed up into every (b, a) on the way.
+// model and follows (or creates) the child for the observation key. It ends at a terminal state
+// (value 0), at depth N (leaf value from the model's heuristic, else 0) or, in kNodeExpansion
+// mode, at the first node it created (heuristic there). Every episode is stored (episode_store.hpp:
+// its states, each linked to its belief node and (b, a)); its discounted return is backed up into
+// every (b, a) on the way, and that backup can be undone and redone.
 //
 // advance() makes the child of (action, observation key) the root and discards the rest of the
-// tree (tree reuse; statistics of the kept subtree are unchanged). If the new root holds fewer
-// than n_par particles, it is replenished with at most replenish_attempts attempts: through the
+// tree (tree reuse). The kept episodes (those through that child) lose their first step; those
+// that had stopped at the horizon are continued one step deeper (re-deciding there with the
+// current statistics), so that kept and new episodes cover the same horizon N from the new root
+// and the reused Q̂ are not biased (README § POMDP solver, "Tree reuse"). The new root's belief
+// is the kept episodes' states there (at most max_node_particles of them, the first ones); if
+// fewer than n_par, it is replenished with at most replenish_attempts attempts: through the
 // model's generate_particle if it has one, else by rejection (draw from the previous root's
 // particles, step with the action, keep the states whose observation key matches).
+//
+// revise() is ABT's answer to a model change (revision.hpp): every stored episode with an affected
+// state is undone, cut at its first affected entry, re-simulated from there with the changed
+// model (re-deciding its actions with the current statistics) and redone; episodes whose first
+// state became impossible are deleted. Afterwards every statistic equals the one recomputed from
+// the stored episodes.
 //
 // Deterministic: the same model, config (seed) and call sequence give the same results (the
 // deadline budget aside, which depends on the clock). Not thread-safe; one solver per thread.
@@ -24,6 +35,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -32,21 +44,24 @@
 #include "crossplan/core/error.hpp"
 #include "crossplan/core/rng.hpp"
 #include "crossplan/pomdp/belief_tree.hpp"
+#include "crossplan/pomdp/episode_store.hpp"
 #include "crossplan/pomdp/model.hpp"
 #include "crossplan/pomdp/plan_result.hpp"
+#include "crossplan/pomdp/revision.hpp"
 #include "crossplan/pomdp/solver_config.hpp"
 
 namespace crossplan::pomdp {
 
 template <Model M>
 class AbtSolver {
-  using Tree = BeliefTree<typename M::State, typename M::ObservationKey>;
-  using NodeId = typename Tree::Id;
+  using NodeId = std::uint32_t;
 
  public:
   using State = typename M::State;
   using Observation = typename M::Observation;
   using ObservationKey = typename M::ObservationKey;
+  using Tree = BeliefTree<ObservationKey>;
+  using Episodes = EpisodeStore<State>;
 
   // `model` is referenced, not copied: it must outlive the solver. Throws core::Error on a bad
   // config or a model without actions. Starts with reset().
@@ -74,6 +89,7 @@ class AbtSolver {
   // A new tree with these root particles.
   void reset(std::vector<State> particles) {
     tree_.clear(num_actions_);
+    episodes_.clear();
     root_particles_ = std::move(particles);
   }
 
@@ -111,7 +127,8 @@ class AbtSolver {
   }
 
   // The real step: the child of (a, observation_key(o)) becomes the root, the rest of the tree
-  // is discarded, and the root belief is replenished up to n_par particles if needed.
+  // is discarded, kept episodes are brought to the full horizon from the new root, and the root
+  // belief is replenished up to n_par particles if needed.
   BeliefStatus advance(Action a, const Observation& o) {
     check_action(a, "advance");
     const ObservationKey key = model_.observation_key(o);
@@ -142,6 +159,49 @@ class AbtSolver {
   const std::vector<State>& root_particles() const { return root_particles_; }
   const SolverConfig& config() const { return config_; }
   std::size_t tree_size() const { return tree_.size(); }
+  // The tree and the stored episodes (read-only; for tests and diagnostics). Episodes with
+  // end == kDeleted contribute nothing.
+  const Tree& tree() const { return tree_; }
+  const Episodes& episodes() const { return episodes_; }
+
+  // ABT's model revision, after the caller changed the model this solver references.
+  // `change(state)` -> StateChange says what the change did to a state; it is asked about the
+  // root particles and the states of every stored episode (in order, up to the first affected
+  // one). Impossible root particles are dropped (replenish with set_root_particles if that
+  // empties the root). An episode whose first affected entry is k (the entry before an impossible
+  // state, or a state whose transition changed) is undone, cut after entry k, re-simulated from
+  // entry k on and redone; one whose first state is impossible is deleted.
+  template <class Change>
+  RevisionResult revise(Change&& change) {
+    RevisionResult result;
+    const std::size_t before = root_particles_.size();
+    std::erase_if(root_particles_,
+                  [&](const State& s) { return change(s) == StateChange::kImpossible; });
+    result.root_particles_removed = before - root_particles_.size();
+    const std::size_t count = episodes_.episode_count();
+    for (std::size_t e = 0; e < count; ++e) {
+      const Episode ep = episodes_.episode(e);
+      if (ep.end == EpisodeEnd::kDeleted) {
+        continue;
+      }
+      ++result.episodes_checked;
+      const std::optional<std::uint32_t> k = first_affected(ep, change);
+      if (!k) {
+        continue;
+      }
+      backup(episodes_, ep, -1);
+      if (*k == kDeleteEpisode) {
+        episodes_.episode(e).end = EpisodeEnd::kDeleted;
+        ++result.episodes_deleted;
+        continue;
+      }
+      episodes_.truncate(e, *k + 1);
+      continue_episode(episodes_, e, static_cast<int>(*k));
+      backup(episodes_, episodes_.episode(e), +1);
+      ++result.episodes_revised;
+    }
+    return result;
+  }
 
   // Q̂ and visits of every root action, in id order.
   std::vector<ActionStatistics> root_statistics() const { return statistics(0); }
@@ -165,12 +225,6 @@ class AbtSolver {
  private:
   static constexpr int kClockCheckPeriod = 16;
 
-  struct PathStep {
-    NodeId node;
-    NodeId action;
-    double reward;
-  };
-
   static SolverConfig checked(const SolverConfig& config) {
     validate(config);
     return config;
@@ -183,22 +237,46 @@ class AbtSolver {
     }
   }
 
-  // Makes the child of (root, a, key) the root (a fresh tree if there is none); with
-  // `take_particles`, its states are appended to root_particles_.
+  // Makes the child of (root, a, key) the root (a fresh tree if there is none) and keeps the
+  // episodes through it, without their first step, brought to the full horizon (see the top);
+  // with `take_particles`, their states at the new root are appended to root_particles_.
   void descend(Action a, const ObservationKey& key, bool take_particles) {
     const NodeId first = tree_.belief(0).first_action;
     const NodeId child =
         first == Tree::kNone ? Tree::kNone : tree_.find_child(first + static_cast<NodeId>(a), key);
     if (child == Tree::kNone) {
       tree_.clear(num_actions_);
+      episodes_.clear();
       return;
     }
-    tree_.copy_subtree(child, spare_, copy_queue_);
+    tree_.copy_subtree(child, spare_, copy_queue_, node_map_);
     std::swap(tree_, spare_);
-    if (take_particles) {
-      tree_.for_each_particle(0, [&](const State& s) { root_particles_.push_back(s); });
+    spare_episodes_.clear();
+    const std::size_t cap = config_.max_node_particles == 0
+                                ? std::numeric_limits<std::size_t>::max()
+                                : static_cast<std::size_t>(config_.max_node_particles);
+    std::size_t taken = 0;
+    for (std::size_t e = 0; e < episodes_.episode_count(); ++e) {
+      const Episode& ep = episodes_.episode(e);
+      if (ep.end == EpisodeEnd::kDeleted || ep.size < 2 || episodes_.entry(ep, 0).action != a ||
+          episodes_.entry(ep, 1).node != child) {
+        continue;
+      }
+      const std::size_t kept = spare_episodes_.copy_suffix(episodes_, ep, 1, node_map_);
+      if (take_particles && taken < cap) {
+        root_particles_.push_back(episodes_.entry(ep, 1).state);
+        ++taken;
+      }
+      if (ep.end == EpisodeEnd::kHorizon) {
+        // At the back of spare_episodes_, its statistics already in the new tree_: undo it,
+        // continue it from its last entry (now at depth N - 1) to depth N, redo it.
+        const Episode short_one = spare_episodes_.episode(kept);
+        backup(spare_episodes_, short_one, -1);
+        continue_episode(spare_episodes_, kept, static_cast<int>(short_one.size) - 1);
+        backup(spare_episodes_, spare_episodes_.episode(kept), +1);
+      }
     }
-    tree_.clear_particles(0);
+    episodes_.swap(spare_episodes_);
   }
 
   bool legal(const State& s, Action a) const {
@@ -258,41 +336,91 @@ class AbtSolver {
   }
 
   void run_episode() {
-    State state = root_particles_[rng_.below(static_cast<std::uint32_t>(root_particles_.size()))];
-    NodeId node = 0;
-    path_.clear();
-    bool terminal = false;
-    for (int depth = 0; depth < config_.horizon; ++depth) {
-      const NodeId first = tree_.expand(node);
-      const Action a = select_action(node, first, state);
-      auto step = model_.step(state, a, rng_);
-      const NodeId action_id = first + static_cast<NodeId>(a);
-      path_.push_back(PathStep{node, action_id, step.reward});
-      const auto [child, created] =
-          tree_.find_or_add_child(action_id, model_.observation_key(step.observation));
-      if (config_.max_node_particles == 0 ||
-          tree_.belief(child).particle_count <
-              static_cast<std::uint32_t>(config_.max_node_particles)) {
-        tree_.add_particle(child, step.next_state);
+    const State& start =
+        root_particles_[rng_.below(static_cast<std::uint32_t>(root_particles_.size()))];
+    const std::size_t e = episodes_.begin_episode(start, 0);
+    continue_episode(episodes_, e, 0);
+    backup(episodes_, episodes_.episode(e), +1);
+  }
+
+  // Runs episode e of `store` (the one at the back of its pool) on from its last entry, which is
+  // at `depth` below the root and has no action yet, until it ends; sets its end and leaf value.
+  // Statistics are not touched (backup does that).
+  void continue_episode(Episodes& store, std::size_t e, int depth) {
+    for (;; ++depth) {
+      const Episode& ep = store.episode(e);
+      auto& last = store.entry(ep, ep.size - 1);
+      if (depth >= config_.horizon) {
+        finish(store.episode(e), EpisodeEnd::kHorizon, leaf_value(last.state));
+        return;
       }
-      state = std::move(step.next_state);
-      node = child;
+      const NodeId node = last.node;
+      const NodeId first = tree_.expand(node);
+      const Action a = select_action(node, first, last.state);
+      auto step = model_.step(last.state, a, rng_);
+      last.action = a;
+      last.reward = step.reward;
+      const auto [child, created] = tree_.find_or_add_child(
+          first + static_cast<NodeId>(a), model_.observation_key(step.observation));
+      store.append(e, std::move(step.next_state), child);  // invalidates `last` and `ep`
+      Episode& grown = store.episode(e);
       if (step.terminal) {
-        terminal = true;
-        break;
+        finish(grown, EpisodeEnd::kTerminal, 0.0);
+        return;
       }
       if (created && config_.mode == EpisodeMode::kNodeExpansion) {
-        break;
+        finish(grown, EpisodeEnd::kExpansion, leaf_value(store.entry(grown, grown.size - 1).state));
+        return;
       }
     }
-    double value = terminal ? 0.0 : leaf_value(state);
-    for (std::size_t i = path_.size(); i-- > 0;) {
-      value = path_[i].reward + config_.discount * value;
-      auto& act = tree_.action(path_[i].action);
-      act.return_sum += value;
-      ++act.visits;
-      ++tree_.belief(path_[i].node).visits;
+  }
+
+  static void finish(Episode& ep, EpisodeEnd end, double leaf) {
+    ep.end = end;
+    ep.leaf_value = leaf;
+  }
+
+  // Adds (sign +1) or removes (sign -1) episode ep's discounted returns and visits in every
+  // (b, a) it passed through.
+  void backup(const Episodes& store, const Episode& ep, int sign) {
+    double value = ep.leaf_value;
+    for (std::uint32_t i = ep.size - 1; i-- > 0;) {
+      const auto& entry = store.entry(ep, i);
+      value = entry.reward + config_.discount * value;
+      auto& belief = tree_.belief(entry.node);
+      auto& act = tree_.action(belief.first_action + static_cast<NodeId>(entry.action));
+      if (sign > 0) {
+        act.return_sum += value;
+        ++act.visits;
+        ++belief.visits;
+      } else {
+        act.return_sum -= value;
+        --act.visits;
+        --belief.visits;
+      }
     }
+  }
+
+  static constexpr std::uint32_t kDeleteEpisode = std::numeric_limits<std::uint32_t>::max();
+
+  // The entry episode ep must be re-simulated from (kDeleteEpisode: delete it), nullopt if the
+  // change does not affect it.
+  template <class Change>
+  std::optional<std::uint32_t> first_affected(const Episode& ep, Change& change) const {
+    for (std::uint32_t i = 0; i < ep.size; ++i) {
+      const StateChange c = change(episodes_.entry(ep, i).state);
+      if (c == StateChange::kImpossible) {
+        return i == 0 ? kDeleteEpisode : i - 1;
+      }
+      if (c == StateChange::kTransition) {
+        // A terminal last state has no transition and value 0: nothing to redo there.
+        if (i + 1 == ep.size && ep.end == EpisodeEnd::kTerminal) {
+          return std::nullopt;
+        }
+        return i;
+      }
+    }
+    return std::nullopt;
   }
 
   void replenish(Action a, const Observation& o, const ObservationKey& key) {
@@ -383,11 +511,13 @@ class AbtSolver {
   int num_actions_ = 0;
   Tree tree_;
   Tree spare_;  // the other buffer for copy_subtree (keeps its capacity between steps)
+  Episodes episodes_;
+  Episodes spare_episodes_;  // the other buffer for advance's compaction
   std::vector<State> root_particles_;
   std::vector<State> previous_root_;
-  std::vector<PathStep> path_;
   std::vector<Action> untried_;
   std::vector<std::pair<NodeId, NodeId>> copy_queue_;
+  std::vector<NodeId> node_map_;
 };
 
 }  // namespace crossplan::pomdp

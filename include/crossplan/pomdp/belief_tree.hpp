@@ -4,9 +4,8 @@
 // Belief node 0 is the root. A belief node, once expanded, owns a contiguous block of
 // num_actions action nodes; an action node's children are belief nodes keyed by the model's
 // ObservationKey, found through one open-addressing table over (action node, key) and listed
-// through a sibling chain (for copying). Every belief node except the root keeps the states of
-// the episodes that reached it (its particles, in a pooled singly linked list): that is the
-// belief ABT builds, and what becomes the root's belief on tree reuse.
+// through a sibling chain (for copying). The states that reached a node are not kept here but in
+// the solver's stored episodes (episode_store.hpp), which link each state to its belief node.
 
 #include <cstddef>
 #include <cstdint>
@@ -19,16 +18,14 @@
 
 namespace crossplan::pomdp {
 
-template <class State, class Key>
+template <class Key>
 class BeliefTree {
  public:
   using Id = std::uint32_t;
   static constexpr Id kNone = std::numeric_limits<Id>::max();
 
   struct BeliefNode {
-    Id first_action = kNone;  // first of num_actions action nodes; kNone = not expanded
-    Id particle_head = kNone;
-    Id particle_count = 0;
+    Id first_action = kNone;   // first of num_actions action nodes; kNone = not expanded
     Id next_sibling = kNone;   // next child of the same action node
     std::uint32_t visits = 0;  // Σ_a |H(b, a)|
   };
@@ -45,7 +42,6 @@ class BeliefTree {
     beliefs_.clear();
     actions_.clear();
     keys_.clear();
-    particles_.clear();
     slots_.assign(slots_.empty() ? kInitialSlots : slots_.size(), Slot{});
     used_slots_ = 0;
     beliefs_.push_back(BeliefNode{});
@@ -104,38 +100,20 @@ class BeliefTree {
     return {child, true};
   }
 
-  void add_particle(Id node, State state) {
-    if (particles_.size() >= kNone) {
-      throw core::Error("BeliefTree: more than 2^32 - 1 particles");
-    }
-    particles_.push_back(Particle{std::move(state), beliefs_[node].particle_head});
-    beliefs_[node].particle_head = static_cast<Id>(particles_.size() - 1);
-    ++beliefs_[node].particle_count;
-  }
-
-  template <class F>
-  void for_each_particle(Id node, F&& f) const {
-    for (Id p = beliefs_[node].particle_head; p != kNone; p = particles_[p].next) {
-      f(particles_[p].state);
-    }
-  }
-
-  void clear_particles(Id node) {
-    beliefs_[node].particle_head = kNone;
-    beliefs_[node].particle_count = 0;
-  }
-
-  // Makes `out` a copy of the subtree below `new_root` (statistics, keys, particles), with
-  // `new_root` as out's root. `queue` is scratch space (kept to avoid reallocations).
-  void copy_subtree(Id new_root, BeliefTree& out, std::vector<std::pair<Id, Id>>& queue) const {
+  // Makes `out` a copy of the subtree below `new_root` (statistics, keys), with `new_root` as
+  // out's root; map[old id] = the copy's id (kNone outside the subtree). `queue` is scratch
+  // space (both are kept by the caller to avoid reallocations).
+  void copy_subtree(Id new_root, BeliefTree& out, std::vector<std::pair<Id, Id>>& queue,
+                    std::vector<Id>& map) const {
     out.clear(num_actions_);
+    map.assign(beliefs_.size(), kNone);
     queue.clear();
     queue.emplace_back(new_root, 0);
     for (std::size_t head = 0; head < queue.size(); ++head) {
       const auto [from, to] = queue[head];
       const BeliefNode& node = beliefs_[from];
       out.beliefs_[to].visits = node.visits;
-      for_each_particle(from, [&](const State& s) { out.add_particle(to, s); });
+      map[from] = to;
       if (node.first_action == kNone) {
         continue;
       }
@@ -154,10 +132,6 @@ class BeliefTree {
   }
 
  private:
-  struct Particle {
-    State state;
-    Id next;
-  };
   struct Slot {
     std::uint64_t hash = 0;
     Id action = kNone;  // kNone = empty slot
@@ -205,7 +179,6 @@ class BeliefTree {
   std::vector<BeliefNode> beliefs_;
   std::vector<ActionNode> actions_;
   std::vector<Key> keys_;  // keys_[id - 1]: the key into belief node id
-  std::vector<Particle> particles_;
   std::vector<Slot> slots_;
   std::size_t used_slots_ = 0;
 };
