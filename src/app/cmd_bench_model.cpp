@@ -230,7 +230,8 @@ int run_bench_model(const std::vector<std::string>& args) {
   }
 
   const sim::ScenarioSpec spec = sim::read_scenario(scenario);
-  const sim::Area area = sim::build_area(spec, sim::ego_route_edges(spec));
+  const sim::Area area =
+      sim::build_area(spec, sim::ego_route_edges(spec), sim::make_run_config(spec, {}));
   model::ModelConfig model_config;
   for (const auto& [key, value] : spec.settings) {
     if (key.rfind("model.", 0) == 0) {

@@ -5,6 +5,7 @@
 #include "crossplan/core/error.hpp"
 #include "crossplan/road/build.hpp"
 #include "crossplan/road/net.hpp"
+#include "crossplan/road/tracking_range.hpp"
 
 namespace crossplan::sim {
 namespace {
@@ -67,7 +68,24 @@ int find_route_path(const road::PathSet& paths, const std::vector<std::string>& 
 
 namespace crossplan::sim {
 
-Area build_area(const ScenarioSpec& spec, const std::vector<std::string>& route_edges) {
+double tracking_range_m(const road::Net& net, const std::vector<std::string>& junctions,
+                        const RunConfig& config) {
+  const auto& actions = config.model.actions_mps2;
+  const double strongest =
+      actions.empty() ? 0.0 : *std::min_element(actions.begin(), actions.end());
+  if (!(strongest < 0.0)) {
+    throw core::Error(
+        "model.actions_mps2 has no braking action (< 0): the tracking range needs "
+        "the ego's deceleration");
+  }
+  const double lookahead_s = config.planner.horizon * config.planner.dt_s;
+  const double range =
+      road::tracking_range_m(road::area_speed_limit_mps(net, junctions), -strongest, lookahead_s);
+  return std::max(range, road::BuildOptions{}.run_in_m);
+}
+
+Area build_area(const ScenarioSpec& spec, const std::vector<std::string>& route_edges,
+                const RunConfig& config) {
   const road::Net net = road::read_net(spec.net_file);
   std::vector<std::string> junctions = spec.junctions;
   if (junctions.empty()) {
@@ -75,7 +93,10 @@ Area build_area(const ScenarioSpec& spec, const std::vector<std::string>& route_
   }
   Area area;
   try {
-    area.paths = road::build_path_set(net, junctions);
+    area.tracking_range_m = tracking_range_m(net, junctions, config);
+    road::BuildOptions build;
+    build.run_in_m = area.tracking_range_m;
+    area.paths = road::build_path_set(net, junctions, build);
   } catch (const core::Error& e) {
     throw core::Error(spec.ini_file.string() + ": junctions " + join(junctions, ",") + " in " +
                       spec.net_file.string() + ": " + e.what());

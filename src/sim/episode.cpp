@@ -145,7 +145,7 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
                        sumo::World& world) {
   validate(config);
   const std::vector<std::string> route = ego_route_edges(spec);
-  const Area area = build_area(spec, route);
+  const Area area = build_area(spec, route, config);
   model::ModelConfig model_config = config.model;
   model_config.dt_s = config.planner.dt_s;
   const model::IntersectionModel model(area.paths, area.ego_path, model_config);

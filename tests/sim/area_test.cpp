@@ -43,7 +43,7 @@ TEST(Area, FindsThePathAlongTheRoute) {
 TEST(Area, BundledRoundaboutEgoDrivesSouthToNorth) {
   const auto spec =
       read_scenario(std::filesystem::path(CROSSPLAN_SOURCE_DIR) / "sumo_scenarios" / "roundabout");
-  const Area area = build_area(spec, ego_route_edges(spec));
+  const Area area = build_area(spec, ego_route_edges(spec), RunConfig{});
   ASSERT_GE(area.ego_path, 0);
   const auto& ego = area.paths.paths[static_cast<size_t>(area.ego_path)];
   EXPECT_EQ(ego.from_edge, "S_in");
@@ -51,12 +51,37 @@ TEST(Area, BundledRoundaboutEgoDrivesSouthToNorth) {
   EXPECT_TRUE(area.lanes.count(ego.lanes.front()));
 }
 
+TEST(Area, RunInIsTheTrackingRange) {
+  const auto spec =
+      read_scenario(std::filesystem::path(CROSSPLAN_SOURCE_DIR) / "sumo_scenarios" / "fourway");
+  RunConfig config;
+  const Area area = build_area(spec, ego_route_edges(spec), config);
+  // 13.89 m/s roads, N Δt = 5 * 0.5 s, braking at 2 m/s²: 13.89 (2.5 + 13.89 / 2) = 131.2 m.
+  EXPECT_NEAR(area.tracking_range_m, 13.89 * (2.5 + 13.89 / 2.0), 1e-6);
+  for (const auto& path : area.paths.paths) {
+    // The arms are 150 m (major) and 120 m (minor) from the centre: the run-in is the whole
+    // entry lane where it is shorter than the range.
+    EXPECT_GT(path.area_entry_m, 100.0) << path.id;
+  }
+  // A shorter lookahead gives a shorter range; no braking action is an error naming the key.
+  config.planner.dt_s = 0.25;
+  EXPECT_NEAR(tracking_range_m(road::read_net(spec.net_file), {"C"}, config),
+              13.89 * (1.25 + 13.89 / 2.0), 1e-6);
+  config.model.actions_mps2 = {0.0, 1.0};
+  try {
+    build_area(spec, ego_route_edges(spec), config);
+    FAIL() << "no error";
+  } catch (const core::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("model.actions_mps2"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Area, UnknownJunctionIsNamed) {
   auto spec =
       read_scenario(std::filesystem::path(CROSSPLAN_SOURCE_DIR) / "sumo_scenarios" / "roundabout");
   spec.junctions = {"rE", "no_such_junction"};
   try {
-    build_area(spec, ego_route_edges(spec));
+    build_area(spec, ego_route_edges(spec), RunConfig{});
     FAIL() << "no error";
   } catch (const core::Error& e) {
     EXPECT_NE(std::string(e.what()).find("no_such_junction"), std::string::npos) << e.what();

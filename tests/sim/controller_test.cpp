@@ -13,7 +13,7 @@ struct Fixture {
   static Fixture make() {
     const auto spec = read_scenario(std::filesystem::path(CROSSPLAN_SOURCE_DIR) / "sumo_scenarios" /
                                     "roundabout");
-    Area area = build_area(spec, ego_route_edges(spec));
+    Area area = build_area(spec, ego_route_edges(spec), RunConfig{});
     model::ModelConfig config;
     model::IntersectionModel model(area.paths, area.ego_path, config);
     return {std::move(area), std::move(model)};

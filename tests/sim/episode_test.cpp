@@ -126,8 +126,8 @@ struct EpisodeSetup {
                         std::vector<std::pair<std::string, std::string>> sets = {
                             {"planner.kind", "constant"}}) {
     spec = read_scenario(testing::scenario_dir("roundabout"));
-    area = build_area(spec, ego_route_edges(spec));
     config = make_run_config(spec, sets);
+    area = build_area(spec, ego_route_edges(spec), config);
     options.seed = 4;
     options.out_dir = testing::fresh_dir("episode_" + name);
   }
