@@ -198,6 +198,7 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
 
   SafetyMetrics safety;
   std::vector<double> plan_ms;
+  int tree_resets = 0;
   std::set<std::pair<std::string, std::string>> sumo_pairs;
   bool crashed = false;
   std::optional<Outcome> outcome;
@@ -223,6 +224,7 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
     }
     const Decision decision = controller.decide(ego_p, ego_k.speed_mps, measurements);
     plan_ms.push_back(decision.plan_ms);
+    tree_resets += decision.tree_reset ? 1 : 0;
     if (options.on_step) {
       options.on_step({t_k - t_start, ego_p, ego_k.speed_mps, decision.accel_mps2, decision.plan_ms,
                        static_cast<int>(controller.belief().tracked_ids().size())});
@@ -316,6 +318,7 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
   summary.max_foe_decel_mps2 = safety.max_foe_decel_mps2();
   summary.min_ego_speed_mps = std::min(safety.min_ego_speed_mps(), v_start);
   summary.planning_steps = static_cast<int>(plan_ms.size());
+  summary.tree_resets = tree_resets;
   const TimingStats timing = timing_stats(plan_ms);
   summary.planning_ms_median = timing.median_ms;
   summary.planning_ms_p95 = timing.p95_ms;

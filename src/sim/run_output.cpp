@@ -59,6 +59,7 @@ nlohmann::ordered_json to_json(const RunSummary& s) {
   j["max_foe_decel_mps2"] = s.max_foe_decel_mps2;
   j["min_ego_speed_mps"] = s.min_ego_speed_mps;
   j["planning_steps"] = s.planning_steps;
+  j["tree_resets"] = s.tree_resets;
   j["planning_ms_median"] = s.planning_ms_median;
   j["planning_ms_p95"] = s.planning_ms_p95;
   j["planning_ms_max"] = s.planning_ms_max;

@@ -208,6 +208,9 @@ TEST(Outputs, SummaryIsConsistentWithTheTrajectory) {
     }
   }
   EXPECT_EQ(decisions, s["planning_steps"].get<int>());
+  // The first plan builds the tree; later ones reuse it unless the tracked vehicles changed.
+  EXPECT_GE(s["tree_resets"].get<int>(), 1);
+  EXPECT_LE(s["tree_resets"].get<int>(), decisions);
   EXPECT_NEAR(s["dt_s"].get<double>() * reward_sum, s["normalized_reward"].get<double>(),
               1e-6 * (1.0 + std::abs(reward_sum)));
   // Rows are sampled every Δt; the summary's minimum is over every SUMO step.

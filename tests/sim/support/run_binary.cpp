@@ -113,6 +113,7 @@ const std::vector<std::string>& issue_summary_keys() {
                                                 "max_foe_decel_mps2",
                                                 "min_ego_speed_mps",
                                                 "planning_steps",
+                                                "tree_resets",
                                                 "planning_ms_median",
                                                 "planning_ms_p95",
                                                 "planning_ms_max",
