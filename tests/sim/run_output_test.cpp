@@ -60,7 +60,7 @@ TEST(RunSummary, WrittenFileParsesBack) {
   EXPECT_EQ(j["outcome"], "goal");
   EXPECT_DOUBLE_EQ(j["time_to_goal_s"].get<double>(), 12.5);
   EXPECT_DOUBLE_EQ(j["normalized_reward"].get<double>(), -1234.5);
-  EXPECT_EQ(j.size(), 19u);
+  EXPECT_EQ(j.size(), testing::issue_summary_keys().size());
 }
 
 TEST(TrajectoryWriter, LongFormatRows) {
