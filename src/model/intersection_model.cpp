@@ -118,6 +118,9 @@ IntersectionModel::IntersectionModel(const road::PathSet& paths, int ego_path, M
                                      config_.curvature_window_m, config_.v_des_accel_mps2,
                                      ego_table.samples().size(), ego_table.step_m());
   ego_goal_m_ = ego_table.length_m() - 0.5 * config_.ego_length_m;
+  if (config_.goal_at_area_exit == 1) {
+    ego_goal_m_ = std::min(ego_goal_m_, ego.area_exit_m + 0.5 * config_.ego_length_m);
+  }
   ego_half_diagonal_m_ = 0.5 * std::hypot(config_.ego_length_m, config_.ego_width_m);
 
   // Conflicts as per-(own, other) relation lists.
@@ -376,6 +379,11 @@ double IntersectionModel::v_des(double ego_p_m) const {
   return ego_v_des_[i] + f * (ego_v_des_[i + 1] - ego_v_des_[i]);
 }
 
+double IntersectionModel::reward(const State& next, double accel_mps2) const {
+  return velocity_reward(next) + acceleration_reward(accel_mps2) +
+         (next.crashed ? -config_.r_crash : 0.0);
+}
+
 double IntersectionModel::velocity_reward(const State& s) const {
   return model::velocity_reward(v_des(s.ego_p_m), s.ego_v_mps, config_.r_vel);
 }
@@ -414,8 +422,7 @@ pomdp::StepResult<State, Observation> IntersectionModel::step(const State& s, po
   for (int k = 1; k <= checks && !next.crashed; ++k) {
     next.crashed = crashed_at(s, static_cast<double>(k) / checks, next);
   }
-  result.reward =
-      velocity_reward(next) + acceleration_reward(accel) + (next.crashed ? -config_.r_crash : 0.0);
+  result.reward = reward(next, accel);
   result.terminal = next.crashed || at_goal(next);
   result.observation = observe(next, rng);
   return result;
@@ -431,8 +438,7 @@ double IntersectionModel::heuristic_value(const State& s, core::Rng& rng) const 
     for (int k = 1; k <= checks && !next.crashed; ++k) {
       next.crashed = crashed_at(current, static_cast<double>(k) / checks, next);
     }
-    total += velocity_reward(next) + acceleration_reward(accel) +
-             (next.crashed ? -config_.r_crash : 0.0);
+    total += reward(next, accel);
     if (next.crashed || at_goal(next)) {
       break;
     }

@@ -48,7 +48,7 @@ model::VehicleMeasurement measure(const sumo::VehicleSnapshot& v, const model::M
 
 class EgoTracker {
  public:
-  EgoTracker(const road::RoadPath& path, double goal_m) : path_(path), goal_m_(goal_m) {}
+  explicit EgoTracker(const road::RoadPath& path) : path_(path) {}
   // Arc length of the ego's centre along its path; before the path's start (the ego departs
   // upstream of the run-in) and past its end it is extrapolated along the end tangents.
   double progress_m(const sumo::VehicleSnapshot& ego) const {
@@ -64,14 +64,9 @@ class EgoTracker {
     }
     return p;
   }
-  // Goal: the whole box is past the area's exit, or the front bumper reached the path's goal.
-  bool at_goal(double p_m, double length_m) const {
-    return p_m - 0.5 * length_m >= path_.area_exit_m || p_m >= goal_m_;
-  }
 
  private:
   const road::RoadPath& path_;
-  double goal_m_;
 };
 
 // The rows of one planning step (see run_output.hpp), flushed.
@@ -150,7 +145,7 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
   model_config.dt_s = config.planner.dt_s;
   const model::IntersectionModel model(area.paths, area.ego_path, model_config);
   const road::RoadPath& ego_path = area.paths.paths.at(static_cast<size_t>(area.ego_path));
-  const EgoTracker tracker(ego_path, model.ego_goal_m());
+  const EgoTracker tracker(ego_path);
 
   std::error_code ec;
   std::filesystem::create_directories(options.out_dir, ec);
@@ -204,10 +199,9 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
   std::optional<double> goal_time;
   double reward_sum = 0.0;
   double ego_p = tracker.progress_m(*ego);
-  const double ego_length = ego->length_m;
   const double v_start = ego->speed_mps;
 
-  if (tracker.at_goal(ego_p, ego_length)) {
+  if (model.at_goal(ego_p)) {
     outcome = Outcome::kGoal;  // spawned past the area: nothing to plan
     goal_time = t_start;
   }
@@ -249,7 +243,7 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
         const bool arrived_ok =
             !ego_teleported && !step_crash &&
             std::find(arrived.begin(), arrived.end(), spec.ego) != arrived.end() &&
-            tracker.at_goal(ego_p + v_cmd * dt_sumo, ego_length);
+            model.at_goal(ego_p + v_cmd * dt_sumo);
         outcome = step_crash ? Outcome::kCrash : (arrived_ok ? Outcome::kGoal : Outcome::kEgoLost);
         if (arrived_ok) {
           goal_time = world.time_s();
@@ -271,7 +265,7 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
       safety.observe(ego_box, ego->speed_mps, foes);
       if (step_crash) {
         outcome = Outcome::kCrash;
-      } else if (tracker.at_goal(ego_p, ego->length_m)) {
+      } else if (model.at_goal(ego_p)) {
         outcome = Outcome::kGoal;
         goal_time = world.time_s();
       } else if (world.time_s() >= spec.end_s - 1e-9) {
@@ -283,9 +277,8 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
     model::State end_state;
     end_state.ego_p_m = ego_p;
     end_state.ego_v_mps = ego ? ego->speed_mps : v_cmd;
-    const double reward = model.velocity_reward(end_state) +
-                          model.acceleration_reward(decision.accel_mps2) +
-                          (step_crash ? -model_config.r_crash : 0.0);
+    end_state.crashed = step_crash;
+    const double reward = model.reward(end_state, decision.accel_mps2);
     reward_sum += reward;
     write_step_rows(trajectory, area.paths, controller.belief(), t_k, ego_k, others_k, decision,
                     reward);

@@ -89,10 +89,17 @@ class IntersectionModel {
   double other_mean_accel_mps2(const State& s, int other) const;
 
   bool crashed(const State& s) const;  // ego box overlaps an active other's box now
-  bool at_goal(const State& s) const { return s.ego_p_m >= ego_goal_m_; }
+  // The goal, the one definition the model's episodes and the closed loop share: the ego's box
+  // centre at arc length >= ego_goal_m() (ModelConfig::goal_at_area_exit says where that is).
+  bool at_goal(double ego_p_m) const { return ego_p_m >= ego_goal_m_; }
+  bool at_goal(const State& s) const { return at_goal(s.ego_p_m); }
   double ego_goal_m() const { return ego_goal_m_; }
   // v_des on the ego path at arc length p (curvature limit and v_lim).
   double v_des(double ego_p_m) const;
+  // The reward of a step that applied ego acceleration accel_mps2 and ended in `next`:
+  // r_vel(v_des(p'), v') + r_acc(a) - R_crash if next.crashed. The one definition used by step(),
+  // the leaf lookahead and the closed loop's per-period reward.
+  double reward(const State& next, double accel_mps2) const;
   double velocity_reward(const State& s) const;
   double acceleration_reward(double accel_mps2) const;
   double crash_reward(const State& s) const;  // -R_crash if crashed(s), else 0

@@ -58,6 +58,12 @@ struct ModelConfig {
   double v_des_accel_mps2 = 1.0;
   // v_lim of the ego; 0 = the ego path's speed limit from the path set.
   double speed_limit_mps = 0.0;
+  // The goal (terminal, in the model and for the closed loop alike): 1 = the ego's whole box is
+  // past the area's last junction (RoadPath::area_exit_m), or its front at the end of its path
+  // if that comes first; 0 = the paper's rule, the front at the end of the path. With the paper's
+  // goal 25-30 m of run-out lie beyond the area, past what the tree sees from the last curve, so
+  // nothing there rewards driving on (the ego stopped on a roundabout ring at Δt = 1 s).
+  int goal_at_area_exit = 1;
 
   // Vehicle boxes (m). The ego's; others' when a measurement does not give them.
   double ego_length_m = 5.0;
