@@ -1,5 +1,6 @@
 // `crossplan run SCENARIO_DIR [--seed S] [--set key=value ...] [--out DIR] [--quiet]`: one closed
-// loop with SUMO (issue 5). Exit 0 when the run completed, whatever its outcome.
+// loop with SUMO (issue 5). Exit 0 when the run completed, whatever its outcome; 128 + signal
+// when SIGINT/SIGTERM ended it (README § Outputs, overwriting, signals and exit codes).
 #include <boost/program_options.hpp>
 #include <cstdio>
 #include <filesystem>
@@ -13,6 +14,7 @@
 #include "crossplan/core/error.hpp"
 #include "crossplan/core/text.hpp"
 #include "crossplan/sim/episode.hpp"
+#include "crossplan/sim/interrupt.hpp"
 #include "crossplan/sim/run_config.hpp"
 #include "crossplan/sim/scenario.hpp"
 #include "crossplan/sumo/world.hpp"
@@ -46,7 +48,8 @@ int run_run(const std::vector<std::string>& args) {
       "quiet,q", "no progress line per planning step")(
       "world", po::value(&world_kind)->default_value(world_kind),
       "how SUMO is reached: libsumo (embedded) or libtraci (a sumo process over TraCI)")(
-      "gui", "watch the run in sumo-gui (implies --world libtraci; needs a display)");
+      "gui", "watch the run in sumo-gui (implies --world libtraci; needs a display)")(
+      "overwrite", "replace an earlier run in --out (only once the new run has started)");
   std::string scenario_dir;
   const po::variables_map vm = parse_with_positional(args, options, scenario_dir);
   if (vm.count("help")) {
@@ -71,6 +74,7 @@ int run_run(const std::vector<std::string>& args) {
   run_options.out_dir =
       out_dir.empty() ? std::filesystem::path("runs") / (spec.name + "-seed" + std::to_string(seed))
                       : std::filesystem::path(out_dir);
+  run_options.overwrite = vm.count("overwrite") > 0;
   const bool quiet = vm.count("quiet") > 0;
   if (!quiet) {
     run_options.on_step = [](const sim::StepReport& r) {
@@ -94,6 +98,7 @@ int run_run(const std::vector<std::string>& args) {
   } else {
     throw core::Error("--world " + world_kind + ": expected libsumo or libtraci");
   }
+  const sim::InterruptScope interrupts;  // SIGINT/SIGTERM end the run after the current step
   const sim::RunSummary summary = sim::run_episode(spec, config, run_options, *world);
   if (!quiet) {
     std::printf(
@@ -103,6 +108,12 @@ int run_run(const std::vector<std::string>& args) {
         sim::to_string(summary.outcome).c_str(), summary.planning_steps, summary.normalized_reward,
         summary.min_gap_m ? core::format_double(*summary.min_gap_m).c_str() : "-",
         run_options.out_dir.string().c_str());
+  }
+  if (summary.outcome == sim::Outcome::kInterrupted) {
+    std::fprintf(stderr, "crossplan run: interrupted by %s after %d planning steps; wrote %s\n",
+                 sim::signal_name(sim::pending_interrupt()).c_str(), summary.planning_steps,
+                 run_options.out_dir.string().c_str());
+    return 128 + sim::pending_interrupt();
   }
   return 0;
 }

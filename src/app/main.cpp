@@ -1,6 +1,6 @@
 // crossplan: POMDP (ABT) planning of an automated vehicle through unsignalized SUMO junctions.
-#include <boost/program_options/errors.hpp>
 #include <algorithm>
+#include <boost/program_options/errors.hpp>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -8,6 +8,7 @@
 
 #include "command.hpp"
 #include "crossplan/core/error.hpp"
+#include "crossplan/sim/interrupt.hpp"
 
 namespace crossplan::app {
 namespace {
@@ -63,6 +64,9 @@ int main(int argc, char** argv) {
   }
   try {
     return it->run(std::vector<std::string>(argv + 2, argv + argc));
+  } catch (const crossplan::sim::Interrupted& e) {
+    std::cerr << "crossplan " << name << ": " << e.what() << "\n";
+    return 128 + e.signal();
   } catch (const crossplan::core::Error& e) {
     std::cerr << "crossplan " << name << ": error: " << e.what() << "\n";
     return 2;
@@ -71,6 +75,11 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "crossplan " << name << ": internal error: " << e.what() << "\n";
+    return 3;
+  } catch (...) {
+    // Libraries below us (SUMO's XML parser, Xerces) may throw types not derived from
+    // std::exception; the code that calls them names the file where it can (sumo::World::start).
+    std::cerr << "crossplan " << name << ": internal error: an exception of unknown type\n";
     return 3;
   }
 }

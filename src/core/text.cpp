@@ -68,6 +68,56 @@ std::uint64_t parse_uint64(std::string_view text, const std::string& what) {
   return parse_or_throw<std::uint64_t>(text, what, "a non-negative integer");
 }
 
+void check_range(double value, const std::string& what, double min, double max) {
+  if (!(value >= min && value <= max)) {
+    throw Error(what + ": must be in [" + format_double(min) + ", " + format_double(max) +
+                "], got " + format_double(value));
+  }
+}
+
+double parse_double(std::string_view text, const std::string& what, double min, double max) {
+  const double value = parse_double(text, what);
+  if (!(value >= min && value <= max)) {
+    throw Error(what + ": must be in [" + format_double(min) + ", " + format_double(max) +
+                "], got " + trim(text));
+  }
+  return value;
+}
+
+int parse_int(std::string_view text, const std::string& what, int min, int max) {
+  const std::optional<int> value = to_int(text);
+  if (!value) {
+    // Distinguish "too large for int" from "not an integer" for the message.
+    if (to_number<long long>(text) || to_number<unsigned long long>(text)) {
+      throw Error(what + ": must be in [" + std::to_string(min) + ", " + std::to_string(max) +
+                  "], got " + trim(text));
+    }
+    throw Error(what + ": '" + std::string(text) + "' is not an integer");
+  }
+  if (*value < min || *value > max) {
+    throw Error(what + ": must be in [" + std::to_string(min) + ", " + std::to_string(max) +
+                "], got " + trim(text));
+  }
+  return *value;
+}
+
+std::uint64_t parse_uint64(std::string_view text, const std::string& what, std::uint64_t min,
+                           std::uint64_t max) {
+  const std::optional<std::uint64_t> value = to_uint64(text);
+  if (!value) {
+    // "-1" is an integer, just not one of ours (a negative seed, a negative count).
+    throw Error(what + ": '" + std::string(text) + "' is not " +
+                (to_number<long long>(text)
+                     ? "in [" + std::to_string(min) + ", " + std::to_string(max) + "]"
+                     : std::string("a non-negative integer")));
+  }
+  if (*value < min || *value > max) {
+    throw Error(what + ": must be in [" + std::to_string(min) + ", " + std::to_string(max) +
+                "], got " + trim(text));
+  }
+  return *value;
+}
+
 std::string format_double(double value) {
   char buffer[64];
   const auto [end, ec] = std::to_chars(buffer, buffer + sizeof(buffer), value);

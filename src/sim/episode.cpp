@@ -14,7 +14,9 @@
 #include "crossplan/model/intersection_model.hpp"
 #include "crossplan/sim/area.hpp"
 #include "crossplan/sim/controller.hpp"
+#include "crossplan/sim/interrupt.hpp"
 #include "crossplan/sim/metrics.hpp"
+#include "crossplan/sim/run_directory.hpp"
 
 namespace crossplan::sim {
 namespace {
@@ -152,18 +154,12 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
   const road::RoadPath& ego_path = area.paths.paths.at(static_cast<size_t>(area.ego_path));
   const EgoTracker tracker(ego_path, model.ego_goal_m());
 
-  std::error_code ec;
-  std::filesystem::create_directories(options.out_dir, ec);
-  if (ec) {
-    throw core::Error("cannot create output directory " + options.out_dir.string() + ": " +
-                      ec.message());
-  }
-  const auto& dir = options.out_dir;
-  std::filesystem::remove(dir / "summary.json", ec);  // a stale summary would look finished
-  write_config_ini(dir / "config.ini", effective_settings(spec, config, options.seed));
-  write_paths_json(dir / "paths.json", area.paths, area.ego_path);
-  write_status(dir / "status.json", "starting", 0.0, 0);
-  TrajectoryWriter trajectory(dir / "trajectory.csv");
+  // All input is checked above; the run goes to a temporary until it has started (run_directory).
+  RunDirectory out(options.out_dir, options.overwrite);
+  write_config_ini(out.path() / "config.ini", effective_settings(spec, config, options.seed));
+  write_paths_json(out.path() / "paths.json", area.paths, area.ego_path);
+  write_status(out.path() / "status.json", "starting", 0.0, 0);
+  TrajectoryWriter trajectory(out.path() / "trajectory.csv");
 
   const std::uint64_t seed = options.seed;
   Controller controller(model, config.planner, solver_seed(config.planner, seed),
@@ -185,6 +181,9 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
   // Wait for the ego to enter the simulation.
   std::optional<sumo::VehicleSnapshot> ego = world.vehicle(spec.ego);
   while (!ego) {
+    if (const int signal = pending_interrupt()) {
+      throw Interrupted(signal);
+    }
     if (world.time_s() >= spec.end_s) {
       throw core::Error("ego '" + spec.ego + "' did not enter the simulation before end_s = " +
                         std::to_string(spec.end_s) + " s (" + spec.ini_file.string() + ")");
@@ -289,8 +288,14 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
     reward_sum += reward;
     write_step_rows(trajectory, area.paths, controller.belief(), t_k, ego_k, others_k, decision,
                     reward);
-    write_status(dir / "status.json", "running", world.time_s(), static_cast<int>(plan_ms.size()));
+    write_status(out.path() / "status.json", "running", world.time_s(),
+                 static_cast<int>(plan_ms.size()));
+    out.commit();  // the run has started: it replaces an earlier one only now
+    if (!outcome && pending_interrupt()) {
+      outcome = Outcome::kInterrupted;  // this step is done and written
+    }
   }
+  out.commit();
   if (ego) {
     write_step_rows(trajectory, area.paths, controller.belief(), world.time_s(), *ego,
                     others_of(world.vehicles(), spec.ego), std::nullopt, std::nullopt);
@@ -323,8 +328,10 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
   const double controlled_s = t_end - t_start;
   summary.realtime_factor = controlled_s > 0.0 ? timing.total_ms / 1000.0 / controlled_s : 0.0;
   summary.peak_rss_mb = peak_rss_mb();
-  write_summary(dir / "summary.json", summary);
-  write_status(dir / "status.json", "done", t_end, summary.planning_steps);
+  write_summary(out.path() / "summary.json", summary);
+  write_status(out.path() / "status.json",
+               *outcome == Outcome::kInterrupted ? "interrupted" : "done", t_end,
+               summary.planning_steps);
   return summary;
 }
 

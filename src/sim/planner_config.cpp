@@ -38,11 +38,11 @@ void apply_planner_setting(PlannerConfig& target, const std::string& key,
   if (key == "dt_s") {
     config.dt_s = parse_double(value, what);
   } else if (key == "horizon") {
-    config.horizon = parse_int(value, what);
+    config.horizon = parse_int(value, what, 1, kMaxHorizon);
   } else if (key == "episodes") {
-    config.episodes = parse_int(value, what);
+    config.episodes = parse_int(value, what, 1, kMaxEpisodes);
   } else if (key == "particles") {
-    config.particles = parse_int(value, what);
+    config.particles = parse_int(value, what, 1, kMaxParticles);
   } else if (key == "ucb_c") {
     config.ucb_c = parse_double(value, what);
   } else if (key == "discount") {
@@ -70,22 +70,21 @@ void apply_planner_setting(PlannerConfig& target, const std::string& key,
 }
 
 void validate(const PlannerConfig& config, double sumo_step_s) {
-  require(config.dt_s > 0.0, "dt_s", "must be > 0 s, got " + format_double(config.dt_s));
+  // The bounds: what is physically meaningful (Δt) or fits in memory and time (counts).
+  core::check_range(config.dt_s, "planner.dt_s", kMinDtS, kMaxDtS);
   if (sumo_step_s > 0.0) {
     const double ratio = config.dt_s / sumo_step_s;
     require(std::abs(ratio - std::round(ratio)) < 1e-6 && std::round(ratio) >= 1.0, "dt_s",
             format_double(config.dt_s) + " s is not a multiple of the SUMO step " +
                 format_double(sumo_step_s) + " s (run.sumo_step_s)");
   }
-  require(config.horizon >= 1, "horizon", "must be >= 1, got " + std::to_string(config.horizon));
-  require(config.episodes >= 1, "episodes", "must be >= 1, got " + std::to_string(config.episodes));
-  require(config.particles >= 1, "particles",
-          "must be >= 1, got " + std::to_string(config.particles));
-  require(config.ucb_c >= 0.0, "ucb_c", "must be >= 0, got " + format_double(config.ucb_c));
+  core::check_range(config.horizon, "planner.horizon", 1, kMaxHorizon);
+  core::check_range(config.episodes, "planner.episodes", 1, kMaxEpisodes);
+  core::check_range(config.particles, "planner.particles", 1, kMaxParticles);
+  core::check_range(config.ucb_c, "planner.ucb_c", 0.0, kMaxUcbC);
   require(config.discount > 0.0 && config.discount <= 1.0, "discount",
           "must be in (0, 1], got " + format_double(config.discount));
-  require(config.deadline_ms >= 0.0, "deadline_ms",
-          "must be >= 0 (0 = no wall-time budget), got " + format_double(config.deadline_ms));
+  core::check_range(config.deadline_ms, "planner.deadline_ms", 0.0, kMaxDeadlineMs);
 }
 
 std::vector<std::pair<std::string, std::string>> settings_of(const PlannerConfig& config) {

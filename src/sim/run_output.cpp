@@ -6,6 +6,8 @@
 #include <sstream>
 #include <system_error>
 
+#include <unistd.h>
+
 #include "crossplan/core/error.hpp"
 #include "crossplan/core/text.hpp"
 
@@ -39,6 +41,8 @@ std::string to_string(Outcome outcome) {
       return "timeout";
     case Outcome::kEgoLost:
       return "ego_lost";
+    case Outcome::kInterrupted:
+      return "interrupted";
   }
   return "unknown";
 }
@@ -68,7 +72,8 @@ nlohmann::ordered_json to_json(const RunSummary& s) {
 }
 
 void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path tmp = path.string() + ".tmp";
+  // Unique per process: a second writer (a bug, or a user's second run) never shares it.
+  const std::filesystem::path tmp = path.string() + ".tmp-" + std::to_string(::getpid());
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     out << text;

@@ -3,6 +3,8 @@
 
 #include <sys/wait.h>
 
+#include <csignal>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -242,18 +244,18 @@ namespace {
 
 // A run killed halfway leaves valid files for the steps done: every complete trajectory line has
 // all columns, status.json parses and says how far the run got, and there is no stale summary.
+// Killed once status.json reports two planning steps (no wall-clock timing).
 TEST(Outputs, KilledRunLeavesValidFiles) {
   const auto dir = fresh_dir("killed");
-  const std::string command = "SUMO_HOME=/usr/share/sumo timeout -s KILL 2.5 '" +
-                              std::string(CROSSPLAN_BINARY_DIR) + "/crossplan' run '" +
-                              scenario_dir("roundabout").string() + "' --quiet --out '" +
-                              dir.string() + "' --set planner.episodes=30000 >/dev/null 2>&1";
-  const int status = std::system(command.c_str());
-  ASSERT_TRUE(WIFEXITED(status));
-  ASSERT_EQ(WEXITSTATUS(status), 137) << "the run finished before it was killed";
+  BackgroundRun run({"run", scenario_dir("roundabout").string(), "--quiet", "--out", dir.string(),
+                     "--set", "planner.episodes=30000"});
+  ASSERT_TRUE(run.wait_for_planning_steps(dir, 2)) << "the run ended before its second step";
+  run.signal(SIGKILL);
+  ASSERT_EQ(run.wait(), 128 + SIGKILL);
   EXPECT_FALSE(std::filesystem::exists(dir / "summary.json"));
   const auto state = read_json(dir / "status.json");
   EXPECT_EQ(state["status"], "running");
+  EXPECT_GE(state["planning_steps"].get<int>(), 2);
   const std::string text = read_text(dir / "trajectory.csv");
   std::istringstream lines(text);
   std::string line;
@@ -272,6 +274,38 @@ TEST(Outputs, KilledRunLeavesValidFiles) {
   EXPECT_GT(complete, 1);
   EXPECT_GE(ego_rows, state["planning_steps"].get<int>() - 1);
   std::filesystem::remove_all(dir);
+}
+
+// SIGINT/SIGTERM mid-run: the current step is finished, status.json says "interrupted", the
+// summary covers the steps done with outcome "interrupted", and the exit status is 128 + signal.
+void expect_clean_interrupt(int signal, const std::string& name) {
+  const auto dir = fresh_dir("interrupted_" + name);
+  BackgroundRun run({"run", scenario_dir("roundabout").string(), "--quiet", "--out", dir.string(),
+                     "--set", "planner.episodes=30000"});
+  ASSERT_TRUE(run.wait_for_planning_steps(dir, 2)) << "the run ended before its second step";
+  run.signal(signal);
+  EXPECT_EQ(run.wait(), 128 + signal);
+  const auto state = read_json(dir / "status.json");
+  EXPECT_EQ(state["status"], "interrupted");
+  const auto summary = read_json(dir / "summary.json");
+  EXPECT_EQ(summary["outcome"], "interrupted");
+  EXPECT_FALSE(summary["reached_goal"].get<bool>());
+  EXPECT_EQ(summary["planning_steps"], state["planning_steps"]);
+  EXPECT_GE(summary["planning_steps"].get<int>(), 2);
+  int ego_rows = 0;
+  for (const auto& row : read_csv(dir / "trajectory.csv")) {
+    ego_rows += row.at("role") == "ego" && !row.at("action_mps2").empty();
+  }
+  EXPECT_EQ(ego_rows, summary["planning_steps"].get<int>());
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Outputs, SigintEndsTheRunCleanly) {
+  expect_clean_interrupt(SIGINT, "int");
+}
+
+TEST(Outputs, SigtermEndsTheRunCleanly) {
+  expect_clean_interrupt(SIGTERM, "term");
 }
 
 }  // namespace

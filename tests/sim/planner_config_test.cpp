@@ -95,6 +95,26 @@ TEST(PlannerConfig, MalformedAndImpossibleValuesAreNamed) {
   EXPECT_EQ(config.episodes, 3000);  // untouched by the failed parses
 }
 
+// Issue 13: physically meaningless or unaffordable values are refused, naming the key and range.
+TEST(PlannerConfig, ValuesAreBounded) {
+  PlannerConfig config;
+  for (const auto& [key, value] :
+       std::vector<std::pair<std::string, std::string>>{{"dt_s", "1e9"},
+                                                        {"dt_s", "11"},
+                                                        {"episodes", "2147483647"},
+                                                        {"episodes", "2147483648"},
+                                                        {"particles", "2147483647"},
+                                                        {"horizon", "1000"},
+                                                        {"ucb_c", "1e300"},
+                                                        {"deadline_ms", "1e300"}}) {
+    const std::string message = error_of([&] { apply_planner_setting(config, key, value); });
+    EXPECT_NE(message.find("planner." + key + ": must be in ["), std::string::npos)
+        << key << "=" << value << ": " << message;
+  }
+  EXPECT_NO_THROW(apply_planner_setting(config, "dt_s", "10"));
+  EXPECT_NO_THROW(apply_planner_setting(config, "episodes", std::to_string(kMaxEpisodes)));
+}
+
 TEST(PlannerConfig, PeriodMustBeAMultipleOfTheSumoStep) {
   PlannerConfig config;
   config.dt_s = 0.25;

@@ -19,6 +19,18 @@ double parse_double(std::string_view text, const std::string& what);
 int parse_int(std::string_view text, const std::string& what);
 std::uint64_t parse_uint64(std::string_view text, const std::string& what);
 
+// The same with bounds, inclusive: a number outside [min, max] throws core::Error
+// "<what>: must be in [min, max], got <text>". Every numeric setting and command-line option
+// goes through one of these (or check_range for values that did not come from text).
+double parse_double(std::string_view text, const std::string& what, double min, double max);
+int parse_int(std::string_view text, const std::string& what, int min, int max);
+std::uint64_t parse_uint64(std::string_view text, const std::string& what, std::uint64_t min,
+                           std::uint64_t max);
+
+// Throws core::Error "<what>: must be in [min, max], got <value>" unless min <= value <= max
+// (so also for NaN).
+void check_range(double value, const std::string& what, double min, double max);
+
 // Shortest text that parses back to exactly the same double.
 std::string format_double(double value);
 

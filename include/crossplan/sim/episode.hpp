@@ -9,7 +9,8 @@
 //     and the safety metrics.
 //   - The run ends at goal (the ego's box has left the area past its exit, or its front reached
 //     the end of its path), crash (ours or SUMO's), ego_lost (teleported, or gone from SUMO
-//     before the goal) or timeout (simulation time >= end_s).
+//     before the goal), timeout (simulation time >= end_s) or interrupted (SIGINT/SIGTERM under
+//     an InterruptScope, after the current step; see interrupt.hpp).
 // Outputs in options.out_dir: see run_output.hpp.
 
 #include <cstdint>
@@ -38,6 +39,9 @@ struct StepReport {
 struct RunOptions {
   std::uint64_t seed = 1;  // SUMO's seed, the measurement noise's, and (unless planner.seed) ABT's
   std::filesystem::path out_dir = "run";
+  // Replace an earlier run in out_dir (once the new one has started); false = refuse it. See
+  // run_directory.hpp for the whole contract (lock, temporary, commit).
+  bool overwrite = false;
   std::function<void(const StepReport&)> on_step;  // optional; called after each decision
   // For a World that starts its own SUMO process (libtraci): the binary and extra SUMO options
   // (e.g. "sumo-gui" with "--start", "--quit-on-end"). Ignored by embedded libsumo.

@@ -16,6 +16,15 @@ enum class PlannerKind {
   kConstant,  // baseline: acceleration 0, i.e. the ego holds its start speed
 };
 
+// Bounds of the planner.* settings (validate()); the bench commands use the same ones.
+inline constexpr double kMinDtS = 0.001;             // SUMO's time resolution
+inline constexpr double kMaxDtS = 10.0;              // one decision per 10 s is no control
+inline constexpr int kMaxHorizon = 50;               // N
+inline constexpr int kMaxEpisodes = 200000;          // 67x Table 1; the tree must fit in memory
+inline constexpr int kMaxParticles = 100000;         // 333x Table 1
+inline constexpr double kMaxUcbC = 1e9;              // 50000x Table 1
+inline constexpr double kMaxDeadlineMs = 3600000.0;  // one hour per decision
+
 struct PlannerConfig {
   double dt_s = 0.5;                  // planning period Δt (s); a multiple of the SUMO step
   int horizon = 5;                    // N

@@ -1,8 +1,9 @@
 #pragma once
 // The files a run writes into its output directory (issue 5 § Command):
 //   summary.json    the run's figures (RunSummary), written at the end
-//   status.json     {"status": "running" | "done", "time_s", "planning_steps"}, rewritten every
-//                   planning step, so a killed run shows how far it got
+//   status.json     {"status": "starting" | "running" | "done" | "interrupted", "time_s",
+//                   "planning_steps"}, rewritten every planning step, so a killed run shows how
+//                   far it got
 //   trajectory.csv  long format, one row per vehicle per planning step, flushed every step:
 //                     time_s,id,role,x_m,y_m,heading_rad,speed_mps,action_mps2,reward,plan_ms,
 //                     tracked,intentions
@@ -16,7 +17,8 @@
 //                   The run's final state is one more ego row with empty action and reward.
 //   config.ini      the effective configuration ([scenario], [run], [planner], [model])
 //   paths.json      the area's paths (sampled centrelines) for plotting
-// JSON and status files are replaced atomically (write to a temporary, then rename).
+// JSON and status files are replaced atomically (write to a temporary, then rename). Where the
+// directory comes from (lock, temporary sibling, overwrite): run_directory.hpp.
 
 #include <cstdint>
 #include <filesystem>
@@ -32,7 +34,7 @@
 
 namespace crossplan::sim {
 
-enum class Outcome { kGoal, kCrash, kTimeout, kEgoLost };
+enum class Outcome { kGoal, kCrash, kTimeout, kEgoLost, kInterrupted };
 std::string to_string(Outcome outcome);
 
 struct RunSummary {

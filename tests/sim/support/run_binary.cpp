@@ -1,8 +1,10 @@
 #include "sim/support/run_binary.hpp"
 
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -65,6 +67,73 @@ ProcessResult run_crossplan(const std::vector<std::string>& args) {
   result.err = read_text(dir / "err");
   std::filesystem::remove_all(dir);
   return result;
+}
+
+BackgroundRun::BackgroundRun(const std::vector<std::string>& args) {
+  const std::string binary = std::string(CROSSPLAN_BINARY_DIR) + "/crossplan";
+  std::vector<std::string> argv_text = {binary};
+  argv_text.insert(argv_text.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : argv_text) {
+    argv.push_back(a.data());
+  }
+  argv.push_back(nullptr);
+  pid_ = ::fork();
+  if (pid_ == 0) {
+    ::setenv("SUMO_HOME", "/usr/share/sumo", 1);
+    const int null_fd = ::open("/dev/null", O_WRONLY);
+    ::dup2(null_fd, 1);
+    ::dup2(null_fd, 2);
+    ::execv(binary.c_str(), argv.data());
+    ::_exit(127);
+  }
+}
+
+BackgroundRun::~BackgroundRun() {
+  if (pid_ > 0 && !reaped_) {
+    ::kill(pid_, SIGKILL);
+    wait();
+  }
+}
+
+bool BackgroundRun::poll_exit() {
+  if (reaped_) {
+    return true;
+  }
+  int status = 0;
+  if (::waitpid(pid_, &status, WNOHANG) == pid_) {
+    reaped_ = true;
+    status_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  }
+  return reaped_;
+}
+
+bool BackgroundRun::wait_for_planning_steps(const std::filesystem::path& dir, int steps) {
+  while (!poll_exit()) {
+    std::error_code ec;
+    if (std::filesystem::exists(dir / "status.json", ec)) {
+      const auto status = nlohmann::json::parse(read_text(dir / "status.json"), nullptr, false);
+      if (!status.is_discarded() && status.value("planning_steps", 0) >= steps) {
+        return true;
+      }
+    }
+    ::usleep(20 * 1000);  // a poll interval, not a timing assumption
+  }
+  return false;
+}
+
+void BackgroundRun::signal(int signal) const {
+  ::kill(pid_, signal);
+}
+
+int BackgroundRun::wait() {
+  if (!reaped_) {
+    int status = 0;
+    ::waitpid(pid_, &status, 0);
+    reaped_ = true;
+    status_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  }
+  return status_;
 }
 
 std::vector<std::map<std::string, std::string>> read_csv(const std::filesystem::path& path) {

@@ -23,6 +23,29 @@ ProcessResult run_crossplan(const std::vector<std::string>& args);
 std::string read_text(const std::filesystem::path& path);
 nlohmann::json read_json(const std::filesystem::path& path);
 
+// `crossplan <args...>` started in the background (stdout/stderr to /dev/null), for tests that
+// signal a run while it is going. No wall-clock timing: callers wait for conditions.
+class BackgroundRun {
+ public:
+  explicit BackgroundRun(const std::vector<std::string>& args);
+  ~BackgroundRun();  // kills (SIGKILL) and reaps the process if it is still running
+  BackgroundRun(const BackgroundRun&) = delete;
+  BackgroundRun& operator=(const BackgroundRun&) = delete;
+
+  // Waits until <dir>/status.json reports at least `steps` planning steps (true), or the process
+  // ends first (false). Polls; no time limit of its own (ctest's timeout is the backstop).
+  bool wait_for_planning_steps(const std::filesystem::path& dir, int steps);
+  void signal(int signal) const;
+  // Waits for the process to end: its exit status, or 128 + the signal that killed it.
+  int wait();
+
+ private:
+  int pid_ = -1;
+  bool reaped_ = false;
+  int status_ = -1;
+  bool poll_exit();  // true when it has ended (then status_ is set)
+};
+
 // A fresh, empty directory under the temp dir, named after the test.
 std::filesystem::path fresh_dir(const std::string& name);
 
