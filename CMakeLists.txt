@@ -53,7 +53,9 @@ crossplan_warnings(crossplan)
 if(CROSSPLAN_TESTS)
   crossplan_tests(app DEPS crossplan::sim)
 endif()
-# The sim sumo tests run the crossplan binary (one SUMO per process): build it with them.
-if(CROSSPLAN_TESTS AND TARGET sim_sumo_tests)
-  add_dependencies(sim_sumo_tests crossplan)
-endif()
+# The sim sumo and slow tests run the crossplan binary (one SUMO per process): build it with them.
+foreach(runner sim_sumo_tests sim_slow_tests)
+  if(CROSSPLAN_TESTS AND TARGET ${runner})
+    add_dependencies(${runner} crossplan)
+  endif()
+endforeach()

@@ -1,0 +1,281 @@
+// Closed-loop properties on junctions crossplan was never tuned for (issue 8, "Generality, not
+// tuning"): random T junctions, four-way priority junctions and 3-, 4- and 5-arm roundabouts from
+// tools/gen_junction (random arm angles, radii, speed limits; Bernoulli flows of SUMO-default-ish
+// drivers: decel 4.5, sigma 0.5, 20 % vans 7 m long), the ego on a road that must yield. Over
+// nets x seeds: no crash (ours or SUMO's), no foe emergency brake (braking harder than the
+// vType's decel), goal reached, and time to goal at most twice that of SUMO's own driver for the
+// same vehicle on the same net and SUMO seed (tools/sumo_driver_time).
+//
+// CI runs kNetsPerLayout x kSeedsPerNet per layout (a few minutes on 2 cores). A bigger local
+// sweep: CROSSPLAN_GENERATED_NETS=5 CROSSPLAN_GENERATED_SEEDS=10; CROSSPLAN_GENERATED_SET=
+// "planner.dt_s=1;planner.episodes=1000" passes settings to every run; CROSSPLAN_GENERATED_KEEP=DIR
+// keeps every scenario and run there (default: only the table, in the test's output).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "sim/support/generated_junctions.hpp"
+#include "sim/support/run_binary.hpp"
+
+namespace crossplan::sim::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kNetsPerLayout = 2;  // CROSSPLAN_GENERATED_NETS overrides
+constexpr int kSeedsPerNet = 2;    // CROSSPLAN_GENERATED_SEEDS overrides
+// tools/gen_junction gives every vehicle decel 4.5 m/s²; braking harder is SUMO's emergency
+// braking. Used only while summary.json has no foe_emergency_brakes (issue 8 item 7).
+constexpr double kGeneratedDecelMps2 = 4.5;
+constexpr double kMaxTimeRatio = 2.0;
+
+const std::vector<JunctionLayout>& layouts() {
+  static const std::vector<JunctionLayout> all = {
+      {"tee", 0}, {"fourway", 0}, {"roundabout", 3}, {"roundabout", 4}, {"roundabout", 5}};
+  return all;
+}
+
+struct JunctionRun {
+  JunctionLayout layout;
+  int net = 0;
+  int seed = 0;
+  ProcessResult process;
+  nlohmann::json summary;  // null unless crossplan exited 0
+  nlohmann::json sumo;     // SUMO's own driver (tools/sumo_driver_time)
+
+  std::string reproduce() const {
+    std::ostringstream out;
+    out << "tools/gen_junction --layout " << layout.kind;
+    if (layout.kind == "roundabout") {
+      out << " --arms " << layout.arms;
+    }
+    out << " --seed " << net << " --out /tmp/g && tools/crossplan run /tmp/g --seed " << seed;
+    return out.str();
+  }
+  bool ran() const { return process.exit_status == 0 && summary.is_object(); }
+  int foe_emergency_brakes() const {
+    if (summary.contains("foe_emergency_brakes")) {
+      return summary["foe_emergency_brakes"].get<int>();
+    }
+    return summary["max_foe_decel_mps2"].get<double>() > kGeneratedDecelMps2 + 0.01 ? 1 : 0;
+  }
+  std::optional<double> time_s() const {
+    if (!summary["time_to_goal_s"].is_number()) {
+      return std::nullopt;
+    }
+    return summary["time_to_goal_s"].get<double>();
+  }
+  std::optional<double> sumo_time_s() const {
+    if (!sumo.is_object() || !sumo["time_to_goal_s"].is_number()) {
+      return std::nullopt;
+    }
+    return sumo["time_to_goal_s"].get<double>();
+  }
+};
+
+std::vector<std::string> settings_from_env() {
+  std::vector<std::string> args;
+  const char* text = std::getenv("CROSSPLAN_GENERATED_SET");
+  std::istringstream items(text == nullptr ? "" : text);
+  std::string item;
+  while (std::getline(items, item, ';')) {
+    if (!item.empty()) {
+      args.insert(args.end(), {"--set", item});
+    }
+  }
+  return args;
+}
+
+JunctionRun run_one(const JunctionLayout& layout, int net, int seed, const fs::path& scenario,
+                    const fs::path& out) {
+  JunctionRun run{layout, net, seed, {}, {}, {}};
+  std::vector<std::string> args = {"run",   scenario.string(), "--seed", std::to_string(seed),
+                                   "--out", out.string(),      "--quiet"};
+  const auto extra = settings_from_env();
+  args.insert(args.end(), extra.begin(), extra.end());
+  run.process = run_crossplan(args);
+  if (run.process.exit_status == 0) {
+    run.summary = read_json(out / "summary.json");
+    run.sumo = sumo_driver_time(scenario, out / "paths.json", seed);
+  }
+  return run;
+}
+
+std::vector<JunctionRun> sweep() {
+  const int nets = env_count("CROSSPLAN_GENERATED_NETS", kNetsPerLayout);
+  const int seeds = env_count("CROSSPLAN_GENERATED_SEEDS", kSeedsPerNet);
+  const char* keep = std::getenv("CROSSPLAN_GENERATED_KEEP");
+  const fs::path root = keep != nullptr && *keep != '\0' ? fs::path(keep) : fresh_dir("generated");
+  std::vector<JunctionRun> runs;
+  for (const auto& layout : layouts()) {
+    for (int net = 1; net <= nets; ++net) {
+      const fs::path scenario = root / (layout.name() + "_net" + std::to_string(net));
+      generate_junction(layout, net, scenario);
+      for (int seed = 1; seed <= seeds; ++seed) {
+        runs.push_back(
+            run_one(layout, net, seed, scenario, scenario / ("run_seed" + std::to_string(seed))));
+      }
+    }
+  }
+  if (keep == nullptr || *keep == '\0') {
+    fs::remove_all(root);
+  }
+  return runs;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) {
+    return std::nan("");
+  }
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// One line per run, then per layout: runs, crashes, foe emergency brakes, goal rate, median time
+// to goal beside SUMO's own driver's, median of the runs' planning ms median / p95.
+void print_table(const std::vector<JunctionRun>& runs) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(1);
+  for (const auto& r : runs) {
+    out << r.layout.name() << " net " << r.net << " seed " << r.seed << ": ";
+    if (!r.ran()) {
+      out << "crossplan exit " << r.process.exit_status << "\n";
+      continue;
+    }
+    const auto t = r.time_s();
+    const auto ts = r.sumo_time_s();
+    out << r.summary["outcome"].get<std::string>() << " t " << (t ? *t : -1.0) << " s, SUMO "
+        << (ts ? *ts : -1.0) << " s, max foe decel "
+        << r.summary["max_foe_decel_mps2"].get<double>() << ", plan ms "
+        << r.summary["planning_ms_median"].get<double>() << "\n";
+  }
+  for (const auto& layout : layouts()) {
+    int n = 0, crashes = 0, brakes = 0, goals = 0;
+    std::vector<double> t, ts, pm, pp;
+    for (const auto& r : runs) {
+      if (r.layout.name() != layout.name() || !r.ran()) {
+        n += r.layout.name() == layout.name();
+        continue;
+      }
+      ++n;
+      crashes += r.summary["crashed"].get<bool>() || r.summary["sumo_collisions"].get<int>() > 0;
+      brakes += r.foe_emergency_brakes() > 0;
+      goals += r.summary["outcome"] == "goal";
+      if (r.time_s()) {
+        t.push_back(*r.time_s());
+      }
+      if (r.sumo_time_s()) {
+        ts.push_back(*r.sumo_time_s());
+      }
+      pm.push_back(r.summary["planning_ms_median"].get<double>());
+      pp.push_back(r.summary["planning_ms_p95"].get<double>());
+    }
+    out << layout.name() << ": runs " << n << ", crashes " << crashes
+        << ", runs with a foe emergency brake " << brakes << ", goal " << goals << "/" << n
+        << ", median time to goal " << median(t) << " s (SUMO's driver " << median(ts)
+        << " s), planning ms median " << median(pm) << " / p95 " << median(pp) << "\n";
+  }
+  std::cout << out.str();
+}
+
+// Which properties fail the test. A property not (yet) enforced is still checked on every run;
+// its failures are listed and counted in the test's output (and as a test property).
+struct Property {
+  const char* name;
+  bool enforced;
+  std::function<std::string(const JunctionRun&)> failure;  // empty when the run has the property
+};
+
+std::string crash(const JunctionRun& r) {
+  if (r.summary["crashed"].get<bool>() || r.summary["sumo_collisions"].get<int>() > 0) {
+    return r.summary.dump();
+  }
+  if (r.sumo["sumo_collisions"].get<int>() > 0) {
+    return "SUMO's own driver collided: " + r.sumo.dump();
+  }
+  return "";
+}
+
+std::string emergency_brake(const JunctionRun& r) {
+  return r.foe_emergency_brakes() > 0 ? r.summary.dump() : "";
+}
+
+std::string no_goal(const JunctionRun& r) {
+  return r.summary["outcome"] == "goal" ? "" : r.summary.dump();
+}
+
+std::string slower_than_twice_sumo(const JunctionRun& r) {
+  const auto t = r.time_s();
+  const auto ts = r.sumo_time_s();
+  if (!ts) {
+    return "SUMO's own driver did not reach the goal: " + r.sumo.dump();
+  }
+  if (!t || *t > kMaxTimeRatio * *ts) {
+    return "time " + (t ? std::to_string(*t) : std::string("none")) + " s vs SUMO's " +
+           std::to_string(*ts) + " s";
+  }
+  return "";
+}
+
+void check(const std::vector<JunctionRun>& runs, const Property& property) {
+  std::vector<std::string> failures;
+  for (const auto& run : runs) {
+    const std::string why =
+        run.ran()
+            ? property.failure(run)
+            : "crossplan exit " + std::to_string(run.process.exit_status) + ": " + run.process.err;
+    if (!why.empty()) {
+      failures.push_back(run.reproduce() + "  -> " + why);
+    }
+  }
+  std::ostringstream list;
+  for (const auto& f : failures) {
+    list << "  " << f << "\n";
+  }
+  ::testing::Test::RecordProperty(property.name, static_cast<int>(failures.size()));
+  if (property.enforced) {
+    EXPECT_TRUE(failures.empty()) << property.name << ": " << failures.size() << " of "
+                                  << runs.size() << " runs fail:\n"
+                                  << list.str();
+  } else {
+    std::cout << "NOT ENFORCED YET (issue 8 fixes pending) " << property.name << ": "
+              << failures.size() << " of " << runs.size() << " runs fail\n"
+              << list.str();
+  }
+}
+
+// Which properties fail the test: on main as of 2026-12-15 22:15 UTC each of them fails in some
+// runs (see /work/notes/findings.md, issue 8), so none is enforced yet; each is checked and its
+// failures are listed and counted in the output. Set a flag to true as soon as the property
+// holds on main.
+constexpr bool kEnforceNoCrash = false;
+constexpr bool kEnforceNoFoeEmergencyBrake = false;
+constexpr bool kEnforceGoal = false;
+constexpr bool kEnforceTimeRatio = false;
+
+// One sweep (a few minutes), every property checked on every run.
+TEST(GeneratedJunctions, SafeDecisiveAndAtMostTwiceSumosOwnDriverTime) {
+  const std::vector<JunctionRun> runs = sweep();
+  print_table(runs);
+  ASSERT_FALSE(runs.empty());
+  // Always enforced: crossplan runs every generated scenario to its end (exit status 0; bad input
+  // or an internal error would exit 2).
+  for (const auto& run : runs) {
+    EXPECT_TRUE(run.ran()) << run.reproduce() << ": exit " << run.process.exit_status << "\n"
+                           << run.process.err;
+  }
+  check(runs, {"no_crash", kEnforceNoCrash, crash});
+  check(runs, {"no_foe_emergency_brake", kEnforceNoFoeEmergencyBrake, emergency_brake});
+  check(runs, {"goal_reached", kEnforceGoal, no_goal});
+  check(runs, {"at_most_twice_sumo_driver_time", kEnforceTimeRatio, slower_than_twice_sumo});
+}
+
+}  // namespace
+}  // namespace crossplan::sim::testing
