@@ -1,6 +1,7 @@
 // `crossplan run SCENARIO_DIR [--seed S] [--set key=value ...] [--out DIR] [--quiet]` or
 // `crossplan run --sumocfg FILE --ego ID [--junctions IDS] ...`: one closed loop with SUMO
-// (issues 5, 9). Exit 0 when the run completed, whatever its outcome.
+// (issues 5, 9). Exit 0 when the run completed, whatever its outcome; 128 + signal
+// when SIGINT/SIGTERM ended it (README § Outputs, overwriting, signals and exit codes).
 #include <boost/program_options.hpp>
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +15,7 @@
 #include "crossplan/core/error.hpp"
 #include "crossplan/core/text.hpp"
 #include "crossplan/sim/episode.hpp"
+#include "crossplan/sim/interrupt.hpp"
 #include "crossplan/sim/run_config.hpp"
 #include "crossplan/sim/scenario.hpp"
 #include "crossplan/sumo/world.hpp"
@@ -59,7 +61,8 @@ int run_run(const std::vector<std::string>& args) {
       "junctions", po::value(&junctions),
       "the area's junction ids, comma-separated (default: the first junction on the ego's "
       "route where it must yield)")(
-      "continue", "after the goal, let SUMO drive the ego on to the end of the scenario");
+      "continue", "after the goal, let SUMO drive the ego on to the end of the scenario")(
+      "overwrite", "replace an earlier run in --out (only once the new run has started)");
   std::string scenario_dir;
   const po::variables_map vm = parse_with_positional(args, options, scenario_dir);
   if (vm.count("help")) {
@@ -98,6 +101,7 @@ int run_run(const std::vector<std::string>& args) {
   run_options.out_dir =
       out_dir.empty() ? std::filesystem::path("runs") / run_name : std::filesystem::path(out_dir);
   run_options.continue_after_goal = vm.count("continue") > 0;
+  run_options.overwrite = vm.count("overwrite") > 0;
   const bool quiet = vm.count("quiet") > 0;
   if (!quiet) {
     run_options.on_step = [](const sim::StepReport& r) {
@@ -121,6 +125,7 @@ int run_run(const std::vector<std::string>& args) {
   } else {
     throw core::Error("--world " + world_kind + ": expected libsumo or libtraci");
   }
+  const sim::InterruptScope interrupts;  // SIGINT/SIGTERM end the run after the current step
   const sim::RunSummary summary = sim::run_episode(spec, config, run_options, *world);
   if (!quiet) {
     std::printf(
@@ -130,6 +135,12 @@ int run_run(const std::vector<std::string>& args) {
         sim::to_string(summary.outcome).c_str(), summary.planning_steps, summary.normalized_reward,
         summary.min_gap_m ? core::format_double(*summary.min_gap_m).c_str() : "-",
         run_options.out_dir.string().c_str());
+  }
+  if (summary.outcome == sim::Outcome::kInterrupted) {
+    std::fprintf(stderr, "crossplan run: interrupted by %s after %d planning steps; wrote %s\n",
+                 sim::signal_name(sim::pending_interrupt()).c_str(), summary.planning_steps,
+                 run_options.out_dir.string().c_str());
+    return 128 + sim::pending_interrupt();
   }
   return 0;
 }

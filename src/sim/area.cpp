@@ -5,6 +5,7 @@
 #include "crossplan/core/error.hpp"
 #include "crossplan/road/build.hpp"
 #include "crossplan/road/net.hpp"
+#include "crossplan/road/tracking_range.hpp"
 
 namespace crossplan::sim {
 namespace {
@@ -66,9 +67,26 @@ int find_route_path(const road::PathSet& paths, const std::vector<std::string>& 
 }  // namespace crossplan::sim
 
 namespace crossplan::sim {
+
+double tracking_range_m(const road::Net& net, const std::vector<std::string>& junctions,
+                        const RunConfig& config) {
+  const auto& actions = config.model.actions_mps2;
+  const double strongest =
+      actions.empty() ? 0.0 : *std::min_element(actions.begin(), actions.end());
+  if (!(strongest < 0.0)) {
+    throw core::Error(
+        "model.actions_mps2 has no braking action (< 0): the tracking range needs "
+        "the ego's deceleration");
+  }
+  const double lookahead_s = config.planner.horizon * config.planner.dt_s;
+  const double range =
+      road::tracking_range_m(road::area_speed_limit_mps(net, junctions), -strongest, lookahead_s);
+  return std::max(range, road::BuildOptions{}.run_in_m);
+}
+
 namespace {
 
-// The named junctions that lie on the route; core::Error when none does.
+// core::Error unless one of the named junctions lies on the route.
 void require_on_route(const road::Net& net, const std::vector<std::string>& junctions,
                       const std::string& ego, const std::vector<std::string>& route_edges,
                       const std::string& context) {
@@ -83,29 +101,39 @@ void require_on_route(const road::Net& net, const std::vector<std::string>& junc
                     (crossed.empty() ? std::string("no junction") : join(crossed, ", ")) + ")");
 }
 
+std::vector<std::string> area_junctions(const road::Net& net, const std::vector<std::string>& named,
+                                        const std::string& ego,
+                                        const std::vector<std::string>& route_edges,
+                                        const std::string& context) {
+  if (named.empty()) {
+    try {
+      return road::default_area(net, route_edges);
+    } catch (const core::Error& e) {
+      throw core::Error(context + ": ego '" + ego + "': " + e.what());
+    }
+  }
+  for (const std::string& j : named) {
+    if (!net.has_junction(j)) {
+      throw core::Error(context + ": junction '" + j + "' is not in " + net.file.string());
+    }
+  }
+  require_on_route(net, named, ego, route_edges, context);
+  return named;
+}
+
 }  // namespace
 
 Area build_area(const road::Net& net, const std::vector<std::string>& named_junctions,
                 const std::string& ego, const std::vector<std::string>& route_edges,
-                const std::string& context, const std::string& ego_lane) {
-  std::vector<std::string> junctions = named_junctions;
-  if (junctions.empty()) {
-    try {
-      junctions = road::default_area(net, route_edges);
-    } catch (const core::Error& e) {
-      throw core::Error(context + ": ego '" + ego + "': " + e.what());
-    }
-  } else {
-    for (const std::string& j : junctions) {
-      if (!net.junction_index.contains(j)) {
-        throw core::Error(context + ": junction '" + j + "' is not in " + net.file.string());
-      }
-    }
-    require_on_route(net, junctions, ego, route_edges, context);
-  }
+                const RunConfig& config, const std::string& context, const std::string& ego_lane) {
+  const std::vector<std::string> junctions =
+      area_junctions(net, named_junctions, ego, route_edges, context);
   Area area;
   try {
-    area.paths = road::build_path_set(net, junctions);
+    area.tracking_range_m = tracking_range_m(net, junctions, config);
+    road::BuildOptions build;
+    build.run_in_m = area.tracking_range_m;
+    area.paths = road::build_path_set(net, junctions, build);
   } catch (const core::Error& e) {
     throw core::Error(context + ": junctions " + join(junctions, ",") + " in " + net.file.string() +
                       ": " + e.what());
@@ -132,20 +160,10 @@ Area build_area(const road::Net& net, const std::vector<std::string>& named_junc
   return area;
 }
 
-Area build_area(const ScenarioSpec& spec, const std::vector<std::string>& route_edges) {
-  return build_area(road::read_net(spec.net_file), spec.junctions, spec.ego, route_edges,
+Area build_area(const ScenarioSpec& spec, const std::vector<std::string>& route_edges,
+                const RunConfig& config) {
+  return build_area(road::read_net(spec.net_file), spec.junctions, spec.ego, route_edges, config,
                     spec.ini_file.string());
-}
-
-double tracking_range_m(const Area& area) {
-  constexpr double kHeadwayS = 2.0;
-  constexpr double kDecelMps2 = 2.0;
-  constexpr double kMinimumM = 60.0;
-  double v_max = 0.0;
-  for (const auto& path : area.paths.paths) {
-    v_max = std::max(v_max, path.speed_limit_mps);
-  }
-  return std::max(kMinimumM, v_max * kHeadwayS + v_max * v_max / (2.0 * kDecelMps2));
 }
 
 int path_for_lane(const Area& area, const std::string& lane, int current) {

@@ -10,6 +10,7 @@
 #include "crossplan/core/rng.hpp"
 #include "crossplan/model/intersection_model.hpp"
 #include "crossplan/sim/controller.hpp"
+#include "crossplan/sim/interrupt.hpp"
 #include "ego_progress.hpp"
 #include "episode_outputs.hpp"
 
@@ -62,7 +63,7 @@ class EgoPlanner {
     controller_ =
         std::make_unique<Controller>(*model_, config_.planner, solver_seed(config_.planner, seed_),
                                      seed_ * 0xd1b54a32d192ed03ULL + 17);
-    progress_ = std::make_unique<EgoProgress>(area_, path, model_->ego_goal_m());
+    progress_ = std::make_unique<EgoProgress>(area_, path);
   }
   const model::IntersectionModel& model() const { return *model_; }
   Controller& controller() { return *controller_; }
@@ -110,10 +111,9 @@ class ControlLoop {
     CROSSPLAN_ASSERT(ego_.has_value(), "control phase without the ego");
     v_cmd_ = ego_->speed_mps;  // SUMO's driver hands over at its current speed
     result_.v_start_mps = v_cmd_;
-    ego_length_m_ = ego_->length_m;
     choose_path();
     ego_p_ = planner_.progress().progress_m(world_, *ego_);
-    if (planner_.progress().at_goal(ego_p_, ego_->length_m)) {
+    if (planner_.model().at_goal(ego_p_)) {
       outcome_ = Outcome::kGoal;  // handed over past the area: nothing to plan
       result_.goal_time_s = world_.time_s();
     }
@@ -163,6 +163,7 @@ class ControlLoop {
           std::chrono::duration<double>(std::chrono::steady_clock::now() - in_.run_start).count();
     }
     result_.plan_ms.push_back(decision.plan_ms);
+    result_.tree_resets += decision.tree_reset ? 1 : 0;
     if (in_.options.on_step) {
       in_.options.on_step({t_k - t_start_, ego_p_, ego_k.speed_mps, decision.accel_mps2,
                            decision.plan_ms,
@@ -175,14 +176,17 @@ class ControlLoop {
     model::State end_state;
     end_state.ego_p_m = ego_p_;
     end_state.ego_v_mps = ego_ ? ego_->speed_mps : v_cmd_;
-    const double reward = planner_.model().velocity_reward(end_state) +
-                          planner_.model().acceleration_reward(decision.accel_mps2) +
-                          (step_crash ? -planner_.model_config().r_crash : 0.0);
+    end_state.crashed = step_crash;
+    const double reward = planner_.model().reward(end_state, decision.accel_mps2);
     result_.reward_sum += reward;
     write_step_rows(in_.trajectory, paths, planner_.controller().belief(), t_k, ego_k, others_k,
                     decision, reward);
-    write_status(in_.options.out_dir / "status.json", "running", world_.time_s(),
+    write_status(in_.out.path() / "status.json", "running", world_.time_s(),
                  static_cast<int>(result_.plan_ms.size()));
+    in_.out.commit();  // the run has started: it replaces an earlier one only now
+    if (!outcome_ && pending_interrupt()) {
+      outcome_ = Outcome::kInterrupted;  // this step is done and written
+    }
     if (!outcome_ && ego_) {
       choose_path();
       ego_p_ = planner_.progress().progress_m(world_, *ego_);
@@ -233,7 +237,7 @@ class ControlLoop {
     }
     const bool arrived_ok = !ego_teleported && !crash &&
                             std::find(arrived.begin(), arrived.end(), in_.ego) != arrived.end() &&
-                            planner_.progress().at_goal(ego_p_ + v_cmd_ * dt_sumo, ego_length_m_);
+                            planner_.model().at_goal(ego_p_ + v_cmd_ * dt_sumo);
     outcome_ = crash ? Outcome::kCrash : (arrived_ok ? Outcome::kGoal : Outcome::kEgoLost);
     if (arrived_ok) {
       result_.goal_time_s = world_.time_s();
@@ -266,7 +270,7 @@ class ControlLoop {
     }
     if (crash) {
       outcome_ = Outcome::kCrash;
-    } else if (planner_.progress().at_goal(ego_p_, ego_->length_m)) {
+    } else if (planner_.model().at_goal(ego_p_)) {
       outcome_ = Outcome::kGoal;
       result_.goal_time_s = world_.time_s();
     } else if (world_.time_s() - last_moving_s_ >= in_.config.stuck_s - 1e-9) {
@@ -290,7 +294,6 @@ class ControlLoop {
   double v_cmd_ = 0.0;
   double ego_p_ = 0.0;
   double last_moving_s_ = 0.0;
-  double ego_length_m_ = 0.0;
   double t_start_ = 0.0;  // the handover
   bool entered_ = false;
 };

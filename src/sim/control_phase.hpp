@@ -11,7 +11,8 @@
 //     strategically; inside the area, lane changes are off and the path is fixed.
 // Outcomes: goal (the ego's box has left the area past its exit, or its front reached the end of
 // its path), crash (ours or SUMO's), ego_lost (teleported, or gone from SUMO before the goal),
-// ego_stuck (it stood for run.stuck_s with nothing ahead on its path), timeout (end_time_s).
+// ego_stuck (it stood for run.stuck_s with nothing ahead on its path), timeout (end_time_s),
+// interrupted (a SIGINT/SIGTERM, after the current planning step; interrupt.hpp).
 
 #include <chrono>
 #include <cstdint>
@@ -24,6 +25,7 @@
 #include "crossplan/sim/episode.hpp"
 #include "crossplan/sim/metrics.hpp"
 #include "crossplan/sim/run_config.hpp"
+#include "crossplan/sim/run_directory.hpp"
 #include "crossplan/sim/run_output.hpp"
 #include "crossplan/sumo/world.hpp"
 
@@ -37,12 +39,14 @@ struct ControlInputs {
   double end_time_s = 0.0;                          // simulation time limit (timeout)
   std::chrono::steady_clock::time_point run_start;  // for startup_s
   TrajectoryWriter& trajectory;
+  RunDirectory& out;  // committed after the first planning step
 };
 
 struct ControlResult {
   Outcome outcome = Outcome::kTimeout;
   std::optional<double> goal_time_s;  // simulation time of the goal
   std::vector<double> plan_ms;        // per decision
+  int tree_resets = 0;                // decisions whose ABT tree was rebuilt
   SafetyMetrics safety;
   int sumo_collisions = 0;  // distinct SUMO collision pairs involving the ego
   bool crashed = false;     // our box check

@@ -15,8 +15,7 @@ std::optional<double> distance_to_entry_m(const sumo::World& world, const Area& 
   return d;
 }
 
-EgoProgress::EgoProgress(const Area& area, int path, double goal_m)
-    : area_(area), path_(path), goal_m_(goal_m) {}
+EgoProgress::EgoProgress(const Area& area, int path) : area_(area), path_(path) {}
 
 double EgoProgress::progress_m(const sumo::World& world, const sumo::VehicleSnapshot& ego) const {
   const road::RoadPath& path = area_.paths.paths.at(static_cast<size_t>(path_));
@@ -36,11 +35,6 @@ double EgoProgress::progress_m(const sumo::World& world, const sumo::VehicleSnap
     return line.length() + std::max(0.0, beyond);
   }
   return p;
-}
-
-bool EgoProgress::at_goal(double p_m, double length_m) const {
-  const road::RoadPath& path = area_.paths.paths.at(static_cast<size_t>(path_));
-  return p_m - 0.5 * length_m >= path.area_exit_m || p_m >= goal_m_;
 }
 
 bool EgoProgress::entered(const sumo::VehicleSnapshot& ego) const {

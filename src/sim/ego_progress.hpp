@@ -1,6 +1,6 @@
 #pragma once
-// Where the ego is on its path through the area, and when it has reached the goal (private to
-// src/sim; the episode runner's phases share it).
+// Where the ego is on its path through the area (private to src/sim; the episode runner's
+// phases share it).
 
 #include <optional>
 #include <string>
@@ -17,17 +17,14 @@ std::optional<double> distance_to_entry_m(const sumo::World& world, const Area& 
 
 class EgoProgress {
  public:
-  // path: index into area.paths.paths; goal_m: the model's goal arc length on it.
-  EgoProgress(const Area& area, int path, double goal_m);
+  // path: index into area.paths.paths. (The goal test is the model's: IntersectionModel::at_goal.)
+  EgoProgress(const Area& area, int path);
 
   // Arc length of the ego's centre along its path. Before the area's entry: the path's entry arc
   // length minus the remaining route distance to the entry (negative upstream of the path's
   // start, where SUMO's driver may have brought it from far away). Inside: the projection onto
   // the centreline, extrapolated along the end tangent past the end.
   double progress_m(const sumo::World& world, const sumo::VehicleSnapshot& ego) const;
-
-  // Goal: the whole box is past the area's exit, or the front bumper reached the path's goal.
-  bool at_goal(double p_m, double length_m) const;
 
   // Whether the ego is inside the area (on one of its path's lanes after the entry lane): from
   // then on its path is fixed.
@@ -38,7 +35,6 @@ class EgoProgress {
  private:
   const Area& area_;
   int path_;
-  double goal_m_;
 };
 
 }  // namespace crossplan::sim

@@ -1,5 +1,6 @@
 #include "crossplan/sim/episode.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -9,7 +10,9 @@
 #include "crossplan/core/error.hpp"
 #include "crossplan/road/net.hpp"
 #include "crossplan/sim/area.hpp"
+#include "crossplan/sim/interrupt.hpp"
 #include "crossplan/sim/metrics.hpp"
+#include "crossplan/sim/run_directory.hpp"
 #include "handover.hpp"
 
 namespace crossplan::sim {
@@ -27,15 +30,6 @@ class CloseOnExit {
   sumo::World& world_;
 };
 
-void prepare_out_dir(const std::filesystem::path& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) {
-    throw core::Error("cannot create output directory " + dir.string() + ": " + ec.message());
-  }
-  std::filesystem::remove(dir / "summary.json", ec);  // a stale summary would look finished
-}
-
 sumo::WorldOptions world_options(const ScenarioSpec& spec, const RunConfig& config,
                                  const RunOptions& options) {
   sumo::WorldOptions w;
@@ -47,10 +41,13 @@ sumo::WorldOptions world_options(const ScenarioSpec& spec, const RunConfig& conf
   return w;
 }
 
+// The shortest default handover distance (m; issue 9: derived from the tracking range, >= 60 m).
+constexpr double kMinHandoverM = 60.0;
+
 // With --continue: SUMO's driver drives the ego on until it leaves or the scenario ends.
 void drive_on(sumo::World& world, const std::string& ego) {
   const std::optional<double> end_s = world.end_time_s();
-  while (world.vehicle(ego) && world.expected_vehicles() > 0 &&
+  while (world.vehicle(ego) && world.expected_vehicles() > 0 && !pending_interrupt() &&
          !(end_s && world.time_s() >= *end_s - 1e-9)) {
     world.step();
   }
@@ -77,6 +74,7 @@ RunSummary summarize(const ScenarioSpec& spec, const RunConfig& config, const Ru
   summary.max_foe_decel_mps2 = r.safety.max_foe_decel_mps2();
   summary.min_ego_speed_mps = std::min(r.safety.min_ego_speed_mps(), r.v_start_mps);
   summary.planning_steps = static_cast<int>(r.plan_ms.size());
+  summary.tree_resets = r.tree_resets;
   const TimingStats timing = timing_stats(r.plan_ms);
   summary.planning_ms_median = timing.median_ms;
   summary.planning_ms_p95 = timing.p95_ms;
@@ -105,11 +103,12 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
   const std::string context =
       spec.ini_file.empty() ? spec.sumocfg.string() : spec.ini_file.string();
   const road::Net net = road::read_net(spec.net_file);
-  const auto& dir = options.out_dir;
-  prepare_out_dir(dir);
-  write_config_ini(dir / "config.ini", effective_settings(spec, config, options.seed));
-  write_status(dir / "status.json", "starting", 0.0, 0);
-  TrajectoryWriter trajectory(dir / "trajectory.csv");
+  // The run goes to a temporary until it has started (run_directory.hpp): an error before that
+  // (the ego never departs, no area on its route) leaves the target untouched.
+  RunDirectory out(options.out_dir, options.overwrite);
+  write_config_ini(out.path() / "config.ini", effective_settings(spec, config, options.seed));
+  write_status(out.path() / "status.json", "starting", 0.0, 0);
+  TrajectoryWriter trajectory(out.path() / "trajectory.csv");
 
   world.start(world_options(spec, config, options));
   const CloseOnExit close_world(world);
@@ -117,14 +116,14 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
   // Phase 1: the scenario runs until the ego departs; its route comes from SUMO.
   const sumo::VehicleSnapshot departed = wait_for_departure(world, spec.ego, context);
   const double end_time_s = world.time_s() + spec.end_s;
-  const Area area = build_area(net, spec.junctions, spec.ego, world.route_edges(spec.ego), context,
-                               departed.lane_id);
-  write_paths_json(dir / "paths.json", area.paths, area.ego_path);
-  const double range_m = tracking_range_m(area);
-  world.set_view(area.centre_m, area.radius_m + range_m);
+  const Area area = build_area(net, spec.junctions, spec.ego, world.route_edges(spec.ego), config,
+                               context, departed.lane_id);
+  write_paths_json(out.path() / "paths.json", area.paths, area.ego_path);
+  world.set_view(area.centre_m, area.radius_m + area.tracking_range_m);
 
   // Phase 2: SUMO's driver brings the ego to the handover distance.
-  const double handover_m = config.handover_m.value_or(range_m);
+  const double handover_m =
+      config.handover_m.value_or(std::max(kMinHandoverM, area.tracking_range_m));
   const Approach approach = drive_to_handover(world, area, spec.ego, handover_m, end_time_s);
   const double handover_s = world.time_s();
   ControlResult result = without_control(approach);
@@ -132,7 +131,7 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
     // Phase 3: crossplan drives through the area.
     world.take_control(spec.ego, sumo::World::LaneChanges::kStrategic);
     result = run_control_phase(
-        world, {area, config, options, spec.ego, end_time_s, run_start, trajectory});
+        world, {area, config, options, spec.ego, end_time_s, run_start, trajectory, out});
     // Phase 4: SUMO's driver takes the ego back.
     if (result.outcome == Outcome::kGoal && world.vehicle(spec.ego)) {
       world.release_control(spec.ego);
@@ -141,10 +140,13 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
       }
     }
   }
+  out.commit();
   const double t_end = world.time_s();
   const RunSummary summary = summarize(spec, config, options, result, handover_s, t_end);
-  write_summary(dir / "summary.json", summary);
-  write_status(dir / "status.json", "done", t_end, summary.planning_steps);
+  write_summary(out.path() / "summary.json", summary);
+  write_status(out.path() / "status.json",
+               summary.outcome == Outcome::kInterrupted ? "interrupted" : "done", t_end,
+               summary.planning_steps);
   return summary;
 }
 

@@ -4,6 +4,7 @@
 
 #include "crossplan/core/error.hpp"
 #include "crossplan/core/text.hpp"
+#include "crossplan/sim/interrupt.hpp"
 #include "ego_progress.hpp"
 
 namespace crossplan::sim {
@@ -12,6 +13,9 @@ sumo::VehicleSnapshot wait_for_departure(sumo::World& world, const std::string& 
                                          const std::string& context) {
   const std::optional<double> end_s = world.end_time_s();
   for (;;) {
+    if (const int signal = pending_interrupt()) {
+      throw Interrupted(signal);
+    }
     if (auto vehicle = world.vehicle(ego)) {
       return *vehicle;
     }
@@ -29,6 +33,9 @@ sumo::VehicleSnapshot wait_for_departure(sumo::World& world, const std::string& 
 Approach drive_to_handover(sumo::World& world, const Area& area, const std::string& ego,
                            double handover_m, double end_time_s) {
   for (;;) {
+    if (const int signal = pending_interrupt()) {
+      throw Interrupted(signal);
+    }
     const auto d = distance_to_entry_m(world, area, area.ego_path, ego);
     if (!d || *d <= handover_m) {
       return Approach::kHandover;

@@ -17,6 +17,7 @@ namespace crossplan::sim {
 
 // Steps until the ego is in the net and returns it. Throws core::Error when the scenario ends
 // first (its end time, or no vehicle left to depart), saying when; `context` names the scenario.
+// Both phases throw Interrupted on a SIGINT/SIGTERM (the run has not started: interrupt.hpp).
 sumo::VehicleSnapshot wait_for_departure(sumo::World& world, const std::string& ego,
                                          const std::string& context);
 

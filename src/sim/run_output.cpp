@@ -6,6 +6,8 @@
 #include <sstream>
 #include <system_error>
 
+#include <unistd.h>
+
 #include "crossplan/core/error.hpp"
 #include "crossplan/core/text.hpp"
 
@@ -39,6 +41,8 @@ std::string to_string(Outcome outcome) {
       return "timeout";
     case Outcome::kEgoLost:
       return "ego_lost";
+    case Outcome::kInterrupted:
+      return "interrupted";
     case Outcome::kEgoStuck:
       return "ego_stuck";
   }
@@ -61,6 +65,7 @@ nlohmann::ordered_json to_json(const RunSummary& s) {
   j["max_foe_decel_mps2"] = s.max_foe_decel_mps2;
   j["min_ego_speed_mps"] = s.min_ego_speed_mps;
   j["planning_steps"] = s.planning_steps;
+  j["tree_resets"] = s.tree_resets;
   j["planning_ms_median"] = s.planning_ms_median;
   j["planning_ms_p95"] = s.planning_ms_p95;
   j["planning_ms_max"] = s.planning_ms_max;
@@ -72,7 +77,8 @@ nlohmann::ordered_json to_json(const RunSummary& s) {
 }
 
 void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path tmp = path.string() + ".tmp";
+  // Unique per process: a second writer (a bug, or a user's second run) never shares it.
+  const std::filesystem::path tmp = path.string() + ".tmp-" + std::to_string(::getpid());
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     out << text;

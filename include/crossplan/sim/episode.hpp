@@ -6,7 +6,7 @@
 //   2. SUMO's own driver drives the ego until it is within run.handover_m of the area's entry.
 //   3. crossplan takes over its longitudinal control (control_phase.hpp: planning period, crash
 //      checks, outcomes goal, crash, ego_lost, ego_stuck, timeout; end_s counts from the ego's
-//      departure).
+//      departure; interrupted: SIGINT/SIGTERM under an InterruptScope, see interrupt.hpp).
 //   4. After the goal SUMO's driver takes it back; the run ends (RunOptions::continue_after_goal:
 //      SUMO drives on to the end of the scenario first).
 // Time to goal counts from the handover. Outputs in options.out_dir: see run_output.hpp.
@@ -37,6 +37,9 @@ struct StepReport {
 struct RunOptions {
   std::uint64_t seed = 1;  // SUMO's seed, the measurement noise's, and (unless planner.seed) ABT's
   std::filesystem::path out_dir = "run";
+  // Replace an earlier run in out_dir (once the new one has started); false = refuse it. See
+  // run_directory.hpp for the whole contract (lock, temporary, commit).
+  bool overwrite = false;
   std::function<void(const StepReport&)> on_step;  // optional; called after each decision
   // For a World that starts its own SUMO process (libtraci): the binary and extra SUMO options
   // (e.g. "sumo-gui" with "--start", "--quit-on-end"). Ignored by embedded libsumo.

@@ -1,8 +1,9 @@
 #pragma once
 // The files a run writes into its output directory (issue 5 § Command):
 //   summary.json    the run's figures (RunSummary), written at the end
-//   status.json     {"status": "running" | "done", "time_s", "planning_steps"}, rewritten every
-//                   planning step, so a killed run shows how far it got
+//   status.json     {"status": "starting" | "running" | "done" | "interrupted", "time_s",
+//                   "planning_steps"}, rewritten every planning step, so a killed run shows how
+//                   far it got
 //   trajectory.csv  long format, one row per vehicle per planning step, flushed every step:
 //                     time_s,id,role,x_m,y_m,heading_rad,speed_mps,action_mps2,reward,plan_ms,
 //                     tracked,intentions
@@ -16,7 +17,8 @@
 //                   The run's final state is one more ego row with empty action and reward.
 //   config.ini      the effective configuration ([scenario], [run], [planner], [model])
 //   paths.json      the area's paths (sampled centrelines) for plotting
-// JSON and status files are replaced atomically (write to a temporary, then rename).
+// JSON and status files are replaced atomically (write to a temporary, then rename). Where the
+// directory comes from (lock, temporary sibling, overwrite): run_directory.hpp.
 
 #include <cstdint>
 #include <filesystem>
@@ -32,7 +34,7 @@
 
 namespace crossplan::sim {
 
-enum class Outcome { kGoal, kCrash, kTimeout, kEgoLost, kEgoStuck };
+enum class Outcome { kGoal, kCrash, kTimeout, kEgoLost, kInterrupted, kEgoStuck };
 std::string to_string(Outcome outcome);
 
 struct RunSummary {
@@ -50,6 +52,7 @@ struct RunSummary {
   double max_foe_decel_mps2 = 0.0;
   double min_ego_speed_mps = 0.0;
   int planning_steps = 0;
+  int tree_resets = 0;  // planning steps whose ABT tree was rebuilt rather than reused
   double planning_ms_median = 0.0;
   double planning_ms_p95 = 0.0;
   double planning_ms_max = 0.0;
