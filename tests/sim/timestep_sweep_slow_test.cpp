@@ -16,14 +16,13 @@ namespace {
 
 constexpr int kSeeds = 2;
 
-// Cases that fail on main (2026-12-15 22:50 UTC) and are therefore run and reported but not
-// enforced (see /work/notes/findings.md, issue 8): Δt = 1 s deadlocks (roundabout seed 2: the ego
-// stops at the ring entry with nobody tracked; roundabout_random seed 1). Each such case prints
-// "NOT ENFORCED YET" and is reported as skipped when it fails; remove it from here as soon as it
-// passes.
+// Cases that fail on main (2026-12-15 22:58 UTC, after the model's goal fix and the solver's
+// tree-reuse fix) and are therefore run and reported but not enforced (see
+// /work/notes/findings.md, issue 8): roundabout_random at Δt = 1 s, seed 1, stands still until the
+// time limit. Such a case prints "NOT ENFORCED YET" and is reported as skipped when it fails;
+// remove it from here as soon as it passes.
 const std::set<std::tuple<std::string, double>>& not_yet_enforced() {
-  static const std::set<std::tuple<std::string, double>> cases = {{"roundabout", 1.0},
-                                                                  {"roundabout_random", 1.0}};
+  static const std::set<std::tuple<std::string, double>> cases = {{"roundabout_random", 1.0}};
   return cases;
 }
 
