@@ -60,6 +60,49 @@ std::vector<double> desired_speed_profile(const geometry::Path& path, double a_l
   return out;
 }
 
+// The others' IDM desired speed on `path`'s table grid (ModelConfig::others_v_des_per_lane).
+std::vector<double> others_speed_profile(const road::RoadPath& path, const PathTable& table,
+                                         const ModelConfig& config) {
+  const std::size_t n = table.samples().size();
+  const bool per_lane = config.others_desired_speed_mps == 0.0 &&
+                        config.others_v_des_per_lane == 1 && !path.lane_speed_mps.empty();
+  const auto check = [&](double v, const std::string& where) {
+    if (!(v > 0.0) || !std::isfinite(v)) {
+      throw core::Error("IntersectionModel: path " + path.id + " has speed limit " +
+                        std::to_string(v) + " m/s" + where +
+                        "; set model.others_desired_speed_mps or give the path a limit > 0");
+    }
+  };
+  if (!per_lane) {
+    const double v = config.others_desired_speed_mps > 0.0 ? config.others_desired_speed_mps
+                                                           : path.speed_limit_mps;
+    check(v, "");
+    return std::vector<double>(n, v);
+  }
+  if (path.lane_speed_mps.size() != path.lane_start_m.size()) {
+    throw core::Error("IntersectionModel: path " + path.id + " has " +
+                      std::to_string(path.lane_speed_mps.size()) + " lane speeds for " +
+                      std::to_string(path.lane_start_m.size()) + " lane starts");
+  }
+  for (std::size_t k = 0; k < path.lane_speed_mps.size(); ++k) {
+    check(path.lane_speed_mps[k], " on lane " + (k < path.lanes.size() ? path.lanes[k] : "?"));
+  }
+  std::vector<double> v(n);
+  std::size_t lane = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double p = static_cast<double>(i) * table.step_m();
+    while (lane + 1 < path.lane_start_m.size() && path.lane_start_m[lane + 1] <= p) {
+      ++lane;
+    }
+    v[i] = path.lane_speed_mps[lane];
+  }
+  const double dv2 = 2.0 * std::abs(config.others_a_min_mps2) * table.step_m();
+  for (std::size_t i = n - 1; i-- > 0;) {
+    v[i] = std::min(v[i], std::sqrt(v[i + 1] * v[i + 1] + dv2));
+  }
+  return v;
+}
+
 }  // namespace
 
 IntersectionModel::IntersectionModel(const road::PathSet& paths, int ego_path, ModelConfig config)
@@ -93,14 +136,11 @@ IntersectionModel::IntersectionModel(const road::PathSet& paths, int ego_path, M
       grid_x0_m_ = std::min(grid_x0_m_, pose.x_m);
       grid_y0_m_ = std::min(grid_y0_m_, pose.y_m);
     }
-    const double v_des = config_.others_desired_speed_mps > 0.0 ? config_.others_desired_speed_mps
-                                                                : path.speed_limit_mps;
-    if (!(v_des > 0.0) || !std::isfinite(v_des)) {
-      throw core::Error("IntersectionModel: path " + path.id + " has speed limit " +
-                        std::to_string(path.speed_limit_mps) +
-                        " m/s; set model.others_desired_speed_mps or give the path a limit > 0");
-    }
-    others_v_des_.push_back(v_des);
+    const std::vector<double> v_des = others_speed_profile(path, tables_.back(), config_);
+    others_v_des_.push_back({static_cast<std::uint32_t>(others_v_des_samples_.size()),
+                             static_cast<std::uint32_t>(v_des.size() - 1),
+                             1.0 / tables_.back().step_m()});
+    others_v_des_samples_.insert(others_v_des_samples_.end(), v_des.begin(), v_des.end());
   }
   grid_x0_m_ -= kGridMargin_m;
   grid_y0_m_ -= kGridMargin_m;
@@ -272,7 +312,7 @@ IntersectionModel::Lead IntersectionModel::find_lead(const State& s, int other) 
 double IntersectionModel::other_mean_accel_mps2(const State& s, int other) const {
   const Lead lead = find_lead(s, other);
   const OtherVehicle& v = s.others[static_cast<std::size_t>(other)];
-  const double rho = idm_rho(v.v_mps, others_v_des(v.path), lead.gap_m, lead.v_mps, idm_);
+  const double rho = idm_rho(v.v_mps, others_v_des(v.path, v.p_m), lead.gap_m, lead.v_mps, idm_);
   return std::max(config_.others_a_max_mps2 * rho, -config_.others_emergency_decel_mps2);
 }
 
@@ -301,9 +341,8 @@ State IntersectionModel::propagate(const State& s, double ego_accel_mps2, core::
       continue;
     }
     const Lead lead = find_lead(bodies, count, i);
-    const double rho =
-        idm_rho(bodies[i].v_mps, others_v_des_[static_cast<std::size_t>(bodies[i].path)],
-                lead.gap_m, lead.v_mps, idm_, idm_inv_two_sqrt_ab_);
+    const double rho = idm_rho(bodies[i].v_mps, others_v_des(bodies[i].path, bodies[i].p_m),
+                               lead.gap_m, lead.v_mps, idm_, idm_inv_two_sqrt_ab_);
     accel[i] = std::max(config_.others_a_max_mps2 * rho, -config_.others_emergency_decel_mps2);
     if (config_.sigma_omega_mps2 > 0.0) {
       accel[i] += config_.sigma_omega_mps2 * gauss(rng);

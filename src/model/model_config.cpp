@@ -102,6 +102,7 @@ constexpr IntField kIntFields[] = {
     {"crash_checks_per_step", &ModelConfig::crash_checks_per_step},
     {"lookahead_steps", &ModelConfig::lookahead_steps},
     {"goal_at_area_exit", &ModelConfig::goal_at_area_exit},
+    {"others_v_des_per_lane", &ModelConfig::others_v_des_per_lane},
 };
 
 [[noreturn]] void bad(const char* key, double value, const char* why) {
@@ -167,8 +168,11 @@ void validate(const ModelConfig& c) {
   if (c.crash_checks_per_step < 1 || c.crash_checks_per_step > 16) {
     bad("crash_checks_per_step", c.crash_checks_per_step, "must be in 1..16");
   }
-  if (c.goal_at_area_exit != 0 && c.goal_at_area_exit != 1) {
-    bad("goal_at_area_exit", c.goal_at_area_exit, "must be 0 or 1");
+  for (const auto& [name, value] : {std::pair{"goal_at_area_exit", c.goal_at_area_exit},
+                                    std::pair{"others_v_des_per_lane", c.others_v_des_per_lane}}) {
+    if (value != 0 && value != 1) {
+      bad(name, value, "must be 0 or 1");
+    }
   }
   if (c.lookahead_steps < 0 || c.lookahead_steps > 100) {
     bad("lookahead_steps", c.lookahead_steps, "must be in 0..100");

@@ -161,7 +161,8 @@ struct Builder {
                              .speed_limit_mps = 0.0,
                              .area_entry_m = 0.0,
                              .area_exit_m = 0.0,
-                             .lane_start_m = {}},
+                             .lane_start_m = {},
+                             .lane_speed_mps = {}},
                     {},
                     links};
     // Lane boundaries on the spline: the arc length of each piece's first vertex.
@@ -173,6 +174,7 @@ struct Builder {
           k + 1 < pieces.size() ? vertex_p[first_vertex[k + 1]] : built.road.centreline.length();
       built.road.lane_start_m.push_back(pieces[k].from_m);
       built.road.lanes.push_back(net.lanes[static_cast<size_t>(pieces[k].lane)].id);
+      built.road.lane_speed_mps.push_back(net.lanes[static_cast<size_t>(pieces[k].lane)].speed_mps);
     }
     built.pieces = std::move(pieces);
     built.road.area_entry_m = built.pieces[1].from_m;

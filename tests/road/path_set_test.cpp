@@ -156,6 +156,25 @@ TEST(PathSet, RoundaboutEntriesYieldToTheRing) {
   EXPECT_NEAR(ego.centreline.curvature(mid_ring), 1.0 / 21.6, 0.2 / 21.6);
 }
 
+TEST(PathSet, LaneSpeedsAreTheNetsLaneSpeeds) {
+  const PathSet set = build_path_set(roundabout(), {"rE", "rN", "rW", "rS"});
+  for (const RoadPath& path : set.paths) {
+    ASSERT_EQ(path.lane_speed_mps.size(), path.lanes.size()) << path.id;
+    double lowest_inside = 1e300;
+    for (std::size_t k = 0; k < path.lanes.size(); ++k) {
+      const Lane& lane =
+          roundabout().lanes[static_cast<size_t>(roundabout().lane_index.at(path.lanes[k]))];
+      EXPECT_DOUBLE_EQ(path.lane_speed_mps[k], lane.speed_mps) << path.lanes[k];
+      if (k > 0 && k + 1 < path.lanes.size()) {
+        lowest_inside = std::min(lowest_inside, lane.speed_mps);
+      }
+    }
+    EXPECT_DOUBLE_EQ(path.speed_limit_mps, lowest_inside) << path.id;
+    // Approaches are faster than netconvert's turn speeds on the junctions.
+    EXPECT_GT(path.lane_speed_mps.front(), path.speed_limit_mps) << path.id;
+  }
+}
+
 TEST(PathSet, BolognaRoundabout) {
   const auto file = testing::shared_dir() / "real_scenarios/bologna_acosta/acosta_buslanes.net.xml";
   if (!std::filesystem::exists(file)) {
@@ -231,7 +250,8 @@ TEST(OverlapCoefficient, EqualSplitPerEntryLane) {
                     .speed_limit_mps = 10.0,
                     .area_entry_m = 0.0,
                     .area_exit_m = 1.0,
-                    .lane_start_m = {}};
+                    .lane_start_m = {},
+                    .lane_speed_mps = {}};
   };
   const std::vector<RoadPath> paths{path({"a_0", ":j_0_0", "x_0"}), path({"a_0", ":j_1_0", "y_0"}),
                                     path({"b_0", ":j_2_0", "x_0"}), path({"a_0", ":j_3_0", "z_0"})};

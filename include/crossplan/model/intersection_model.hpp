@@ -125,8 +125,17 @@ class IntersectionModel {
   // entries (path itself first) and returns how many. Allocation-free.
   int indistinguishable_paths(int path, double p_m, int* paths, double* p_on_m, int capacity) const;
 
-  // Desired speed of the IDM for a vehicle on this path.
-  double others_v_des(int path) const { return others_v_des_[static_cast<std::size_t>(path)]; }
+  // Desired speed of the IDM for a vehicle at arc length p_m on this path (m/s; the profile of
+  // ModelConfig::others_v_des_per_lane, sampled on the path's table grid, p clamped to the path).
+  double others_v_des(int path, double p_m) const {
+    const VdesSpan& span = others_v_des_[static_cast<std::size_t>(path)];
+    const double s = p_m * span.inv_step;
+    const std::uint32_t i =
+        s <= 0.0
+            ? 0u
+            : (s >= static_cast<double>(span.last) ? span.last : static_cast<std::uint32_t>(s));
+    return others_v_des_samples_[span.begin + i];
+  }
 
   const road::PathSet& path_set() const { return paths_; }
   int ego_path() const { return ego_path_; }
@@ -175,10 +184,16 @@ class IntersectionModel {
   IdmParameters idm_;
   double idm_inv_two_sqrt_ab_ = 0.0;
   std::vector<PathTable> tables_;
-  std::vector<double> ego_v_des_;     // on tables_[ego_path_]'s grid
-  std::vector<double> others_v_des_;  // per path
-  std::vector<Relation> relations_;   // grouped by (own, other)
-  std::vector<Span> relation_spans_;  // [own * num_paths + other]
+  std::vector<double> ego_v_des_;  // on tables_[ego_path_]'s grid
+  struct VdesSpan {
+    std::uint32_t begin;  // into others_v_des_samples_
+    std::uint32_t last;   // index of the path's last sample
+    double inv_step;      // 1 / the table step
+  };
+  std::vector<VdesSpan> others_v_des_;        // per path
+  std::vector<double> others_v_des_samples_;  // every path's profile, concatenated
+  std::vector<Relation> relations_;           // grouped by (own, other)
+  std::vector<Span> relation_spans_;          // [own * num_paths + other]
   struct SharePartner {
     int path;
     double own_from_m;

@@ -40,8 +40,14 @@ struct ModelConfig {
   // for the yielding path's vehicles from this distance before it (m; 0 = only once inside, the
   // DESIGN's pure occupancy rule). See intersection_model.hpp.
   double priority_margin_m = 3.0;
-  // IDM desired speed of the others; 0 = their path's speed limit from the path set.
+  // IDM desired speed of the others; 0 = from the path set (see others_v_des_per_lane).
   double others_desired_speed_mps = 0.0;
+  // 1 = the speed limit of the lane at the vehicle's position (RoadPath::lane_speed_mps), lowered
+  // before a slower lane so that reaching its limit at its start takes at most the IDM's
+  // comfortable deceleration |others_a_min_mps2| (SUMO's drivers brake for the next lane's limit
+  // with their decel); 0 = one constant per path, its lowest lane limit in the area (the old
+  // rule: a car at 13.9 m/s on an approach was predicted to brake at -9 m/s²).
+  int others_v_des_per_lane = 1;
 
   // Reward weights and the curvature speed limit (paper § Reward Function).
   double r_acc = 1.0;

@@ -25,6 +25,9 @@ struct RoadPath {
   // Arc length where each of `lanes` begins on the centreline (same size as lanes; the first is
   // 0). A position on lane k is lane_start_m[k] + its offset along that lane's shape.
   std::vector<double> lane_start_m;
+  // Speed limit of each of `lanes` (m/s, same size as lanes; SUMO's internal lanes carry
+  // netconvert's turn speeds). Empty in hand-built sets: speed_limit_mps then holds everywhere.
+  std::vector<double> lane_speed_mps;
 };
 
 enum class ConflictKind {

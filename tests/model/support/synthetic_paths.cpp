@@ -44,7 +44,7 @@ void append_straight(std::vector<Vec2>& line, double length_m) {
 namespace {
 
 road::RoadPath make_path(const char* id, const std::vector<Vec2>& polyline) {
-  road::RoadPath path{id, "", "", {}, geometry::Path(polyline), kSpeedLimit_mps, 0.0, 0.0, {}};
+  road::RoadPath path{id, "", "", {}, geometry::Path(polyline), kSpeedLimit_mps, 0.0, 0.0, {}, {}};
   path.area_exit_m = path.centreline.length();
   return path;
 }
