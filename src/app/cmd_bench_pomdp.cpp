@@ -1,11 +1,13 @@
-// `crossplan bench-pomdp`: AbtSolver on Tiger, RockSample(7,8) or Tag (issue 3): R independent
-// simulated runs with N episodes per planning step; mean discounted return, its standard error,
-// planning time per step and episodes per second.
+// `crossplan bench-pomdp`: AbtSolver on Tiger, RockSample(7,8) or Tag (issues 3 and 12): R
+// independent simulated runs with N episodes (and/or a deadline) per planning step, optionally
+// with TAPIR's obstacle changes handled by revision, rebuilding or not at all; mean discounted
+// return, its standard error, planning time per step and episodes per second.
 #include <algorithm>
 #include <boost/program_options.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -17,6 +19,7 @@
 #include "crossplan/core/error.hpp"
 #include "crossplan/core/rng.hpp"
 #include "crossplan/pomdp/abt_solver.hpp"
+#include "crossplan/pomdp/problems/grid_changes.hpp"
 #include "crossplan/pomdp/problems/rock_sample.hpp"
 #include "crossplan/pomdp/problems/simulate.hpp"
 #include "crossplan/pomdp/problems/tag.hpp"
@@ -28,6 +31,36 @@ namespace {
 namespace po = boost::program_options;
 using pomdp::EpisodeMode;
 using pomdp::SolverConfig;
+using pomdp::problems::ChangeHandling;
+using pomdp::problems::ChangeSchedule;
+
+// The change schedule and how the solver handles it (no schedule: plain runs).
+struct Changes {
+  std::string path;  // empty = none
+  ChangeSchedule schedule;
+  ChangeHandling handling = ChangeHandling::kRevise;
+};
+
+ChangeHandling parse_handling(const std::string& text) {
+  if (text == "revise") {
+    return ChangeHandling::kRevise;
+  }
+  if (text == "rebuild") {
+    return ChangeHandling::kRebuild;
+  }
+  if (text == "ignore") {
+    return ChangeHandling::kIgnore;
+  }
+  throw core::Error("--change-handling '" + text + "': expected revise, rebuild or ignore");
+}
+
+ChangeSchedule read_changes(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) {
+    throw core::Error("--changes '" + path + "': cannot open the file");
+  }
+  return pomdp::problems::parse_changes(in, path);
+}
 
 // Per-problem solver defaults (tuned on short runs; see README § POMDP solver).
 struct ProblemDefaults {
@@ -66,14 +99,28 @@ struct Summary {
   std::vector<double> step_ms;
   std::vector<double> step_cpu_ms;
   long long episodes = 0;
+  long long episodes_revised = 0;
+  long long episodes_deleted = 0;
   long long steps = 0;
   int terminal_runs = 0;
   int empty_belief_runs = 0;
 };
 
 template <class Problem>
-Summary run_all(const Problem& problem, const SolverConfig& config, int runs, int max_steps,
-                std::uint64_t seed, bool progress) {
+pomdp::problems::RunResult run_one(const Problem& problem, const Changes& changes,
+                                   const SolverConfig& config, int max_steps, core::Rng& world) {
+  if constexpr (requires(Problem p, const pomdp::problems::GridChange& c) { p.apply(c); }) {
+    if (!changes.path.empty()) {
+      return pomdp::problems::simulate_run_with_changes(problem, changes.schedule, changes.handling,
+                                                        config, max_steps, world);
+    }
+  }
+  return pomdp::problems::simulate_run(problem, config, max_steps, world);
+}
+
+template <class Problem>
+Summary run_all(const Problem& problem, const Changes& changes, const SolverConfig& config,
+                int runs, int max_steps, std::uint64_t seed, bool progress) {
   Summary summary;
   core::Rng master(seed);
   auto last_report = std::chrono::steady_clock::now();
@@ -81,12 +128,14 @@ Summary run_all(const Problem& problem, const SolverConfig& config, int runs, in
     core::Rng world = master.split();
     SolverConfig run_config = config;
     run_config.seed = master.next();
-    const auto run = pomdp::problems::simulate_run(problem, run_config, max_steps, world);
+    const auto run = run_one(problem, changes, run_config, max_steps, world);
     summary.returns.push_back(run.discounted_return);
     summary.step_ms.insert(summary.step_ms.end(), run.plan_ms.begin(), run.plan_ms.end());
     summary.step_cpu_ms.insert(summary.step_cpu_ms.end(), run.plan_cpu_ms.begin(),
                                run.plan_cpu_ms.end());
     summary.episodes += run.episodes;
+    summary.episodes_revised += run.episodes_revised;
+    summary.episodes_deleted += run.episodes_deleted;
     summary.steps += run.steps;
     summary.terminal_runs += run.terminal ? 1 : 0;
     summary.empty_belief_runs += run.belief_empty ? 1 : 0;
@@ -136,6 +185,9 @@ int run_bench_pomdp(const std::vector<std::string>& args) {
   double ucb_c = -1.0;
   int particles = 0;
   int max_node_particles = 0;
+  double deadline_ms = 0.0;
+  std::string changes_path;
+  std::string handling_text = "revise";
   bool quiet = false;
 
   po::options_description options("crossplan bench-pomdp options");
@@ -152,8 +204,14 @@ int run_bench_pomdp(const std::vector<std::string>& args) {
       "ucb-c", po::value(&ucb_c), "UCB constant c (default: per problem)")(
       "particles", po::value(&particles), "n_par (default: 1000)")(
       "max-node-particles", po::value(&max_node_particles)->default_value(max_node_particles),
-      "states kept per belief node (0 = all)")("quiet", po::bool_switch(&quiet),
-                                               "no progress lines on stderr");
+      "states kept per belief node (0 = all)")(
+      "deadline-ms", po::value(&deadline_ms),
+      "wall-clock budget per planning step (without --episodes: the only budget)")(
+      "changes", po::value(&changes_path),
+      "TAPIR change file (rocksample, tag): obstacles added/removed at given steps")(
+      "change-handling", po::value(&handling_text)->default_value(handling_text),
+      "revise | rebuild | ignore (with --changes)")("quiet", po::bool_switch(&quiet),
+                                                    "no progress lines on stderr");
   po::variables_map vm;
   po::store(po::command_line_parser(args).options(options).run(), vm);
   if (vm.count("help")) {
@@ -167,7 +225,7 @@ int run_bench_pomdp(const std::vector<std::string>& args) {
   if (runs < 1) {
     throw core::Error("--runs " + std::to_string(runs) + ": must be >= 1");
   }
-  if (episodes < 1) {
+  if (episodes < 1) {  // (0 = none is only implied by --deadline-ms alone)
     throw core::Error("--episodes " + std::to_string(episodes) + ": must be >= 1");
   }
   if (format != "text" && format != "json") {
@@ -178,8 +236,24 @@ int run_bench_pomdp(const std::vector<std::string>& args) {
   } else if (max_steps < 1) {
     throw core::Error("--max-steps " + std::to_string(max_steps) + ": must be >= 1");
   }
+  if (vm.count("deadline-ms") && !(std::isfinite(deadline_ms) && deadline_ms > 0.0)) {
+    throw core::Error("--deadline-ms " + std::to_string(deadline_ms) + ": must be > 0");
+  }
+  Changes changes;
+  changes.handling = parse_handling(handling_text);
+  if (!changes_path.empty()) {
+    if (problem_name == "tiger") {
+      throw core::Error("--changes: tiger has no map to change (rocksample or tag)");
+    }
+    changes.path = changes_path;
+    changes.schedule = read_changes(changes_path);
+  } else if (vm.count("change-handling") && !vm["change-handling"].defaulted()) {
+    throw core::Error("--change-handling needs --changes FILE");
+  }
   SolverConfig config;
-  config.episodes_per_step = episodes;
+  // With a deadline and no explicit --episodes, the deadline is the only budget.
+  config.episodes_per_step = vm.count("deadline-ms") && vm["episodes"].defaulted() ? 0 : episodes;
+  config.deadline_ms = vm.count("deadline-ms") ? deadline_ms : 0.0;
   config.mode = mode_text.empty() ? defaults.mode : parse_mode(mode_text);
   config.horizon = vm.count("horizon") ? horizon : defaults.horizon;
   config.ucb_c = vm.count("ucb-c") ? ucb_c : defaults.ucb_c;
@@ -197,15 +271,15 @@ int run_bench_pomdp(const std::vector<std::string>& args) {
   if (problem_name == "tiger") {
     const pomdp::problems::Tiger problem;
     config.discount = discount = problem.discount();
-    summary = run_all(problem, config, runs, max_steps, seed, progress);
+    summary = run_all(problem, changes, config, runs, max_steps, seed, progress);
   } else if (problem_name == "rocksample") {
     const pomdp::problems::RockSample problem;
     config.discount = discount = problem.discount();
-    summary = run_all(problem, config, runs, max_steps, seed, progress);
+    summary = run_all(problem, changes, config, runs, max_steps, seed, progress);
   } else {
     const pomdp::problems::Tag problem;
     config.discount = discount = problem.discount();
-    summary = run_all(problem, config, runs, max_steps, seed, progress);
+    summary = run_all(problem, changes, config, runs, max_steps, seed, progress);
   }
 
   const double mean = mean_of(summary.returns);
@@ -229,7 +303,14 @@ int run_bench_pomdp(const std::vector<std::string>& args) {
     nlohmann::json out;
     out["problem"] = problem_name;
     out["runs"] = runs;
-    out["episodes_per_step"] = episodes;
+    out["episodes_per_step"] = config.episodes_per_step;
+    out["deadline_ms"] = config.deadline_ms;
+    out["mean_episodes_per_step"] =
+        summary.steps > 0 ? static_cast<double>(summary.episodes) / summary.steps : 0.0;
+    out["changes"] = changes.path;
+    out["change_handling"] = changes.path.empty() ? "" : to_string(changes.handling);
+    out["episodes_revised"] = summary.episodes_revised;
+    out["episodes_deleted"] = summary.episodes_deleted;
     out["mean_discounted_return"] = mean;
     out["stderr"] = stderr_value;
     out["ms_per_step"] = ms_per_step;
@@ -252,7 +333,15 @@ int run_bench_pomdp(const std::vector<std::string>& args) {
     std::cout << out.dump(2) << "\n";
   } else {
     std::cout << std::fixed << std::setprecision(3) << "problem                 " << problem_name
-              << "\nruns                    " << runs << "\nepisodes per step       " << episodes
+              << "\nruns                    " << runs << "\nepisodes per step       "
+              << config.episodes_per_step << " (0 = none), deadline " << config.deadline_ms
+              << " ms (0 = none), mean run "
+              << (summary.steps > 0 ? static_cast<double>(summary.episodes) / summary.steps : 0.0)
+              << "\nchanges                 "
+              << (changes.path.empty()
+                      ? std::string("none")
+                      : changes.path + " (" + to_string(changes.handling) + ", " +
+                            std::to_string(summary.episodes_revised) + " episodes revised)")
               << "\nsolver                  " << pomdp::to_string(config.mode) << ", N "
               << config.horizon << ", c " << config.ucb_c << ", n_par " << config.particles
               << ", gamma " << discount << "\nmean discounted return  " << mean << " +- "

@@ -48,6 +48,7 @@ class BeliefTree {
   }
 
   std::size_t size() const { return beliefs_.size(); }
+  std::size_t action_count() const { return actions_.size(); }
   int num_actions() const { return num_actions_; }
   const BeliefNode& belief(Id id) const { return beliefs_[id]; }
   BeliefNode& belief(Id id) { return beliefs_[id]; }

@@ -15,6 +15,11 @@
 // RockSample). The leaf heuristic uses only that knowledge to decide and the true rocks to score:
 // it is the discounted return of the policy "repeatedly walk to the nearest unsampled rock
 // believed good (log-likelihood ratio > 0), sample it; then walk east to the exit".
+//
+// Map changes (grid_changes.hpp, TAPIR's RockSample(7,8) change file): apply() makes cells
+// obstacles (a move into one leaves the rover in place) or free again. TAPIR's (row, column) is
+// (x, y) here: with that reading no obstacle of TAPIR's schedule covers a rock. The heuristic
+// ignores obstacles.
 
 #include <array>
 #include <cmath>
@@ -22,8 +27,13 @@
 #include <cstdlib>
 #include <vector>
 
+#include <string>
+
+#include "crossplan/core/error.hpp"
 #include "crossplan/core/rng.hpp"
 #include "crossplan/pomdp/model.hpp"
+#include "crossplan/pomdp/problems/grid_changes.hpp"
+#include "crossplan/pomdp/revision.hpp"
 
 namespace crossplan::pomdp::problems {
 
@@ -76,6 +86,25 @@ class RockSample {
     }
   }
 
+  // Applies one obstacle change ((row, column) = (x, y)); throws core::Error if the rectangle
+  // leaves the grid.
+  void apply(const GridChange& change) {
+    for_each_cell(change, [&](int x, int y) {
+      const std::uint64_t bit = std::uint64_t{1} << cell(x, y);
+      obstacles_ = change.add ? (obstacles_ | bit) : (obstacles_ & ~bit);
+    });
+  }
+  bool is_obstacle(int x, int y) const { return obstacles_ >> cell(x, y) & 1; }
+
+  // What `change` does to a state: kTransition if the rover is in or next to a changed cell (its
+  // moves changed), else kUnchanged.
+  StateChange affected(const GridChange& change, const State& s) const {
+    bool near = false;
+    for_each_cell(change,
+                  [&](int x, int y) { near = near || std::abs(s.x - x) + std::abs(s.y - y) <= 1; });
+    return near ? StateChange::kTransition : StateChange::kUnchanged;
+  }
+
   int num_actions() const { return kCheck0 + kRocks; }
   static constexpr int rock_x(int i) { return kRockX[i]; }
   static constexpr int rock_y(int i) { return kRockY[i]; }
@@ -126,21 +155,21 @@ class RockSample {
     State& n = out.next_state;
     switch (a) {
       case kNorth:
-        n.y = static_cast<std::int8_t>(std::min(n.y + 1, kSize - 1));
+        move_to(n, n.x, std::min(n.y + 1, kSize - 1));
         break;
       case kEast:
         if (n.x == kSize - 1) {
           out.reward = kExitReward;
           out.terminal = true;
         } else {
-          ++n.x;
+          move_to(n, n.x + 1, n.y);
         }
         break;
       case kSouth:
-        n.y = static_cast<std::int8_t>(std::max(n.y - 1, 0));
+        move_to(n, n.x, std::max(n.y - 1, 0));
         break;
       case kWest:
-        n.x = static_cast<std::int8_t>(std::max(n.x - 1, 0));
+        move_to(n, std::max(n.x - 1, 0), n.y);
         break;
       case kSample: {
         const int r = rock_at_[cell(n.x, n.y)];
@@ -213,6 +242,28 @@ class RockSample {
   }
 
  private:
+  // Moves the rover to (x, y) unless that cell is an obstacle (then it stays).
+  void move_to(State& s, int x, int y) const {
+    if (!(obstacles_ >> cell(x, y) & 1)) {
+      s.x = static_cast<std::int8_t>(x);
+      s.y = static_cast<std::int8_t>(y);
+    }
+  }
+
+  template <class F>
+  static void for_each_cell(const GridChange& change, F&& f) {
+    if (change.row1 >= kSize || change.column1 >= kSize) {
+      throw core::Error("RockSample change: rectangle (" + std::to_string(change.row0) + ", " +
+                        std::to_string(change.column0) + ") (" + std::to_string(change.row1) +
+                        ", " + std::to_string(change.column1) + ") leaves the 7x7 grid");
+    }
+    for (int x = change.row0; x <= change.row1; ++x) {
+      for (int y = change.column0; y <= change.column1; ++y) {
+        f(x, y);
+      }
+    }
+  }
+
   bool on_grid_legal(const State& s, Action a) const {
     switch (a) {
       case kNorth:
@@ -262,6 +313,7 @@ class RockSample {
 
   std::array<int, kSize * kSize> rock_at_{};      // rock index per cell, -1 = none
   std::array<double, 4 * kSize> pow_discount_{};  // γ^k
+  std::uint64_t obstacles_ = 0;                   // bit cell(x, y): an obstacle
   bool prune_;
   float visit_evidence_;
   float direct_evidence_;

@@ -11,12 +11,23 @@
 //
 // Legal actions (is_legal): tag only where the opponent is (known from the last observation).
 // Leaf heuristic: the optimal value of the fully observed problem, V*(robot, opponent), computed
-// once by value iteration in the constructor (an optimistic, QMDP-style estimate).
+// by value iteration in the constructor and after every map change (an optimistic, QMDP-style
+// estimate).
+//
+// Map changes (grid_changes.hpp, TAPIR's Tag change file): every cell of the 10x5 grid has an
+// index, the 29 cells of the standard map first (0..28, the same as without changes), the 21
+// walls after them; apply() makes cells blocked or free. TAPIR's (row, column) is (4 - y, x):
+// its row 0 is the top of the room.
 
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <vector>
+
+#include "crossplan/core/error.hpp"
+#include "crossplan/pomdp/problems/grid_changes.hpp"
+#include "crossplan/pomdp/revision.hpp"
 
 #include "crossplan/core/rng.hpp"
 #include "crossplan/pomdp/model.hpp"
@@ -25,7 +36,8 @@ namespace crossplan::pomdp::problems {
 
 class Tag {
  public:
-  static constexpr int kCells = 29;
+  static constexpr int kCells = 29;      // free cells of the standard map (indices 0..28)
+  static constexpr int kGridCells = 50;  // every cell of the 10x5 grid
   enum ActionId : Action { kNorth = 0, kSouth = 1, kEast = 2, kWest = 3, kTag = 4 };
 
   struct State {
@@ -39,44 +51,59 @@ class Tag {
   // prune: tag is legal only in the opponent's cell (the robot observes whether it is there).
   explicit Tag(bool prune = true) : prune_(prune) {
     int n = 0;
-    for (int y = 0; y < kRows; ++y) {
-      for (int x = 0; x < kColumns; ++x) {
-        const bool free = y < 2 || (x >= 5 && x <= 7);
-        index_[y][x] = free ? n : -1;
-        if (free) {
-          x_[n] = x;
-          y_[n] = y;
-          ++n;
+    for (int pass = 0; pass < 2; ++pass) {  // standard free cells first, then the walls
+      for (int y = 0; y < kRows; ++y) {
+        for (int x = 0; x < kColumns; ++x) {
+          const bool standard = y < 2 || (x >= 5 && x <= 7);
+          if (standard == (pass == 0)) {
+            index_[y][x] = n;
+            x_[n] = x;
+            y_[n] = y;
+            free_[n] = standard;
+            ++n;
+          }
         }
       }
     }
-    for (int c = 0; c < kCells; ++c) {
-      for (int a = 0; a < 4; ++a) {
-        move_[c][a] = static_cast<std::uint8_t>(neighbour(c, a));
-      }
-    }
-    for (int r = 0; r < kCells; ++r) {
-      for (int o = 0; o < kCells; ++o) {
-        build_opponent_moves(r, o);
-      }
-    }
-    solve_fully_observed();
+    rebuild();
+  }
+
+  // Applies one obstacle change (TAPIR's (row, column) = (4 - y, x)) and recomputes the moves
+  // and V*. Throws core::Error if the rectangle leaves the grid.
+  void apply(const GridChange& change) {
+    for_each_cell(change, [&](int c) { free_[c] = !change.add; });
+    rebuild();
+  }
+
+  // What `change` does to a state: kTransition if the robot or the opponent is in or next to a
+  // changed cell (their moves changed), else kUnchanged. V* changes everywhere with the map;
+  // leaf values of unaffected states are not revised (the heuristic is an estimate).
+  StateChange affected(const GridChange& change, const State& s) const {
+    bool near = false;
+    for_each_cell(change, [&](int c) {
+      const auto close = [&](int cell) {
+        return std::abs(x_[cell] - x_[c]) + std::abs(y_[cell] - y_[c]) <= 1;
+      };
+      near = near || close(s.robot) || close(s.opponent);
+    });
+    return near ? StateChange::kTransition : StateChange::kUnchanged;
   }
 
   int num_actions() const { return 5; }
   static constexpr double discount() { return 0.95; }
   int cell_x(int c) const { return x_[c]; }
   int cell_y(int c) const { return y_[c]; }
-  // The cell at (x, y), -1 if it is a wall.
+  // The cell at (x, y), -1 if it is a wall (or an obstacle) now.
   int cell_at(int x, int y) const {
-    return x < 0 || y < 0 || x >= kColumns || y >= kRows ? -1 : index_[y][x];
+    return x < 0 || y < 0 || x >= kColumns || y >= kRows || !free_[index_[y][x]] ? -1
+                                                                                 : index_[y][x];
   }
   // V*(robot, opponent) of the fully observed problem.
   double fully_observed_value(int robot, int opponent) const { return value_[robot][opponent]; }
 
-  // Robot and opponent in two different random cells (in one cell the robot would see it).
+  // Robot and opponent in two different random free cells (in one cell the robot would see it).
   State sample_initial_state(core::Rng& rng) const {
-    const auto robot = static_cast<std::uint8_t>(rng.below(kCells));
+    const auto robot = free_list_[rng.below(static_cast<std::uint32_t>(free_count_))];
     return State{robot, other_cell(robot, rng)};
   }
 
@@ -126,9 +153,16 @@ class Tag {
     std::array<double, 5> probability{};
   };
 
-  static std::uint8_t other_cell(int robot, core::Rng& rng) {
-    const auto c = static_cast<int>(rng.below(kCells - 1));
-    return static_cast<std::uint8_t>(c < robot ? c : c + 1);
+  // A uniformly drawn free cell other than `robot`.
+  std::uint8_t other_cell(int robot, core::Rng& rng) const {
+    const int others = free_[robot] ? free_count_ - 1 : free_count_;
+    std::uint32_t i = rng.below(static_cast<std::uint32_t>(others));
+    for (int k = 0; k < free_count_; ++k) {  // skip robot in the ordered free list
+      if (free_list_[k] == robot) {
+        return free_list_[i < static_cast<std::uint32_t>(k) ? i : i + 1];
+      }
+    }
+    return free_list_[i];
   }
 
   int neighbour(int c, int dir) const {
@@ -136,8 +170,46 @@ class Tag {
     return n < 0 ? c : n;
   }
 
+  template <class F>
+  void for_each_cell(const GridChange& change, F&& f) const {
+    if (change.row1 >= kRows || change.column1 >= kColumns) {
+      throw core::Error("Tag change: rectangle (" + std::to_string(change.row0) + ", " +
+                        std::to_string(change.column0) + ") (" + std::to_string(change.row1) +
+                        ", " + std::to_string(change.column1) + ") leaves the 5x10 grid");
+    }
+    for (int row = change.row0; row <= change.row1; ++row) {
+      for (int column = change.column0; column <= change.column1; ++column) {
+        f(index_[kRows - 1 - row][column]);
+      }
+    }
+  }
+
+  // Free list, moves, opponent moves and V* of the current map.
+  void rebuild() {
+    free_count_ = 0;
+    for (int c = 0; c < kGridCells; ++c) {
+      if (free_[c]) {
+        free_list_[free_count_++] = static_cast<std::uint8_t>(c);
+      }
+    }
+    if (free_count_ < 2) {
+      throw core::Error("Tag: the map needs at least two free cells");
+    }
+    for (int c = 0; c < kGridCells; ++c) {
+      for (int a = 0; a < 4; ++a) {
+        move_[c][a] = static_cast<std::uint8_t>(neighbour(c, a));
+      }
+    }
+    for (int r = 0; r < kGridCells; ++r) {
+      for (int o = 0; o < kGridCells; ++o) {
+        build_opponent_moves(r, o);
+      }
+    }
+    solve_fully_observed();
+  }
+
   void build_opponent_moves(int r, int o) {
-    std::array<double, kCells> p{};
+    std::array<double, kGridCells> p{};
     p[o] += 0.2;
     const auto axis = [&](int robot_coord, int opp_coord, int toward_plus, int toward_minus) {
       if (opp_coord == robot_coord) {
@@ -150,8 +222,9 @@ class Tag {
     axis(x_[r], x_[o], 2, 3);
     axis(y_[r], y_[o], 0, 1);
     OpponentMoves& m = opponent_[r][o];
+    m = OpponentMoves{};
     double total = 0.0;
-    for (int c = 0; c < kCells; ++c) {
+    for (int c = 0; c < kGridCells; ++c) {
       if (p[c] > 0.0) {
         total += p[c];
         m.cell[m.count] = static_cast<std::uint8_t>(c);
@@ -173,15 +246,16 @@ class Tag {
     return m.cell[i];
   }
 
-  // Value iteration on the fully observed problem (841 states) to a 1e-10 fixed point.
+  // Value iteration on the fully observed problem (every robot and opponent cell, also inside an
+  // obstacle, which an agent may leave) to a 1e-10 fixed point.
   void solve_fully_observed() {
     for (auto& row : value_) {
       row.fill(0.0);
     }
     for (double change = 1.0; change > 1e-10;) {
       change = 0.0;
-      for (int r = 0; r < kCells; ++r) {
-        for (int o = 0; o < kCells; ++o) {
+      for (int r = 0; r < kGridCells; ++r) {
+        for (int o = 0; o < kGridCells; ++o) {
           const OpponentMoves& m = opponent_[r][o];
           double best = r == o ? kTagReward : -1e300;
           for (int a = 0; a < 5; ++a) {
@@ -204,11 +278,14 @@ class Tag {
 
   bool prune_;
   std::array<std::array<int, kColumns>, kRows> index_{};
-  std::array<int, kCells> x_{};
-  std::array<int, kCells> y_{};
-  std::array<std::array<std::uint8_t, 4>, kCells> move_{};
-  std::array<std::array<OpponentMoves, kCells>, kCells> opponent_{};
-  std::array<std::array<double, kCells>, kCells> value_{};
+  std::array<int, kGridCells> x_{};
+  std::array<int, kGridCells> y_{};
+  std::array<bool, kGridCells> free_{};
+  std::array<std::uint8_t, kGridCells> free_list_{};  // the free cells in index order
+  int free_count_ = 0;
+  std::array<std::array<std::uint8_t, 4>, kGridCells> move_{};
+  std::array<std::array<OpponentMoves, kGridCells>, kGridCells> opponent_{};
+  std::array<std::array<double, kGridCells>, kGridCells> value_{};
 };
 
 }  // namespace crossplan::pomdp::problems
