@@ -8,6 +8,7 @@
 #include <string>
 
 #include "crossplan/core/error.hpp"
+#include "crossplan/model/association.hpp"
 
 namespace crossplan::model {
 namespace {
@@ -58,6 +59,16 @@ void systematic_indices(const std::vector<double>& weights, double offset,
 
 }  // namespace
 
+namespace {
+
+template <class C>
+bool by_relevance(const C& a, const C& b) {
+  return a.relevance_s < b.relevance_s ||
+         (a.relevance_s == b.relevance_s && a.ego_distance_m < b.ego_distance_m);
+}
+
+}  // namespace
+
 Belief::Belief(const IntersectionModel& model, int num_particles)
     : model_(model), num_particles_(num_particles) {
   if (num_particles < 1) {
@@ -67,6 +78,90 @@ Belief::Belief(const IntersectionModel& model, int num_particles)
   particles_.resize(static_cast<std::size_t>(num_particles));
   scratch_vehicles_.resize(static_cast<std::size_t>(num_particles));
   scratch_.resize(static_cast<std::size_t>(num_particles));
+}
+
+struct Belief::Candidate {
+  const VehicleMeasurement* z;
+  IntersectionModel::Association association;
+  double relevance_s;  // sooner is more relevant (tracked vehicles: minus the hysteresis)
+  double lead_gap_m;   // kNoLead unless ahead of the ego on its lanes
+  double ego_distance_m;
+};
+
+std::vector<Belief::Candidate> Belief::select(const std::vector<VehicleMeasurement>& measurements,
+                                              double ego_p_m, double ego_v_mps) {
+  const ModelConfig& config = model_.config();
+  constexpr double kPlausible = 0.01;  // paths below this probability do not make it relevant
+  const PathPose ego_pose = model_.table(model_.ego_path()).pose(ego_p_m);
+  const core::Vec2 ego_xy(ego_pose.x_m, ego_pose.y_m);
+  std::vector<Candidate> candidates;
+  for (const auto& z : measurements) {
+    if (!usable(z)) {
+      ++stats_.ignored;
+      continue;
+    }
+    Candidate c{&z, model_.associate(z), kNoLead, kNoLead, (z.position_m - ego_xy).norm()};
+    if (config.track_by_relevance == 0) {
+      // The old rule: every associated vehicle, nearest first.
+      const auto& p = c.association.intention;
+      if (std::any_of(p.begin(), p.end(), [](double x) { return x > 0.0; })) {
+        c.relevance_s = 0.0;
+        candidates.push_back(std::move(c));
+      } else {
+        ++stats_.ignored;
+      }
+      continue;
+    }
+    const bool tracked = std::find(ids_.begin(), ids_.end(), z.id) != ids_.end();
+    // A tracked vehicle's paths are its posterior's (sharper than the first-sight prior) where
+    // the association still allows them.
+    const auto& first_sight = c.association.intention;
+    const double half_length = 0.5 * (z.length_m > 0.0 ? z.length_m : config.default_length_m);
+    const double speed = z.velocity_mps.norm();
+    const auto rate = [&](const std::vector<double>& intention) {
+      for (std::size_t j = 0; j < intention.size(); ++j) {
+        if (intention[j] < kPlausible || first_sight[j] <= 0.0) {
+          continue;
+        }
+        const auto r = model_.relevance(static_cast<int>(j), c.association.p_m[j], half_length,
+                                        speed, ego_p_m, ego_v_mps);
+        c.relevance_s = std::min(c.relevance_s, r.time_s);
+        c.lead_gap_m = std::min(c.lead_gap_m, r.gap_m);
+      }
+    };
+    if (tracked) {
+      rate(intention_probabilities(z.id));
+    }
+    if (c.relevance_s == kNoLead) {
+      rate(first_sight);
+    }
+    if (c.relevance_s == kNoLead) {
+      ++stats_.ignored;  // off every path, or of no relevance to the ego
+      continue;
+    }
+    if (tracked) {
+      c.relevance_s -= config.tracking_hysteresis_s;
+    }
+    candidates.push_back(std::move(c));
+  }
+  // The vehicle directly ahead of the ego first, then the most relevant.
+  const auto leader = std::min_element(
+      candidates.begin(), candidates.end(),
+      [](const Candidate& a, const Candidate& b) { return a.lead_gap_m < b.lead_gap_m; });
+  if (leader != candidates.end() && leader->lead_gap_m != kNoLead) {
+    std::rotate(candidates.begin(), leader, leader + 1);
+  }
+  const auto rest = candidates.begin() + (candidates.empty() ? 0 : 1);
+  if (!candidates.empty() && candidates.front().lead_gap_m == kNoLead) {
+    std::stable_sort(candidates.begin(), candidates.end(), by_relevance<Candidate>);
+  } else if (rest < candidates.end()) {
+    std::stable_sort(rest, candidates.end(), by_relevance<Candidate>);
+  }
+  if (candidates.size() > static_cast<std::size_t>(kMaxOthers)) {
+    stats_.ignored += static_cast<int>(candidates.size()) - kMaxOthers;
+    candidates.resize(static_cast<std::size_t>(kMaxOthers));
+  }
+  return candidates;
 }
 
 void Belief::update(double ego_p_m, double ego_v_mps, double applied_accel_mps2,
@@ -79,41 +174,7 @@ void Belief::update(double ego_p_m, double ego_v_mps, double applied_accel_mps2,
   stats_ = UpdateStats{};
   const ModelConfig& config = model_.config();
   const std::size_t n = particles_.size();
-
-  // Usable measurements (near a path), with their intention distributions, nearest to the ego
-  // first; at most kMaxOthers.
-  struct Candidate {
-    const VehicleMeasurement* z;
-    std::vector<double> intention;
-    double ego_distance_m;
-  };
-  const PathPose ego_pose = model_.table(model_.ego_path()).pose(ego_p_m);
-  const core::Vec2 ego_xy(ego_pose.x_m, ego_pose.y_m);
-  std::vector<Candidate> candidates;
-  for (const auto& z : measurements) {
-    if (!usable(z)) {
-      ++stats_.ignored;
-      continue;
-    }
-    std::vector<double> intention = model_.intention_distribution(z);
-    double total = 0.0;
-    for (double w : intention) {
-      total += w;
-    }
-    if (!(total > 0.0)) {
-      ++stats_.ignored;
-      continue;
-    }
-    candidates.push_back({&z, std::move(intention), (z.position_m - ego_xy).norm()});
-  }
-  std::stable_sort(
-      candidates.begin(), candidates.end(),
-      [](const Candidate& a, const Candidate& b) { return a.ego_distance_m < b.ego_distance_m; });
-  if (candidates.size() > static_cast<std::size_t>(kMaxOthers)) {
-    stats_.ignored += static_cast<int>(candidates.size()) - kMaxOthers;
-    candidates.resize(static_cast<std::size_t>(kMaxOthers));
-  }
-
+  const std::vector<Candidate> candidates = select(measurements, ego_p_m, ego_v_mps);
   // Predict: every joint particle one step on, the ego at its previous state and applied accel.
   if (has_ego_) {
     for (auto& s : particles_) {
@@ -182,14 +243,14 @@ void Belief::update(double ego_p_m, double ego_v_mps, double applied_accel_mps2,
         static_cast<float>(z.length_m > 0.0 ? z.length_m : config.default_length_m);
     const float width = static_cast<float>(z.width_m > 0.0 ? z.width_m : config.default_width_m);
     if (old_slot[static_cast<std::size_t>(k)] < 0) {
-      initialise_slot(k, z, c.intention, rng);
+      initialise_slot(k, z, c.association, rng);
     } else {
       for (auto& s : particles_) {
         s.others[static_cast<std::size_t>(k)].length_m = length;
         s.others[static_cast<std::size_t>(k)].width_m = width;
       }
       if (!weight_slot(k, z, rng)) {
-        initialise_slot(k, z, c.intention, rng);
+        initialise_slot(k, z, c.association, rng);
         ++stats_.rebuilt;
       }
     }
@@ -210,16 +271,10 @@ void Belief::update(double ego_p_m, double ego_v_mps, double applied_accel_mps2,
 }
 
 void Belief::initialise_slot(int slot, const VehicleMeasurement& z,
-                             const std::vector<double>& intention, core::Rng& rng) {
+                             const IntersectionModel::Association& association, core::Rng& rng) {
   const ModelConfig& config = model_.config();
-  const std::size_t m = intention.size();
-  // The measurement's projection onto every path it may follow (computed once).
-  std::vector<double> projected(m, 0.0);
-  for (std::size_t j = 0; j < m; ++j) {
-    if (intention[j] > 0.0) {
-      projected[j] = model_.path_set().paths[j].centreline.project(z.position_m).p_m;
-    }
-  }
+  const std::vector<double>& intention = association.intention;
+  const std::vector<double>& projected = association.p_m;  // onto every path
   const double sd_p = config.init_position_std_m > 0.0 ? config.init_position_std_m
                                                        : std::sqrt(config.r_position_m2);
   const double sd_v = config.init_speed_std_mps > 0.0 ? config.init_speed_std_mps
@@ -246,11 +301,21 @@ bool Belief::weight_slot(int slot, const VehicleMeasurement& z, core::Rng& rng) 
   const ModelConfig& config = model_.config();
   const std::size_t n = particles_.size();
   auto& w = weights_[static_cast<std::size_t>(slot)];
+  // Association gates (association.hpp): a particle on a path the measured lane rules out, or
+  // pointing against the measured heading, is impossible.
+  lane_gate(model_.path_set(), config, z, lane_mask_);
+  const core::Vec2 direction = measured_direction(z);
+  const double gate_cos = heading_gate_cos(config);
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < n; ++k) {
     const OtherVehicle& v = particles_[k].others[static_cast<std::size_t>(slot)];
-    const double d2 = v.active && w[k] > 0.0 ? model_.mahalanobis2(z, v)
-                                             : std::numeric_limits<double>::infinity();
+    double d2 = std::numeric_limits<double>::infinity();
+    if (v.active && w[k] > 0.0 && lane_mask_[static_cast<std::size_t>(v.path)] != 0) {
+      const PathPose pose = model_.table(v.path).pose(v.p_m);
+      if (passes_heading_gate(direction, pose.hx, pose.hy, gate_cos)) {
+        d2 = model_.mahalanobis2(z, v);
+      }
+    }
     scratch_[k] = std::isfinite(d2) ? d2 : std::numeric_limits<double>::infinity();
     best = std::min(best, scratch_[k]);
   }
@@ -265,17 +330,38 @@ bool Belief::weight_slot(int slot, const VehicleMeasurement& z, core::Rng& rng) 
   if (!(sum > 0.0) || !std::isfinite(sum)) {
     return false;
   }
-  double sum_sq = 0.0;
   for (double& x : w) {
     x /= sum;
-    sum_sq += x * x;
   }
-  const double ess = 1.0 / sum_sq;
-  if (ess < config.ess_threshold * static_cast<double>(n)) {
-    resample_slot(slot, rng.uniform());
+  if (resample_slot(slot, rng.uniform())) {
     ++stats_.resampled;
   }
   return true;
+}
+
+void Belief::stratified_indices(int slot, const std::vector<double>& w, double offset,
+                                std::vector<std::size_t>& indices) const {
+  const std::size_t n = particles_.size();
+  const auto index = static_cast<std::size_t>(slot);
+  // The particles ordered by path (stable): systematic resampling over this order keeps every
+  // path's share of the particles within 1 / n of its weight.
+  std::vector<std::size_t>& order = order_;
+  order.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    order[k] = k;
+  }
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return particles_[a].others[index].path < particles_[b].others[index].path;
+  });
+  std::vector<double>& sorted = sorted_;
+  sorted.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    sorted[k] = w[order[k]];
+  }
+  systematic_indices(sorted, offset, indices);
+  for (auto& i : indices) {
+    i = order[i];
+  }
 }
 
 void Belief::mix_shared_intentions(int slot, core::Rng& rng) {
@@ -315,18 +401,93 @@ void Belief::mix_shared_intentions(int slot, core::Rng& rng) {
   }
 }
 
-void Belief::resample_slot(int slot, double offset) {
+bool Belief::resample_slot(int slot, double offset) {
+  constexpr double kDissolve = 1e-3;  // a path less likely than this gives up its particles
+  const ModelConfig& config = model_.config();
   const std::size_t n = particles_.size();
-  auto& w = weights_[static_cast<std::size_t>(slot)];
   const auto index = static_cast<std::size_t>(slot);
-  systematic_indices(w, offset, indices_);
+  auto& w = weights_[index];
+  auto path_of = [&](std::size_t k) { return particles_[k].others[index].path; };
+  order_.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
-    scratch_vehicles_[k] = particles_[indices_[k]].others[index];
+    order_[k] = k;
   }
+  std::stable_sort(order_.begin(), order_.end(),
+                   [&](std::size_t a, std::size_t b) { return path_of(a) < path_of(b); });
+  // Classes (runs of one path in order_): total weight, sum of squares, particle count.
+  struct Class {
+    std::size_t begin, end;
+    double weight, sum_sq;
+    std::size_t target;
+  };
+  std::vector<Class> classes;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = w[order_[i]];
+    if (i == 0 || path_of(order_[i]) != path_of(order_[i - 1])) {
+      classes.push_back({i, i, 0.0, 0.0, 0});
+    }
+    Class& c = classes.back();
+    c.end = i + 1;
+    c.weight += x;
+    c.sum_sq += x * x;
+  }
+  double live = 0.0;
+  bool needed = false;
+  std::size_t freed = 0;
+  for (const Class& c : classes) {
+    const double count = static_cast<double>(c.end - c.begin);
+    if (c.weight < kDissolve) {
+      freed += c.end - c.begin;
+      continue;
+    }
+    live += c.weight;
+    needed = needed || c.weight * c.weight < config.ess_threshold * count * c.sum_sq;
+  }
+  if (!(live > 0.0)) {
+    return false;  // cannot happen for normalised weights with fewer than 1000 paths
+  }
+  if (!needed && freed == 0) {
+    return false;
+  }
+  // Each live class keeps its particles and gets a share of the freed ones ∝ its weight.
+  std::size_t given = 0;
+  double cumulative = 0.0;
+  for (Class& c : classes) {
+    if (c.weight < kDissolve) {
+      continue;
+    }
+    cumulative += c.weight / live;
+    const auto upto =
+        static_cast<std::size_t>(std::floor(cumulative * static_cast<double>(freed) + 0.5));
+    c.target = (c.end - c.begin) + (std::min(upto, freed) - given);
+    given = std::min(upto, freed);
+  }
+  // Systematic resampling within each live class; its weight spread evenly over its particles.
+  std::size_t out = 0;
+  for (const Class& c : classes) {
+    if (c.target == 0) {
+      continue;
+    }
+    const double per = c.weight / live / static_cast<double>(c.target);
+    std::size_t i = c.begin;
+    double cdf = w[order_[i]] / c.weight;
+    for (std::size_t k = 0; k < c.target; ++k) {
+      const double u = (offset + static_cast<double>(k)) / static_cast<double>(c.target);
+      while (u >= cdf && i + 1 < c.end) {
+        ++i;
+        cdf += w[order_[i]] / c.weight;
+      }
+      scratch_vehicles_[out] = particles_[order_[i]].others[index];
+      scratch_[out] = per;
+      ++out;
+    }
+  }
+  CROSSPLAN_ASSERT(out == n, "Belief: resampling lost particles");
   for (std::size_t k = 0; k < n; ++k) {
     particles_[k].others[index] = scratch_vehicles_[k];
+    w[k] = scratch_[k];
   }
-  w.assign(n, 1.0 / static_cast<double>(n));
+  return true;
 }
 
 std::vector<IntersectionModel::State> Belief::particles() const {
@@ -338,7 +499,7 @@ std::vector<IntersectionModel::State> Belief::particles() const {
     if (*hi - *lo <= 1e-12 * *hi) {
       continue;
     }
-    systematic_indices(w, 0.5, indices);
+    stratified_indices(static_cast<int>(slot), w, 0.5, indices);
     for (std::size_t k = 0; k < out.size(); ++k) {
       out[k].others[slot] = particles_[indices[k]].others[slot];
     }

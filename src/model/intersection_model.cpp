@@ -550,30 +550,6 @@ double IntersectionModel::mahalanobis2(const VehicleMeasurement& z, const OtherV
   return d2;
 }
 
-std::vector<double> IntersectionModel::intention_distribution(const VehicleMeasurement& z) const {
-  const std::size_t m = paths_.paths.size();
-  std::vector<double> distance(m);
-  std::vector<double> alpha(m);
-  core::Vec2 heading = z.heading;
-  if (!(heading.norm() > 1e-9)) {
-    heading = z.velocity_mps;
-  }
-  const double norm = heading.norm();
-  const bool has_heading = norm > 1e-9 && std::isfinite(norm);
-  double nearest = std::numeric_limits<double>::infinity();
-  for (std::size_t j = 0; j < m; ++j) {
-    const geometry::Path& path = paths_.paths[j].centreline;
-    const geometry::Projection proj = path.project(z.position_m);
-    distance[j] = proj.distance_m;
-    alpha[j] = has_heading ? heading.dot(path.heading(proj.p_m)) / norm : 1.0;
-    nearest = std::min(nearest, proj.distance_m);
-  }
-  if (!(nearest <= config_.max_path_distance_m)) {
-    return std::vector<double>(m, 0.0);
-  }
-  return model::intention_distribution(distance, alpha, paths_.overlap_coefficient);
-}
-
 int IntersectionModel::indistinguishable_paths(int path, double p_m, int* paths, double* p_on_m,
                                                int capacity) const {
   if (capacity < 1) {

@@ -92,6 +92,8 @@ constexpr DoubleField kDoubleFields[] = {
     {"key_position_bin_m", &ModelConfig::key_position_bin_m},
     {"key_speed_bin_mps", &ModelConfig::key_speed_bin_mps},
     {"max_path_distance_m", &ModelConfig::max_path_distance_m},
+    {"association_max_heading_deg", &ModelConfig::association_max_heading_deg},
+    {"tracking_hysteresis_s", &ModelConfig::tracking_hysteresis_s},
     {"ess_threshold", &ModelConfig::ess_threshold},
     {"collapse_mahalanobis2", &ModelConfig::collapse_mahalanobis2},
     {"init_position_std_m", &ModelConfig::init_position_std_m},
@@ -102,6 +104,8 @@ constexpr IntField kIntFields[] = {
     {"crash_checks_per_step", &ModelConfig::crash_checks_per_step},
     {"lookahead_steps", &ModelConfig::lookahead_steps},
     {"goal_at_area_exit", &ModelConfig::goal_at_area_exit},
+    {"association_by_lane", &ModelConfig::association_by_lane},
+    {"track_by_relevance", &ModelConfig::track_by_relevance},
 };
 
 [[noreturn]] void bad(const char* key, double value, const char* why) {
@@ -176,6 +180,16 @@ void validate(const ModelConfig& c) {
   require_positive("key_position_bin_m", c.key_position_bin_m);
   require_positive("key_speed_bin_mps", c.key_speed_bin_mps);
   require_positive("max_path_distance_m", c.max_path_distance_m);
+  if (!(c.association_max_heading_deg > 0.0 && c.association_max_heading_deg <= 180.0)) {
+    bad("association_max_heading_deg", c.association_max_heading_deg, "must be in (0, 180]");
+  }
+  if (c.association_by_lane != 0 && c.association_by_lane != 1) {
+    bad("association_by_lane", c.association_by_lane, "must be 0 or 1");
+  }
+  if (c.track_by_relevance != 0 && c.track_by_relevance != 1) {
+    bad("track_by_relevance", c.track_by_relevance, "must be 0 or 1");
+  }
+  require_non_negative("tracking_hysteresis_s", c.tracking_hysteresis_s);
   if (!(c.ess_threshold >= 0.0 && c.ess_threshold <= 1.0)) {
     bad("ess_threshold", c.ess_threshold, "must be in [0, 1]");
   }

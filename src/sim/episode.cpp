@@ -43,6 +43,7 @@ model::VehicleMeasurement measure(const sumo::VehicleSnapshot& v, const model::M
   }
   z.length_m = v.length_m;
   z.width_m = v.width_m;
+  z.lane_id = v.lane_id;
   return z;
 }
 

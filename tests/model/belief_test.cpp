@@ -27,6 +27,14 @@ VehicleMeasurement measure(const road::PathSet& paths, int path, double p, doubl
   return z;
 }
 
+// The old tracking rule (every associated vehicle, nearest first): the filtering tests below put
+// the ego where nothing conflicts with it.
+ModelConfig nearest_rule() {
+  ModelConfig config;
+  config.track_by_relevance = 0;
+  return config;
+}
+
 void expect_sane(const Belief& belief, int expected_others) {
   const auto particles = belief.particles();
   ASSERT_EQ(static_cast<int>(particles.size()), belief.num_particles());
@@ -55,7 +63,7 @@ void expect_sane(const Belief& belief, int expected_others) {
 TEST(Belief, FirstSightOnSharedPartFollowsQ) {
   auto paths = testing::fork_paths();
   paths.overlap_coefficient = {0.25, 0.75, 1.0};
-  const IntersectionModel model(paths, 2, ModelConfig{});
+  const IntersectionModel model(paths, 2, nearest_rule());
   Belief belief(model, 2000);
   core::Rng rng(11);
   core::Rng noise(12);
@@ -78,7 +86,7 @@ TEST(Belief, FirstSightOnSharedPartFollowsQ) {
 
 TEST(Belief, TurnIsRecognisedWithinTwoSeconds) {
   const auto paths = testing::fork_paths();
-  const IntersectionModel model(paths, 2, ModelConfig{});
+  const IntersectionModel model(paths, 2, nearest_rule());
   const double dt = model.config().dt_s;
   const double split_m = 90.0;
   for (int turn_path = 0; turn_path < 2; ++turn_path) {
@@ -117,7 +125,7 @@ TEST(Belief, TurnIsRecognisedWithinTwoSeconds) {
 
 TEST(Belief, DropsIgnoresAndKeepsTheNearest) {
   const auto paths = testing::crossing_paths();
-  const IntersectionModel model(paths, 0, ModelConfig{});
+  const IntersectionModel model(paths, 0, nearest_rule());
   Belief belief(model, 50);
   core::Rng rng(3);
   core::Rng noise(4);
@@ -152,6 +160,80 @@ TEST(Belief, DropsIgnoresAndKeepsTheNearest) {
   belief.update(55.0, 5.0, 0.0, {}, rng);
   EXPECT_TRUE(belief.tracked_ids().empty());
   expect_sane(belief, 0);
+}
+
+// Issue 8 item 5: eight cars queued behind the ego (ego path 0 of the crossing, p = 60) and one on
+// the crossing path 45 m before the conflict zone: the crossing one is tracked, the queue is not
+// (the nearest-by-distance rule tracks the queue and misses it).
+TEST(Belief, TracksTheConflictingCarNotTheQueueBehind) {
+  const auto paths = testing::crossing_paths();
+  const char* queue[] = {"q1", "q2", "q3", "q4", "q5", "q6", "q7", "q8"};
+  std::vector<VehicleMeasurement> zs;
+  core::Rng noise(5);
+  for (int k = 0; k < 8; ++k) {
+    zs.push_back(measure(paths, 0, 53.0 - 6.5 * k, 0.0, queue[k], noise));
+  }
+  const double zone_m = 100.0 - 0.5 * testing::kLaneWidth_m;
+  zs.push_back(measure(paths, 1, zone_m - 45.0 - 2.25, 10.0, "crossing", noise));
+  for (int rule = 0; rule < 2; ++rule) {
+    ModelConfig config;
+    config.track_by_relevance = rule;
+    const IntersectionModel model(paths, 0, config);
+    Belief belief(model, 50);
+    core::Rng rng(6);
+    belief.update(60.0, 0.0, 0.0, zs, rng);
+    const auto& tracked = belief.tracked_ids();
+    const bool has_crossing =
+        std::find(tracked.begin(), tracked.end(), "crossing") != tracked.end();
+    if (rule == 1) {
+      EXPECT_TRUE(has_crossing);
+      EXPECT_EQ(tracked.size(), 1u) << "the queue behind the ego is irrelevant";
+    } else {
+      EXPECT_FALSE(has_crossing);  // the old rule: the 8 nearest
+      EXPECT_EQ(static_cast<int>(tracked.size()), kMaxOthers);
+    }
+  }
+}
+
+// The vehicle directly ahead of the ego is always tracked, even with kMaxOthers more relevant
+// crossing vehicles; and the tracked set is stable: a newcomer only displaces a tracked vehicle
+// when it is expected at the zone more than tracking_hysteresis_s sooner.
+TEST(Belief, AlwaysTracksTheLeaderAndKeepsTheSetStable) {
+  const auto paths = testing::crossing_paths();
+  const IntersectionModel model(paths, 0, ModelConfig{});
+  const double zone_m = 100.0 - 0.5 * testing::kLaneWidth_m;
+  core::Rng noise(7);
+  const char* ids[] = {"c0", "c1", "c2", "c3", "c4", "c5", "c6", "c7", "c8", "c9"};
+  // Crossing vehicles at 10 m/s, 1 s apart: c0 reaches the zone in 1 s, c6 in 7 s.
+  auto crossing = [&](int k, double seconds) {
+    return measure(paths, 1, zone_m - 10.0 * seconds - 2.25, 10.0, ids[k], noise);
+  };
+  std::vector<VehicleMeasurement> zs;
+  for (int k = 0; k < 7; ++k) {
+    zs.push_back(crossing(k, 1.0 + k));
+  }
+  // Ahead of the ego at 92 m (the ego needs 5.45 s to close the gap) and directly ahead at 75 m.
+  zs.push_back(measure(paths, 0, 92.0, 3.0, "far_ahead", noise));
+  zs.push_back(measure(paths, 0, 75.0, 3.0, "leader", noise));
+  Belief belief(model, 50);
+  core::Rng rng(8);
+  belief.update(60.0, 5.0, 0.0, zs, rng);
+  auto tracked = belief.tracked_ids();
+  ASSERT_EQ(static_cast<int>(tracked.size()), kMaxOthers);
+  EXPECT_EQ(tracked.front(), "leader");  // directly ahead: the smallest gap
+  EXPECT_NE(std::find(tracked.begin(), tracked.end(), "c5"), tracked.end());
+  EXPECT_EQ(std::find(tracked.begin(), tracked.end(), "c6"), tracked.end());  // 7 s > 6 s
+  // A newcomer 0.5 s sooner than c5, the least relevant tracked, does not displace it ...
+  zs.push_back(crossing(9, 5.5));
+  belief.update(60.0, 5.0, 0.0, zs, rng);
+  EXPECT_EQ(belief.tracked_ids(), tracked);
+  // ... one 2.5 s sooner does.
+  zs.back() = crossing(9, 3.5);
+  belief.update(60.0, 5.0, 0.0, zs, rng);
+  tracked = belief.tracked_ids();
+  EXPECT_NE(std::find(tracked.begin(), tracked.end(), "c9"), tracked.end());
+  EXPECT_EQ(std::find(tracked.begin(), tracked.end(), "c5"), tracked.end());
+  EXPECT_NE(std::find(tracked.begin(), tracked.end(), "leader"), tracked.end());
 }
 
 TEST(Belief, RebuildsWhenTheMeasurementJumps) {

@@ -9,15 +9,23 @@
 // vehicle from wiping out the others' estimates.
 //   - A vehicle measured for the first time gets particles from its measurement: μ ~ P(i, μ),
 //     p = ε_μ(position) + noise, v = measured speed + noise.
+//   - Association (association.hpp): P(i, μ) is over the paths that pass the distance, heading
+//     and lane gates; a measurement no path passes is not tracked. A particle whose path fails the
+//     heading gate at its position, or the lane gate, gets weight 0, so no particle points against
+//     its vehicle's measured heading by more than the gate (60° by default).
 //   - When every particle of a vehicle is implausible (best squared Mahalanobis distance above
-//     collapse_mahalanobis2) its slot is rebuilt from the measurement the same way.
-//   - Measurements farther than max_path_distance_m from every path are ignored; a tracked vehicle
-//     that is not measured (or whose measurement is ignored) has left and is dropped.
+//     collapse_mahalanobis2, or every one gated out) its slot is rebuilt from the measurement.
+//   - A tracked vehicle that is not measured (or no longer selected) has left and is dropped.
 //   - Intention mixing: a particle on lanes its path shares with other paths (a kShare zone)
 //     gets its μ re-drawn among those paths ∝ q after every update. The measurements so far are
 //     equally likely under each of them, so this keeps the posterior there at the prior ∝ q
 //     instead of letting resampling drift it to one branch before the branches part.
-//   - At most kMaxOthers vehicles are tracked: the ones nearest to the ego's position.
+//   - Resampling is within each μ (resample_slot): it keeps every path's particles and weight.
+//   - Which vehicles (at most kMaxOthers): the vehicle directly ahead of the ego on its lanes
+//     always; then by IntersectionModel::relevance (time until it reaches a conflict zone with the
+//     ego's path, for its plausible paths), a tracked vehicle counting tracking_hysteresis_s
+//     sooner than it is so the set stays stable. Vehicles of no relevance (driving away, queued
+//     behind the ego) are not tracked.
 // The filter never holds NaN weights and never has an empty particle set.
 
 #include <cstdint>
@@ -61,7 +69,7 @@ class Belief {
   struct UpdateStats {
     int added = 0;      // vehicles seen for the first time
     int dropped = 0;    // tracked vehicles no longer measured
-    int ignored = 0;    // measurements off every path, or beyond capacity
+    int ignored = 0;    // measurements no path passes, of no relevance, or beyond capacity
     int resampled = 0;  // vehicles whose slot was resampled
     int rebuilt = 0;    // vehicles whose weights collapsed
   };
@@ -69,15 +77,26 @@ class Belief {
 
  private:
   // Particles of one slot drawn from the measurement (μ ~ intention); uniform weights.
-  void initialise_slot(int slot, const VehicleMeasurement& z, const std::vector<double>& intention,
-                       core::Rng& rng);
+  void initialise_slot(int slot, const VehicleMeasurement& z,
+                       const IntersectionModel::Association& association, core::Rng& rng);
   // Bayes update of one slot's weights; false when they collapsed (the caller rebuilds).
   bool weight_slot(int slot, const VehicleMeasurement& z, core::Rng& rng);
+  // Systematic indices over one slot's weights with the particles ordered by path.
+  void stratified_indices(int slot, const std::vector<double>& w, double offset,
+                          std::vector<std::size_t>& indices) const;
   // Re-draws μ of every particle of a slot that is on lanes its path shares with others (all
   // shared paths are indistinguishable there; the draw is ∝ q, the first-sight prior).
   void mix_shared_intentions(int slot, core::Rng& rng);
-  // Systematic resampling of one slot's vehicle across the joint particles.
-  void resample_slot(int slot, double offset);
+  // Resampling of one slot's vehicle, within each of its paths (classes): when a class's
+  // effective sample size fell below ess_threshold times its particle count, systematic within
+  // every class, each keeping its total weight spread evenly over its particles (so resampling
+  // never moves P(μ)); a class below 1e-3 gives its particles to the others ∝ their weight.
+  // Returns whether it resampled.
+  bool resample_slot(int slot, double offset);
+  struct Candidate;
+  // The measurements to track this step, in the order above (see "Which vehicles").
+  std::vector<Candidate> select(const std::vector<VehicleMeasurement>& measurements, double ego_p_m,
+                                double ego_v_mps);
 
   const IntersectionModel& model_;
   int num_particles_ = 0;
@@ -86,6 +105,9 @@ class Belief {
   std::vector<std::string> ids_;              // [slot]
   std::vector<double> scratch_;
   std::vector<std::size_t> indices_;
+  mutable std::vector<std::size_t> order_;  // scratch of stratified_indices
+  mutable std::vector<double> sorted_;      // scratch of stratified_indices
+  std::vector<char> lane_mask_;
   std::vector<OtherVehicle> scratch_vehicles_;
   IntersectionModel::Observation observation_;
   bool has_ego_ = false;

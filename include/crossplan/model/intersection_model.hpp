@@ -115,9 +115,36 @@ class IntersectionModel {
   double mahalanobis2(const VehicleMeasurement& z, const OtherVehicle& v) const;
 
   // P(i, μ) for a measurement, one entry per path (intention.hpp); D and α from each path's
-  // closest point to the measured position and the measured heading. All zeros when the
-  // measurement is farther than max_path_distance_m from every path.
-  std::vector<double> intention_distribution(const VehicleMeasurement& z) const;
+  // closest point to the measured position and the measured heading, over the paths that pass
+  // the association gates (association.hpp: distance, heading, lane); the others get 0. All
+  // zeros when no path passes. Defined in association.cpp.
+  std::vector<double> intention_distribution(const VehicleMeasurement& z) const {
+    return associate(z).intention;
+  }
+  // The same, with the arc length of the measured position's projection onto every path.
+  struct Association {
+    std::vector<double> intention;  // P(i, μ), per path
+    std::vector<double> p_m;        // projection of the measured position, per path
+  };
+  Association associate(const VehicleMeasurement& z) const;
+
+  // Relevance of another vehicle to the ego (relevance.cpp; Belief § Which vehicles). For a
+  // vehicle whose box centre is at arc length p_m on `path`, half_length_m, moving at v_mps, with
+  // the ego's centre at ego_p_m:
+  //   - gap_m: the bumper gap from the ego's front to its rear when it is ahead of the ego on lanes
+  //     the ego will drive (the ego's own path, or a kShare / kMerge zone where its projection is
+  //     ahead); kNoLead otherwise;
+  //   - time_s: when it is not ahead there, the time until it reaches a kCross zone (or, while the
+  //     ego has not entered it, a kMerge zone) with the ego's path that neither it nor the ego has
+  //     left (0 inside one; speed floored at 1 m/s); for a vehicle ahead, the time the ego
+  //     (at ego_v_mps, floored at 1 m/s) needs to close the gap; +inf when there is no such zone
+  //     (it drives away, or queues behind the ego on its lanes).
+  struct Relevance {
+    double time_s = kNoLead;
+    double gap_m = kNoLead;
+  };
+  Relevance relevance(int path, double p_m, double half_length_m, double v_mps, double ego_p_m,
+                      double ego_v_mps) const;
 
   // The paths a vehicle at arc length p_m on `path` cannot be told apart from yet: `path` itself
   // and every path it shares its lanes with at p_m (kShare zones, which start at the paths'

@@ -84,8 +84,22 @@ struct ModelConfig {
   double key_speed_bin_mps = 2.0;
 
   // Belief (particle filter).
-  // Measurements farther than this from every path are ignored (the vehicle is not in the area).
+  // Association of a measurement with paths (issue 8 item 2): a path is a candidate only when
+  // the measurement is within max_path_distance_m of it, its heading there is within
+  // association_max_heading_deg of the measured heading (180 = no heading gate: the paper's
+  // association, by distance alone with f2 weighting), and, with association_by_lane = 1 and a
+  // measured lane, the path runs on that lane (0 = lanes ignored). A measurement no path passes
+  // is not tracked; a particle whose path fails the heading or lane gate gets weight 0.
   double max_path_distance_m = 3.5;
+  double association_max_heading_deg = 60.0;
+  int association_by_lane = 1;
+  // Which vehicles the belief tracks (belief.hpp § Which vehicles): 1 = the one directly ahead
+  // of the ego, then by time to a conflict zone with the ego's path, vehicles of no relevance
+  // left out; 0 = the kMaxOthers nearest to the ego by straight-line distance (the old rule).
+  int track_by_relevance = 1;
+  // A tracked vehicle keeps its slot against a new one unless the new one is expected at a
+  // conflict zone with the ego's path this much sooner (s).
+  double tracking_hysteresis_s = 1.0;
   // Resample a vehicle's particles when ESS < ess_threshold * n_par.
   double ess_threshold = 0.5;
   // A vehicle's weights have collapsed when the best particle's squared Mahalanobis distance to
