@@ -91,7 +91,8 @@ struct Belief::Candidate {
 std::vector<Belief::Candidate> Belief::select(const std::vector<VehicleMeasurement>& measurements,
                                               double ego_p_m, double ego_v_mps) {
   const ModelConfig& config = model_.config();
-  constexpr double kPlausible = 0.01;  // paths below this probability do not make it relevant
+  constexpr double kPlausible = 0.01;        // paths below this probability do not make it relevant
+  constexpr double kKeepIrrelevant_s = 1e9;  // ranks after every relevant vehicle
   const PathPose ego_pose = model_.table(model_.ego_path()).pose(ego_p_m);
   const core::Vec2 ego_xy(ego_pose.x_m, ego_pose.y_m);
   std::vector<Candidate> candidates;
@@ -134,6 +135,13 @@ std::vector<Belief::Candidate> Belief::select(const std::vector<VehicleMeasureme
     }
     if (c.relevance_s == kNoLead) {
       rate(first_sight);
+    }
+    const bool associated =
+        std::any_of(first_sight.begin(), first_sight.end(), [](double x) { return x > 0.0; });
+    if (c.relevance_s == kNoLead && tracked && associated) {
+      // No longer relevant but still in view: kept while a slot is free, so that it leaves
+      // the tracked set together with a newcomer's arrival (one tree reset, not two).
+      c.relevance_s = kKeepIrrelevant_s;
     }
     if (c.relevance_s == kNoLead) {
       ++stats_.ignored;  // off every path, or of no relevance to the ego

@@ -1,6 +1,7 @@
 // IntersectionModel::relevance (intersection_model.hpp): how soon another vehicle matters to the
 // ego, read off the conflict relations between its path and the ego's.
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "crossplan/model/intersection_model.hpp"
@@ -17,7 +18,12 @@ IntersectionModel::Relevance IntersectionModel::relevance(int path, double p_m,
   const double ego_rear = ego_p_m - ego_half;
   const double front = p_m + half_length_m;
   const double rear = p_m - half_length_m;
-  const double speed = std::max(v_mps, kMinSpeed_mps);
+  // Time to cover d from v accelerating at a_max (no speed cap): stable for standing vehicles,
+  // which a plain d / v would rank as if they never came.
+  const double a = config_.others_a_max_mps2;
+  const auto time_to = [&](double d) {
+    return d <= 0.0 ? 0.0 : (std::sqrt(v_mps * v_mps + 2.0 * a * d) - v_mps) / a;
+  };
   Relevance out;
   out.time_s = inf;
   // Ahead of the ego on its lanes, at ego arc length `projected` (the vehicle's centre).
@@ -44,12 +50,12 @@ IntersectionModel::Relevance IntersectionModel::relevance(int path, double p_m,
         if (front >= r->own_from_m) {
           ahead_at(r->other_to_m - (r->own_to_m - p_m));
         } else if (ego_rear <= r->other_from_m) {
-          out.time_s = std::min(out.time_s, (r->own_from_m - front) / speed);
+          out.time_s = std::min(out.time_s, time_to(r->own_from_m - front));
         }
         break;
       case road::ConflictKind::kCross:
         if (rear <= r->own_to_m && ego_rear <= r->other_to_m) {
-          out.time_s = std::min(out.time_s, std::max(0.0, r->own_from_m - front) / speed);
+          out.time_s = std::min(out.time_s, time_to(r->own_from_m - front));
         }
         break;
     }

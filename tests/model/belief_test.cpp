@@ -204,16 +204,19 @@ TEST(Belief, AlwaysTracksTheLeaderAndKeepsTheSetStable) {
   const double zone_m = 100.0 - 0.5 * testing::kLaneWidth_m;
   core::Rng noise(7);
   const char* ids[] = {"c0", "c1", "c2", "c3", "c4", "c5", "c6", "c7", "c8", "c9"};
-  // Crossing vehicles at 10 m/s, 1 s apart: c0 reaches the zone in 1 s, c6 in 7 s.
+  // Crossing vehicles at 10 m/s, 0.5 s apart: c0 reaches the zone in 0.5 s, c6 in 3.5 s
+  // (relevance assumes they may accelerate at others_a_max_mps2 = 2.6: d = v t + 1.3 t²).
   auto crossing = [&](int k, double seconds) {
-    return measure(paths, 1, zone_m - 10.0 * seconds - 2.25, 10.0, ids[k], noise);
+    const double d = 10.0 * seconds + 1.3 * seconds * seconds;
+    return measure(paths, 1, zone_m - d - 2.25, 10.0, ids[k], noise);
   };
   std::vector<VehicleMeasurement> zs;
   for (int k = 0; k < 7; ++k) {
-    zs.push_back(crossing(k, 1.0 + k));
+    zs.push_back(crossing(k, 0.5 * (k + 1)));
   }
-  // Ahead of the ego at 92 m (the ego needs 5.45 s to close the gap) and directly ahead at 75 m.
-  zs.push_back(measure(paths, 0, 92.0, 3.0, "far_ahead", noise));
+  // Ahead of the ego (p = 60, 5 m/s) at 81 m, 16.25 m gap: the ego needs 3.25 s to close it;
+  // directly ahead at 75 m.
+  zs.push_back(measure(paths, 0, 81.0, 3.0, "far_ahead", noise));
   zs.push_back(measure(paths, 0, 75.0, 3.0, "leader", noise));
   Belief belief(model, 50);
   core::Rng rng(8);
@@ -221,18 +224,19 @@ TEST(Belief, AlwaysTracksTheLeaderAndKeepsTheSetStable) {
   auto tracked = belief.tracked_ids();
   ASSERT_EQ(static_cast<int>(tracked.size()), kMaxOthers);
   EXPECT_EQ(tracked.front(), "leader");  // directly ahead: the smallest gap
-  EXPECT_NE(std::find(tracked.begin(), tracked.end(), "c5"), tracked.end());
-  EXPECT_EQ(std::find(tracked.begin(), tracked.end(), "c6"), tracked.end());  // 7 s > 6 s
-  // A newcomer 0.5 s sooner than c5, the least relevant tracked, does not displace it ...
-  zs.push_back(crossing(9, 5.5));
+  EXPECT_NE(std::find(tracked.begin(), tracked.end(), "far_ahead"), tracked.end());
+  EXPECT_EQ(std::find(tracked.begin(), tracked.end(), "c6"), tracked.end());  // 3.5 s > 3.25 s
+  // A newcomer sooner than far_ahead (3.25 s), but by less than the hysteresis (1 s), does not
+  // displace it ...
+  zs.push_back(crossing(9, 2.5));
   belief.update(60.0, 5.0, 0.0, zs, rng);
   EXPECT_EQ(belief.tracked_ids(), tracked);
-  // ... one 2.5 s sooner does.
-  zs.back() = crossing(9, 3.5);
+  // ... one 2.25 s sooner does.
+  zs.back() = crossing(9, 1.0);
   belief.update(60.0, 5.0, 0.0, zs, rng);
   tracked = belief.tracked_ids();
   EXPECT_NE(std::find(tracked.begin(), tracked.end(), "c9"), tracked.end());
-  EXPECT_EQ(std::find(tracked.begin(), tracked.end(), "c5"), tracked.end());
+  EXPECT_EQ(std::find(tracked.begin(), tracked.end(), "far_ahead"), tracked.end());
   EXPECT_NE(std::find(tracked.begin(), tracked.end(), "leader"), tracked.end());
 }
 

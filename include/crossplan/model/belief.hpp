@@ -25,7 +25,8 @@
 //     always; then by IntersectionModel::relevance (time until it reaches a conflict zone with the
 //     ego's path, for its plausible paths), a tracked vehicle counting tracking_hysteresis_s
 //     sooner than it is so the set stays stable. Vehicles of no relevance (driving away, queued
-//     behind the ego) are not tracked.
+//     behind the ego) are not taken on; a tracked one that lost its relevance stays while a slot
+//     is free, so that it leaves when a newcomer needs its slot (one tree reset, not two).
 // The filter never holds NaN weights and never has an empty particle set.
 
 #include <cstdint>
