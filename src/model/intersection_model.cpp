@@ -173,10 +173,12 @@ IntersectionModel::IntersectionModel(const road::PathSet& paths, int ego_path, M
     const double margin = config_.priority_margin_m;
     const double b_margin = c.priority == road::Priority::kB ? margin : 0.0;
     const double a_margin = c.priority == road::Priority::kA ? margin : 0.0;
-    buckets[static_cast<std::size_t>(c.a * m + c.b)].push_back(
-        {c.kind, c.a_from_m, c.a_to_m, c.b_from_m, c.b_to_m, b_margin});
-    buckets[static_cast<std::size_t>(c.b * m + c.a)].push_back(
-        {c.kind, c.b_from_m, c.b_to_m, c.a_from_m, c.a_to_m, a_margin});
+    buckets[static_cast<std::size_t>(c.a * m + c.b)].push_back({c.kind, c.a_from_m, c.a_to_m,
+                                                                c.b_from_m, c.b_to_m, b_margin,
+                                                                c.priority == road::Priority::kA});
+    buckets[static_cast<std::size_t>(c.b * m + c.a)].push_back({c.kind, c.b_from_m, c.b_to_m,
+                                                                c.a_from_m, c.a_to_m, a_margin,
+                                                                c.priority == road::Priority::kB});
   }
   relation_spans_.resize(buckets.size());
   for (std::size_t i = 0; i < buckets.size(); ++i) {
@@ -222,13 +224,15 @@ IntersectionModel::Lead IntersectionModel::find_lead(const Body* bodies, int cou
   const Body& me = bodies[self];
   const double front_m = me.p_m + me.half_length_m;
   Lead best;
-  const auto consider = [&](double gap_m, double v_mps, int who) {
+  const auto consider = [&](double gap_m, double v_mps, int who, bool yielding = false) {
     if (gap_m < best.gap_m) {
       best.gap_m = gap_m;
       best.v_mps = v_mps;
       best.vehicle = who;
+      best.yielding = yielding;
     }
   };
+  const bool ignore_ego_in_crossings = config_.priority_ignores_ego == 1;
   for (int j = 0; j < count; ++j) {
     const Body& o = bodies[j];
     if (j == self || o.path < 0) {
@@ -268,15 +272,18 @@ IntersectionModel::Lead IntersectionModel::find_lead(const Body* bodies, int cou
           if (r->other_margin_m > 0.0 && !ahead && front_m < r->own_from_m &&
               o.p_m + o.half_length_m >= r->other_from_m - r->other_margin_m &&
               o.p_m - o.half_length_m <= r->other_to_m) {
-            consider(r->own_from_m - front_m, 0.0, who);
+            consider(r->own_from_m - front_m, 0.0, who, true);
           }
           break;
         }
         case road::ConflictKind::kCross: {
+          if (who == kEgo && r->own_priority && ignore_ego_in_crossings) {
+            break;  // right of way: it does not yield to the ego
+          }
           if (front_m < r->own_from_m &&
               o.p_m + o.half_length_m >= r->other_from_m - r->other_margin_m &&
               o.p_m - o.half_length_m <= r->other_to_m) {
-            consider(r->own_from_m - front_m, 0.0, who);
+            consider(r->own_from_m - front_m, 0.0, who, true);
           }
           break;
         }
@@ -334,6 +341,7 @@ State IntersectionModel::propagate(const State& s, double ego_accel_mps2, core::
   Body bodies[kMaxOthers + 1];
   const int count = fill_bodies(s, ego_path_, config_.ego_length_m, bodies);
   double accel[kMaxOthers];
+  double courtesy = 0.0;
   const int n = s.num_others;
   for (int i = 0; i < n; ++i) {
     if (bodies[i].path < 0) {
@@ -344,11 +352,18 @@ State IntersectionModel::propagate(const State& s, double ego_accel_mps2, core::
     const double rho = idm_rho(bodies[i].v_mps, others_v_des(bodies[i].path, bodies[i].p_m),
                                lead.gap_m, lead.v_mps, idm_, idm_inv_two_sqrt_ab_);
     accel[i] = std::max(config_.others_a_max_mps2 * rho, -config_.others_emergency_decel_mps2);
+    if (lead.vehicle == kEgo && !lead.yielding) {
+      const double excess = -accel[i] + config_.others_a_min_mps2;  // beyond |a_min|
+      if (excess > 0.0) {
+        courtesy += excess * excess;
+      }
+    }
     if (config_.sigma_omega_mps2 > 0.0) {
       accel[i] += config_.sigma_omega_mps2 * gauss(rng);
     }
   }
   State next = s;
+  next.courtesy_excess2 = courtesy;
   integrate(next.ego_p_m, next.ego_v_mps, ego_accel_mps2);
   const bool process_noise = config_.q_position_m2 > 0.0 || config_.q_speed_m2ps2 > 0.0;
   for (int i = 0; i < n; ++i) {
@@ -419,8 +434,8 @@ double IntersectionModel::v_des(double ego_p_m) const {
 }
 
 double IntersectionModel::reward(const State& next, double accel_mps2) const {
-  return velocity_reward(next) + acceleration_reward(accel_mps2) +
-         (next.crashed ? -config_.r_crash : 0.0);
+  return velocity_reward(next) + acceleration_reward(accel_mps2) -
+         config_.r_courtesy * next.courtesy_excess2 + (next.crashed ? -config_.r_crash : 0.0);
 }
 
 double IntersectionModel::velocity_reward(const State& s) const {

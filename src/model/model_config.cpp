@@ -80,6 +80,7 @@ constexpr DoubleField kDoubleFields[] = {
     {"r_acc", &ModelConfig::r_acc},
     {"r_vel", &ModelConfig::r_vel},
     {"r_crash", &ModelConfig::r_crash},
+    {"r_courtesy", &ModelConfig::r_courtesy},
     {"a_lat_max_mps2", &ModelConfig::a_lat_max_mps2},
     {"curvature_window_m", &ModelConfig::curvature_window_m},
     {"v_des_accel_mps2", &ModelConfig::v_des_accel_mps2},
@@ -103,6 +104,7 @@ constexpr IntField kIntFields[] = {
     {"lookahead_steps", &ModelConfig::lookahead_steps},
     {"goal_at_area_exit", &ModelConfig::goal_at_area_exit},
     {"others_v_des_per_lane", &ModelConfig::others_v_des_per_lane},
+    {"priority_ignores_ego", &ModelConfig::priority_ignores_ego},
 };
 
 [[noreturn]] void bad(const char* key, double value, const char* why) {
@@ -157,6 +159,7 @@ void validate(const ModelConfig& c) {
   require_non_negative("r_acc", c.r_acc);
   require_non_negative("r_vel", c.r_vel);
   require_non_negative("r_crash", c.r_crash);
+  require_non_negative("r_courtesy", c.r_courtesy);
   require_positive("a_lat_max_mps2", c.a_lat_max_mps2);
   require_non_negative("curvature_window_m", c.curvature_window_m);
   require_non_negative("v_des_accel_mps2", c.v_des_accel_mps2);

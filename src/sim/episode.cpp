@@ -256,7 +256,7 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
       std::vector<FoeSample> foes;
       for (const auto& v : others_of(world.vehicles(), spec.ego)) {
         FoeSample foe{v.id, box_of(v), world.acceleration_mps2(v.id),
-                      area.lanes.count(v.lane_id) > 0};
+                      area.lanes.count(v.lane_id) > 0, v.decel_mps2};
         if (geometry::overlaps(ego_box, foe.box)) {
           crashed = true;
           step_crash = true;
@@ -313,6 +313,7 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
     summary.min_gap_m = safety.min_gap_m();
   }
   summary.foe_hard_brakes = safety.foe_hard_brakes();
+  summary.foe_emergency_brakes = safety.foe_emergency_brakes();
   summary.max_foe_decel_mps2 = safety.max_foe_decel_mps2();
   summary.min_ego_speed_mps = std::min(safety.min_ego_speed_mps(), v_start);
   summary.planning_steps = static_cast<int>(plan_ms.size());

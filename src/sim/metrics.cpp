@@ -28,6 +28,11 @@ void SafetyMetrics::observe(const geometry::OrientedBox& ego, double ego_speed_m
     if (decel > kHardBrakeMps2) {
       hard_brakers_.insert(other.id);
     }
+    // SUMO reports decelerations rounded to its output precision: a margin keeps a vehicle
+    // braking exactly at its decel from counting.
+    if (other.decel_mps2 > 0.0 && decel > other.decel_mps2 + kEmergencyMarginMps2) {
+      emergency_brakers_.insert(other.id);
+    }
   }
 }
 

@@ -60,6 +60,7 @@ nlohmann::ordered_json to_json(const RunSummary& s) {
   j["normalized_reward"] = s.normalized_reward;
   j["min_gap_m"] = optional_number(s.min_gap_m);
   j["foe_hard_brakes"] = s.foe_hard_brakes;
+  j["foe_emergency_brakes"] = s.foe_emergency_brakes;
   j["max_foe_decel_mps2"] = s.max_foe_decel_mps2;
   j["min_ego_speed_mps"] = s.min_ego_speed_mps;
   j["planning_steps"] = s.planning_steps;

@@ -342,8 +342,9 @@ class ApiWorld final : public World {
   };
 
   inline static const std::vector<int> kSnapshotVariables = {
-      libsumo::VAR_POSITION, libsumo::VAR_ANGLE,   libsumo::VAR_SPEED,       libsumo::VAR_LENGTH,
-      libsumo::VAR_WIDTH,    libsumo::VAR_LANE_ID, libsumo::VAR_ACCELERATION};
+      libsumo::VAR_POSITION,     libsumo::VAR_ANGLE, libsumo::VAR_SPEED,
+      libsumo::VAR_LENGTH,       libsumo::VAR_WIDTH, libsumo::VAR_LANE_ID,
+      libsumo::VAR_ACCELERATION, libsumo::VAR_DECEL, libsumo::VAR_EMERGENCY_DECEL};
 
   // A SUMO API call: errors become core::Error; libtraci calls run with SIGPIPE ignored.
   template <class F>
@@ -452,6 +453,8 @@ class ApiWorld final : public World {
                                number(libsumo::VAR_SPEED), number(libsumo::VAR_LENGTH),
                                number(libsumo::VAR_WIDTH), lane->value);
     v.acceleration_mps2 = number(libsumo::VAR_ACCELERATION);
+    v.snapshot.decel_mps2 = number(libsumo::VAR_DECEL);
+    v.snapshot.emergency_decel_mps2 = number(libsumo::VAR_EMERGENCY_DECEL);
     return v;
   }
 
@@ -461,8 +464,12 @@ class ApiWorld final : public World {
     } else {
       return call("vehicle '" + id + "'", [&] {
         const libsumo::TraCIPosition front = Vehicle::getPosition(id);
-        return make_snapshot(id, front.x, front.y, Vehicle::getAngle(id), Vehicle::getSpeed(id),
-                             Vehicle::getLength(id), Vehicle::getWidth(id), Vehicle::getLaneID(id));
+        VehicleSnapshot s =
+            make_snapshot(id, front.x, front.y, Vehicle::getAngle(id), Vehicle::getSpeed(id),
+                          Vehicle::getLength(id), Vehicle::getWidth(id), Vehicle::getLaneID(id));
+        s.decel_mps2 = Vehicle::getDecel(id);
+        s.emergency_decel_mps2 = Vehicle::getEmergencyDecel(id);
+        return s;
       });
     }
   }

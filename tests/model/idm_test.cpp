@@ -68,7 +68,12 @@ TEST(LeadSearch, SamePathAndFreeRoad) {
 }
 
 TEST(LeadSearch, EgoIsNoLeadBeforeItEntersTheZone) {
-  const IntersectionModel model(testing::crossing_paths(), 0, quiet_config());
+  // The occupancy rule itself, seen from a vehicle with priority over the ego: under the old
+  // rule (priority_ignores_ego = 0; right_of_way_test.cpp has the default) it yields to an ego
+  // inside the zone.
+  ModelConfig config = quiet_config();
+  config.priority_ignores_ego = 0;
+  const IntersectionModel model(testing::crossing_paths(), 0, config);
   State s;
   s.num_others = 1;
   s.others[0] = other(1, 80.0, 10.0);

@@ -62,6 +62,21 @@ TEST(SafetyMetrics, HardBrakesCountDistinctNearbyAreaVehicles) {
   EXPECT_DOUBLE_EQ(metrics.max_foe_decel_mps2(), 4.0);
 }
 
+TEST(SafetyMetrics, EmergencyBrakesAreBrakingBeyondTheVehiclesOwnDecel) {
+  SafetyMetrics metrics;
+  const auto ego = box_at(0, 0);
+  metrics.observe(ego, 5.0,
+                  {{"soft_car", box_at(20, 0), -3.0, true, 2.5},   // beyond its decel 2.5
+                   {"at_limit", box_at(10, 0), -4.5, true, 4.5},   // exactly its decel
+                   {"truck", box_at(10, 5), -5.0, true, 4.5},      // beyond 4.5
+                   {"far", box_at(40, 0), -8.0, true, 4.5},        // beyond 30 m
+                   {"outside", box_at(10, 0), -8.0, false, 4.5},   // not in the area
+                   {"unknown", box_at(10, 0), -8.0, true, 0.0}});  // no vType decel known
+  metrics.observe(ego, 5.0, {{"truck", box_at(10, 5), -6.0, true, 4.5}});
+  EXPECT_EQ(metrics.foe_emergency_brakes(), 2);
+  EXPECT_EQ(metrics.foe_hard_brakes(), 4);  // the fixed 3 m/s² threshold counts "unknown" too
+}
+
 TEST(PeakRss, IsPositiveAndPlausible) {
   const double mb = peak_rss_mb();
   EXPECT_GT(mb, 1.0);

@@ -21,11 +21,15 @@
 // ego has priority (e.g. it is on a roundabout's ring and they are entering) they also wait for
 // an ego standing or creeping within priority_margin_m of the zone: without that, an ego that
 // stopped just short of a merge waits for vehicles that in SUMO wait for it (a deadlock seen in
-// closed loop). A vehicle past the end of its path becomes inactive.
+// closed loop). Right of way (priority_ignores_ego): a vehicle whose path has priority over the
+// ego's in a kCross zone never yields to the ego there; it meets the ego only as a follower
+// (same, shared or merged lane with the ego ahead). A vehicle past the end of its path becomes
+// inactive. The others' IDM desired speed: others_v_des(path, p).
 //
-// Reward of a step (s, a) -> s': r_vel(v_des(p'_0), v'_0) + r_acc(a) + r_crash(s'). Crash (the
-// ego's box overlaps an active other's, checked crash_checks_per_step times within the step) and
-// goal (the ego's front bumper reaches the end of its path) are terminal.
+// Reward of a step (s, a) -> s': reward() = r_vel(v_des(p'_0), v'_0) + r_acc(a) + r_courtesy
+// term (followers of the ego braking beyond |others_a_min|) + r_crash(s'). Crash (the ego's box
+// overlaps an active other's, checked crash_checks_per_step times within the step) and goal
+// (at_goal) are terminal.
 //
 // Observation: per active other z_i = [φ_μ(p), v ψ_μ(p), ψ_μ(p)] + N(0, R) from s'. Its key:
 // per vehicle the world-grid cell of the observed position (key_position_bin_m) and the bin of
@@ -81,6 +85,9 @@ class IntersectionModel {
     double gap_m = kNoLead;  // bumper-to-bumper; kNoLead when there is none
     double v_mps = 0.0;
     int vehicle = kNone;  // index into State::others, kEgo, or kNone
+    // true when the lead is a standing one at a zone the vehicle waits at (it yields), false when
+    // it follows the lead vehicle on its own, shared or merged lane
+    bool yielding = false;
   };
   static constexpr int kEgo = -1;
   static constexpr int kNone = -2;
@@ -97,7 +104,8 @@ class IntersectionModel {
   // v_des on the ego path at arc length p (curvature limit and v_lim).
   double v_des(double ego_p_m) const;
   // The reward of a step that applied ego acceleration accel_mps2 and ended in `next`:
-  // r_vel(v_des(p'), v') + r_acc(a) - R_crash if next.crashed. The one definition used by step(),
+  // r_vel(v_des(p'), v') + r_acc(a) - r_courtesy next.courtesy_excess2 - R_crash if
+  // next.crashed. The one definition used by step(),
   // the leaf lookahead and the closed loop's per-period reward.
   double reward(const State& next, double accel_mps2) const;
   double velocity_reward(const State& s) const;
@@ -157,6 +165,7 @@ class IntersectionModel {
     // How far before other_from_m a vehicle on the other path already counts as occupying the
     // zone for this one: priority_margin_m when the other path has priority here, else 0.
     double other_margin_m = 0.0;
+    bool own_priority = false;  // the own path has priority over the other here
   };
   struct Span {
     std::uint32_t begin = 0;

@@ -40,6 +40,15 @@ struct ModelConfig {
   // for the yielding path's vehicles from this distance before it (m; 0 = only once inside, the
   // DESIGN's pure occupancy rule). See intersection_model.hpp.
   double priority_margin_m = 3.0;
+  // Right of way towards the ego: 1 = a vehicle whose path has priority over the ego's in a
+  // kCross zone does not yield to the ego there (it reacts to the ego only as a follower, once
+  // the ego is ahead of it on its lane or merged lane); 0 = the old rule, every vehicle waits for
+  // an ego that occupies a crossing zone ahead of it (which made cutting in the best plan).
+  int priority_ignores_ego = 1;
+  // Courtesy: a vehicle following the ego (its IDM lead is the ego, not a zone it waits at) whose
+  // predicted deceleration exceeds its comfortable |others_a_min_mps2| costs r_courtesy per
+  // (m/s²)² of the excess per step (0 = off, the paper's reward).
+  double r_courtesy = 100.0;
   // IDM desired speed of the others; 0 = from the path set (see others_v_des_per_lane).
   double others_desired_speed_mps = 0.0;
   // 1 = the speed limit of the lane at the vehicle's position (RoadPath::lane_speed_mps), lowered

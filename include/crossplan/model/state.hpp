@@ -31,6 +31,9 @@ struct State {
   double ego_v_mps = 0.0;       // ego speed (>= 0)
   std::int32_t num_others = 0;  // others[0 .. num_others) are used
   bool crashed = false;         // the ego's box overlapped another one (terminal)
+  // Σ over the ego's followers of (their deceleration beyond the comfortable one)², (m/s²)², in
+  // the step that led to this state (ModelConfig::r_courtesy; 0 in a belief's states).
+  double courtesy_excess2 = 0.0;
   std::array<OtherVehicle, kMaxOthers> others{};
 };
 

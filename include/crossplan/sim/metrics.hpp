@@ -16,12 +16,15 @@ struct FoeSample {
   geometry::OrientedBox box;
   double acceleration_mps2 = 0.0;  // SUMO's, last step (negative = braking)
   bool in_area = false;            // on a lane of the intersection's path set
+  double decel_mps2 = 0.0;         // its vType decel (> 0; 0 = unknown, never an emergency)
 };
 
 // Foe hard brake: a vehicle in the area decelerating harder than kHardBrakeMps2 while the ego's
 // centre is within kHardBrakeRadiusM of its centre.
 inline constexpr double kHardBrakeMps2 = 3.0;
 inline constexpr double kHardBrakeRadiusM = 30.0;
+// Foe emergency brake: decelerating harder than the vehicle's vType decel by more than this.
+inline constexpr double kEmergencyMarginMps2 = 1e-6;
 
 class SafetyMetrics {
  public:
@@ -36,6 +39,9 @@ class SafetyMetrics {
   // Number of distinct vehicles that braked hard near the ego.
   int foe_hard_brakes() const { return static_cast<int>(hard_brakers_.size()); }
   const std::set<std::string>& hard_brakers() const { return hard_brakers_; }
+  // Number of distinct vehicles that braked harder than their own vType decel (SUMO's emergency
+  // braking) in the area within kHardBrakeRadiusM of the ego.
+  int foe_emergency_brakes() const { return static_cast<int>(emergency_brakers_.size()); }
   // Largest deceleration (m/s², >= 0) of an area vehicle within the radius of the ego.
   double max_foe_decel_mps2() const { return max_foe_decel_mps2_; }
   // Lowest ego speed seen; +inf before the first step.
@@ -46,6 +52,7 @@ class SafetyMetrics {
   double max_foe_decel_mps2_ = 0.0;
   double min_ego_speed_mps_;
   std::set<std::string> hard_brakers_;
+  std::set<std::string> emergency_brakers_;
 };
 
 // Order statistics of planning times (ms). Empty input gives 0 for every figure.

@@ -49,6 +49,7 @@ struct RunSummary {
   double normalized_reward = 0.0;        // Δt Σ r
   std::optional<double> min_gap_m;       // null when no other vehicle was ever present
   int foe_hard_brakes = 0;
+  int foe_emergency_brakes = 0;  // vehicles braking harder than their vType decel (metrics.hpp)
   double max_foe_decel_mps2 = 0.0;
   double min_ego_speed_mps = 0.0;
   int planning_steps = 0;

@@ -25,6 +25,10 @@ struct VehicleSnapshot {
   double length_m = 0.0;
   double width_m = 0.0;
   std::string lane_id;  // may be an internal lane (":J_k_0")
+  // The vehicle's vType limits (m/s², > 0): decel is its comfortable maximum deceleration
+  // (braking harder is SUMO's "emergency braking"), emergency_decel its physical maximum.
+  double decel_mps2 = 0.0;
+  double emergency_decel_mps2 = 0.0;
 };
 
 // A collision SUMO registered during the last step (--collision.action warn: the embedded World

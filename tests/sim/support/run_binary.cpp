@@ -179,6 +179,7 @@ const std::vector<std::string>& issue_summary_keys() {
                                                 "normalized_reward",
                                                 "min_gap_m",
                                                 "foe_hard_brakes",
+                                                "foe_emergency_brakes",
                                                 "max_foe_decel_mps2",
                                                 "min_ego_speed_mps",
                                                 "planning_steps",
