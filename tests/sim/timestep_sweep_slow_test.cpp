@@ -14,15 +14,15 @@
 namespace crossplan::sim::testing {
 namespace {
 
-constexpr int kSeeds = 1;
+constexpr int kSeeds = 2;
 
-// Cases that fail on main today and are therefore run and reported but not enforced (see
-// /work/notes/findings.md, issue 8): the Δt = 1 s deadlocks the `model` helper is fixing. Each
-// such case prints "NOT ENFORCED YET" and is reported as skipped when it fails; remove it from
-// here as soon as it passes.
+// Cases that fail on main (2026-12-15 22:58 UTC, after the model's goal fix and the solver's
+// tree-reuse fix) and are therefore run and reported but not enforced (see
+// /work/notes/findings.md, issue 8): roundabout_random at Δt = 1 s, seed 1, stands still until the
+// time limit. Such a case prints "NOT ENFORCED YET" and is reported as skipped when it fails;
+// remove it from here as soon as it passes.
 const std::set<std::tuple<std::string, double>>& not_yet_enforced() {
-  static const std::set<std::tuple<std::string, double>> cases = {
-      {"roundabout", 1.0}, {"threeway", 1.0}, {"roundabout_random", 1.0}};
+  static const std::set<std::tuple<std::string, double>> cases = {{"roundabout_random", 1.0}};
   return cases;
 }
 
