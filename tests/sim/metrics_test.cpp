@@ -74,7 +74,8 @@ TEST(SafetyMetrics, EmergencyBrakesAreBrakingBeyondTheVehiclesOwnDecel) {
                    {"unknown", box_at(10, 0), -8.0, true, 0.0}});  // no vType decel known
   metrics.observe(ego, 5.0, {{"truck", box_at(10, 5), -6.0, true, 4.5}});
   EXPECT_EQ(metrics.foe_emergency_brakes(), 2);
-  EXPECT_EQ(metrics.foe_hard_brakes(), 4);  // the fixed 3 m/s² threshold counts "unknown" too
+  // The fixed 3 m/s² threshold: at_limit, truck and unknown (soft_car brakes at exactly 3).
+  EXPECT_EQ(metrics.foe_hard_brakes(), 3);
 }
 
 TEST(PeakRss, IsPositiveAndPlausible) {
