@@ -43,6 +43,8 @@ std::string to_string(Outcome outcome) {
       return "ego_lost";
     case Outcome::kInterrupted:
       return "interrupted";
+    case Outcome::kEgoStuck:
+      return "ego_stuck";
   }
   return "unknown";
 }
@@ -70,6 +72,8 @@ nlohmann::ordered_json to_json(const RunSummary& s) {
   j["planning_ms_max"] = s.planning_ms_max;
   j["realtime_factor"] = s.realtime_factor;
   j["peak_rss_mb"] = s.peak_rss_mb;
+  j["handover_time_s"] = s.handover_time_s;
+  j["startup_s"] = s.startup_s;
   return j;
 }
 
