@@ -257,7 +257,7 @@ class ControlLoop {
     foes.reserve(others.size());
     for (const auto& v : others) {
       FoeSample foe{v.id, box_of(v), world_.acceleration_mps2(v.id),
-                    in_.area.lanes.count(v.lane_id) > 0};
+                    in_.area.lanes.count(v.lane_id) > 0, v.decel_mps2};
       if (geometry::overlaps(ego_box, foe.box)) {
         result_.crashed = true;
         crash = true;

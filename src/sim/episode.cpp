@@ -71,6 +71,7 @@ RunSummary summarize(const ScenarioSpec& spec, const RunConfig& config, const Ru
     summary.min_gap_m = r.safety.min_gap_m();
   }
   summary.foe_hard_brakes = r.safety.foe_hard_brakes();
+  summary.foe_emergency_brakes = r.safety.foe_emergency_brakes();
   summary.max_foe_decel_mps2 = r.safety.max_foe_decel_mps2();
   summary.min_ego_speed_mps = std::min(r.safety.min_ego_speed_mps(), r.v_start_mps);
   summary.planning_steps = static_cast<int>(r.plan_ms.size());
