@@ -54,6 +54,7 @@ TEST(Association, CarLeavingOnTheOppositeLaneIsNotPlacedOnTheEgoLane) {
   }
   // Lane alone rules it out too (heading gate off: the paper's association).
   ModelConfig lanes_only;
+  lanes_only.association_by_lane = 1;
   lanes_only.association_max_heading_deg = 180.0;
   const IntersectionModel by_lane(paths, 0, lanes_only);
   EXPECT_EQ(by_lane.intention_distribution(leaving_car(-60.0, 8.0, "W_out_0"))[0], 0.0);
@@ -73,6 +74,7 @@ TEST(Association, CarLeavingOnTheOppositeLaneIsNotPlacedOnTheEgoLane) {
 TEST(Association, LaneGateKeepsTheMeasuredLanesPaths) {
   const auto paths = testing::fork_paths();  // hand-built without lanes: the lane gate is off
   ModelConfig config;
+  config.association_by_lane = 1;
   std::vector<char> mask;
   VehicleMeasurement z;
   z.lane_id = "anything";

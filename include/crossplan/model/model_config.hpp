@@ -105,9 +105,11 @@ struct ModelConfig {
   // association, by distance alone with f2 weighting), and, with association_by_lane = 1 and a
   // measured lane, the path runs on that lane (0 = lanes ignored). A measurement no path passes
   // is not tracked; a particle whose path fails the heading or lane gate gets weight 0.
+  // The lane gate is off by default: in closed loop on roundabout_random (seed 1, Δt 0.5 and
+  // 0.25 s) it left the ego standing at the ring (timeout / ego_stuck), cause not found yet.
   double max_path_distance_m = 3.5;
   double association_max_heading_deg = 60.0;
-  int association_by_lane = 1;
+  int association_by_lane = 0;
   // Which vehicles the belief tracks (belief.hpp § Which vehicles): 1 = the one directly ahead
   // of the ego, then by time to a conflict zone with the ego's path, vehicles of no relevance
   // left out; 0 = the kMaxOthers nearest to the ego by straight-line distance (the old rule).
