@@ -18,7 +18,7 @@ road::PathSet two_way_paths() {
   set.junctions = {"C"};
   auto make = [](const char* id, std::vector<core::Vec2> line, std::vector<std::string> lanes,
                  std::vector<double> starts) {
-    road::RoadPath path{id,   "",  "",  std::move(lanes), geometry::Path(line),
+    road::RoadPath path{id,   "",  "",  std::move(lanes),  geometry::Path(line),
                         10.0, 0.0, 0.0, std::move(starts), {}};
     path.area_entry_m = 95.0;
     path.area_exit_m = 105.0;

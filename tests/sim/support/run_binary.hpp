@@ -52,8 +52,8 @@ std::filesystem::path fresh_dir(const std::string& name);
 // A bundled scenario directory, sumo_scenarios/<name>.
 std::filesystem::path scenario_dir(const std::string& name);
 
-// The keys of summary.json, in order, as issues 5 and 9 list them (the tests' oracle; deliberately not
-// taken from the production code).
+// The keys of summary.json, in order, as issues 5 and 9 list them (the tests' oracle; deliberately
+// not taken from the production code).
 const std::vector<std::string>& issue_summary_keys();
 
 // trajectory.csv as rows of column name -> text.
