@@ -11,29 +11,16 @@
 namespace crossplan::sim::testing {
 namespace {
 
-std::string quoted(const std::string& s) {
-  std::string out(1, '\'');
-  for (char c : s) {
-    if (c == '\'') {
-      out.append("'\\''");
-    } else {
-      out.push_back(c);
-    }
-  }
-  out.push_back('\'');
-  return out;
-}
-
 // Runs tools/<tool> with /usr/bin/python3 (SUMO_HOME set) and returns its stdout; stderr goes to
 // a file that is quoted in the exception when the tool fails.
 std::string run_tool(const std::string& tool, const std::vector<std::string>& args) {
   const auto dir = fresh_dir("tool");
   std::string command = "SUMO_HOME=/usr/share/sumo /usr/bin/python3 " +
-                        quoted(std::string(CROSSPLAN_SOURCE_DIR) + "/tools/" + tool);
+                        shell_quoted(std::string(CROSSPLAN_SOURCE_DIR) + "/tools/" + tool);
   for (const auto& arg : args) {
-    command.append(" ").append(quoted(arg));
+    command.append(" ").append(shell_quoted(arg));
   }
-  command.append(" 2>").append(quoted((dir / "err").string()));
+  command.append(" 2>").append(shell_quoted((dir / "err").string()));
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) {
     throw std::runtime_error("cannot run " + command);

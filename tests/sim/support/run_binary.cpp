@@ -10,9 +10,7 @@
 #include <sstream>
 
 namespace crossplan::sim::testing {
-namespace {
-
-std::string quoted(const std::string& s) {
+std::string shell_quoted(const std::string& s) {
   std::string out(1, '\'');
   for (char c : s) {
     if (c == '\'') {
@@ -24,8 +22,6 @@ std::string quoted(const std::string& s) {
   out.push_back('\'');
   return out;
 }
-
-}  // namespace
 
 std::string read_text(const std::filesystem::path& path) {
   std::ifstream in(path);
@@ -53,13 +49,13 @@ std::filesystem::path scenario_dir(const std::string& name) {
 ProcessResult run_crossplan(const std::vector<std::string>& args) {
   const auto dir = fresh_dir("process");
   std::string command =
-      "SUMO_HOME=/usr/share/sumo " + quoted(std::string(CROSSPLAN_BINARY_DIR) + "/crossplan");
+      "SUMO_HOME=/usr/share/sumo " + shell_quoted(std::string(CROSSPLAN_BINARY_DIR) + "/crossplan");
   for (const auto& arg : args) {
     command.push_back(' ');
-    command.append(quoted(arg));
+    command.append(shell_quoted(arg));
   }
-  command.append(" >").append(quoted((dir / "out").string()));
-  command.append(" 2>").append(quoted((dir / "err").string()));
+  command.append(" >").append(shell_quoted((dir / "out").string()));
+  command.append(" 2>").append(shell_quoted((dir / "err").string()));
   const int status = std::system(command.c_str());
   ProcessResult result;
   result.exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

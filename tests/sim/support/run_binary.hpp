@@ -17,6 +17,9 @@ struct ProcessResult {
   std::string err;
 };
 
+// s in single quotes for /bin/sh (embedded quotes escaped).
+std::string shell_quoted(const std::string& s);
+
 // Runs `crossplan <args...>` from CROSSPLAN_BINARY_DIR with SUMO_HOME set; arguments are quoted.
 ProcessResult run_crossplan(const std::vector<std::string>& args);
 
