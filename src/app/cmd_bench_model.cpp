@@ -96,23 +96,23 @@ model::State random_start(const model::IntersectionModel& m, int others, core::R
   return s;
 }
 
-// Noisy measurements (R) of the truth's active others.
+// Noisy measurements of the truth's active others under the observation model.
 std::vector<model::VehicleMeasurement> measure(const model::IntersectionModel& m,
                                                const model::State& truth, core::Rng& rng) {
   std::vector<model::VehicleMeasurement> out;
-  const double sd_p = std::sqrt(m.config().r_position_m2);
-  const double sd_v = std::sqrt(m.config().r_velocity_m2ps2);
+  const auto noise = model::MeasurementNoise::of(m.config());
   for (int i = 0; i < truth.num_others; ++i) {
     const auto& v = truth.others[static_cast<std::size_t>(i)];
     if (!v.active) {
       continue;
     }
-    const auto pose = m.table(v.path).pose(v.p_m);
+    const model::Kinematics k =
+        model::measure(m.kinematics(v), noise, [&] { return rng.normal(); });
     model::VehicleMeasurement z;
     z.id = cat("v", i);
-    z.position_m = {pose.x_m + sd_p * rng.normal(), pose.y_m + sd_p * rng.normal()};
-    z.heading = core::Vec2(pose.hx, pose.hy).normalized();
-    z.velocity_mps = v.v_mps * z.heading + core::Vec2(sd_v * rng.normal(), sd_v * rng.normal());
+    z.position_m = k.position_m;
+    z.heading = k.heading;
+    z.velocity_mps = k.velocity_mps;
     z.length_m = v.length_m;
     z.width_m = v.width_m;
     out.push_back(z);

@@ -257,12 +257,17 @@ void Belief::update(double ego_p_m, double ego_v_mps, double applied_accel_mps2,
         s.others[static_cast<std::size_t>(k)].length_m = length;
         s.others[static_cast<std::size_t>(k)].width_m = width;
       }
+      path_masses(k, masses_before_);
       if (!weight_slot(k, z, rng)) {
         initialise_slot(k, z, c.association, rng);
         ++stats_.rebuilt;
+      } else if (config.mix_shared_intentions == 0) {
+        keep_tied_path_odds(k, masses_before_);
       }
     }
-    mix_shared_intentions(k, rng);
+    if (config.mix_shared_intentions == 1) {
+      mix_shared_intentions(k, rng);
+    }
     VehicleObservation& o = observation_.others[static_cast<std::size_t>(k)];
     const double h = z.heading.norm();
     o.x_m = static_cast<float>(z.position_m.x());
@@ -369,6 +374,88 @@ void Belief::stratified_indices(int slot, const std::vector<double>& w, double o
   systematic_indices(sorted, offset, indices);
   for (auto& i : indices) {
     i = order[i];
+  }
+}
+
+void Belief::path_masses(int slot, std::vector<double>& masses) const {
+  const auto index = static_cast<std::size_t>(slot);
+  const auto& w = weights_[index];
+  masses.assign(static_cast<std::size_t>(model_.num_paths()), 0.0);
+  for (std::size_t k = 0; k < particles_.size(); ++k) {
+    const OtherVehicle& v = particles_[k].others[index];
+    if (v.active) {
+      masses[static_cast<std::size_t>(v.path)] += w[k];
+    }
+  }
+}
+
+void Belief::keep_tied_path_odds(int slot, const std::vector<double>& before) {
+  constexpr int kCapacity = 16;
+  const auto index = static_cast<std::size_t>(slot);
+  auto& w = weights_[index];
+  const auto m = static_cast<std::size_t>(model_.num_paths());
+  // Union-find over paths: tied where a particle's path and a path sharing its lane there have
+  // the same desired speed (the same predicted dynamics, so z cannot tell them apart).
+  std::vector<std::size_t>& root = tie_root_;
+  root.resize(m);
+  for (std::size_t j = 0; j < m; ++j) {
+    root[j] = j;
+  }
+  const auto find = [&](std::size_t j) {
+    while (root[j] != j) {
+      j = root[j] = root[root[j]];
+    }
+    return j;
+  };
+  int paths[kCapacity];
+  double p_on[kCapacity];
+  bool any_tie = false;
+  for (std::size_t k = 0; k < particles_.size(); ++k) {
+    const OtherVehicle& v = particles_[k].others[index];
+    if (!v.active || !(w[k] > 0.0)) {
+      continue;
+    }
+    const int n = model_.indistinguishable_paths(v.path, v.p_m, paths, p_on, kCapacity);
+    const double v_des = model_.others_v_des(v.path, v.p_m);
+    for (int j = 1; j < n; ++j) {
+      if (std::abs(model_.others_v_des(paths[j], p_on[j]) - v_des) <= 1e-9 * (1.0 + v_des)) {
+        root[find(static_cast<std::size_t>(v.path))] = find(static_cast<std::size_t>(paths[j]));
+        any_tie = true;
+      }
+    }
+  }
+  if (!any_tie) {
+    return;
+  }
+  // Within each tied group: the group's total as the measurement weighted it, split among its
+  // paths in their odds before the update.
+  std::vector<double> after;
+  path_masses(slot, after);
+  std::vector<double> group_before(m, 0.0);
+  std::vector<double> group_after(m, 0.0);
+  for (std::size_t j = 0; j < m; ++j) {
+    group_before[find(j)] += before[j];
+    group_after[find(j)] += after[j];
+  }
+  std::vector<double> factor(m, 1.0);
+  for (std::size_t j = 0; j < m; ++j) {
+    const std::size_t g = find(j);
+    if (after[j] > 0.0 && group_before[g] > 0.0) {
+      factor[j] = group_after[g] * before[j] / group_before[g] / after[j];
+    }
+  }
+  double sum = 0.0;
+  for (std::size_t k = 0; k < particles_.size(); ++k) {
+    const OtherVehicle& v = particles_[k].others[index];
+    if (v.active) {
+      w[k] *= factor[static_cast<std::size_t>(v.path)];
+    }
+    sum += w[k];
+  }
+  if (sum > 0.0 && std::isfinite(sum)) {
+    for (double& x : w) {
+      x /= sum;
+    }
   }
 }
 

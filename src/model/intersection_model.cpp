@@ -199,9 +199,7 @@ IntersectionModel::IntersectionModel(const road::PathSet& paths, int ego_path, M
 
   inv_position_bin_ = 1.0 / config_.key_position_bin_m;
   inv_speed_bin_ = 1.0 / config_.key_speed_bin_mps;
-  sd_position_m_ = std::sqrt(config_.r_position_m2);
-  sd_velocity_mps_ = std::sqrt(config_.r_velocity_m2ps2);
-  sd_heading_ = std::sqrt(config_.r_heading);
+  noise_ = MeasurementNoise::of(config_);
 }
 
 double IntersectionModel::action_accel_mps2(pomdp::Action a) const {
@@ -505,20 +503,31 @@ State IntersectionModel::sample_initial_state(core::Rng& /*rng*/) const {
   return initial_state_;
 }
 
-VehicleObservation IntersectionModel::expected_observation(const OtherVehicle& v) const {
-  VehicleObservation z;
-  if (!v.active) {
-    return z;
-  }
+Kinematics IntersectionModel::kinematics(const OtherVehicle& v) const {
   const PathPose pose = tables_[static_cast<std::size_t>(v.path)].pose(v.p_m);
-  z.x_m = static_cast<float>(pose.x_m);
-  z.y_m = static_cast<float>(pose.y_m);
-  z.vx_mps = static_cast<float>(v.v_mps * pose.hx);
-  z.vy_mps = static_cast<float>(v.v_mps * pose.hy);
-  z.hx = static_cast<float>(pose.hx);
-  z.hy = static_cast<float>(pose.hy);
-  z.present = true;
-  return z;
+  Kinematics k;
+  k.position_m = {pose.x_m, pose.y_m};
+  k.heading = {pose.hx, pose.hy};
+  k.velocity_mps = v.v_mps * k.heading;
+  return k;
+}
+
+namespace {
+
+VehicleObservation to_observation(const Kinematics& k) {
+  return {static_cast<float>(k.position_m.x()),
+          static_cast<float>(k.position_m.y()),
+          static_cast<float>(k.velocity_mps.x()),
+          static_cast<float>(k.velocity_mps.y()),
+          static_cast<float>(k.heading.x()),
+          static_cast<float>(k.heading.y()),
+          true};
+}
+
+}  // namespace
+
+VehicleObservation IntersectionModel::expected_observation(const OtherVehicle& v) const {
+  return v.active ? to_observation(kinematics(v)) : VehicleObservation{};
 }
 
 Observation IntersectionModel::observe(const State& s, core::Rng& rng) const {
@@ -527,36 +536,10 @@ Observation IntersectionModel::observe(const State& s, core::Rng& rng) const {
   o.num_others = s.num_others;
   for (int i = 0; i < s.num_others; ++i) {
     const OtherVehicle& v = s.others[static_cast<std::size_t>(i)];
-    VehicleObservation& z = o.others[static_cast<std::size_t>(i)];
-    if (!v.active) {
-      continue;
+    if (v.active) {
+      o.others[static_cast<std::size_t>(i)] =
+          to_observation(measure(kinematics(v), noise_, [&] { return gauss(rng); }));
     }
-    const PathPose pose = tables_[static_cast<std::size_t>(v.path)].pose(v.p_m);
-    double x = pose.x_m;
-    double y = pose.y_m;
-    double vx = v.v_mps * pose.hx;
-    double vy = v.v_mps * pose.hy;
-    double hx = pose.hx;
-    double hy = pose.hy;
-    if (sd_position_m_ > 0.0) {
-      x += sd_position_m_ * gauss(rng);
-      y += sd_position_m_ * gauss(rng);
-    }
-    if (sd_velocity_mps_ > 0.0) {
-      vx += sd_velocity_mps_ * gauss(rng);
-      vy += sd_velocity_mps_ * gauss(rng);
-    }
-    if (sd_heading_ > 0.0) {
-      hx += sd_heading_ * gauss(rng);
-      hy += sd_heading_ * gauss(rng);
-    }
-    z = {static_cast<float>(x),
-         static_cast<float>(y),
-         static_cast<float>(vx),
-         static_cast<float>(vy),
-         static_cast<float>(hx),
-         static_cast<float>(hy),
-         true};
   }
   return o;
 }
@@ -584,24 +567,7 @@ ObservationKey IntersectionModel::observation_key(const Observation& o) const {
 }
 
 double IntersectionModel::mahalanobis2(const VehicleMeasurement& z, const OtherVehicle& v) const {
-  const PathPose pose = tables_[static_cast<std::size_t>(v.path)].pose(v.p_m);
-  double d2 = 0.0;
-  if (config_.r_position_m2 > 0.0) {
-    const double dx = z.position_m.x() - pose.x_m;
-    const double dy = z.position_m.y() - pose.y_m;
-    d2 += (dx * dx + dy * dy) / config_.r_position_m2;
-  }
-  if (config_.r_velocity_m2ps2 > 0.0) {
-    const double dx = z.velocity_mps.x() - v.v_mps * pose.hx;
-    const double dy = z.velocity_mps.y() - v.v_mps * pose.hy;
-    d2 += (dx * dx + dy * dy) / config_.r_velocity_m2ps2;
-  }
-  if (config_.r_heading > 0.0) {
-    const double dx = z.heading.x() - pose.hx;
-    const double dy = z.heading.y() - pose.hy;
-    d2 += (dx * dx + dy * dy) / config_.r_heading;
-  }
-  return d2;
+  return model::mahalanobis2({z.position_m, z.velocity_mps, z.heading}, kinematics(v), config_);
 }
 
 int IntersectionModel::indistinguishable_paths(int path, double p_m, int* paths, double* p_on_m,

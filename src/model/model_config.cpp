@@ -109,6 +109,7 @@ constexpr IntField kIntFields[] = {
     {"association_by_lane", &ModelConfig::association_by_lane},
     {"track_by_relevance", &ModelConfig::track_by_relevance},
     {"priority_ignores_ego", &ModelConfig::priority_ignores_ego},
+    {"mix_shared_intentions", &ModelConfig::mix_shared_intentions},
 };
 
 [[noreturn]] void bad(const char* key, double value, const char* why) {
@@ -176,7 +177,8 @@ void validate(const ModelConfig& c) {
     bad("crash_checks_per_step", c.crash_checks_per_step, "must be in 1..16");
   }
   for (const auto& [name, value] : {std::pair{"goal_at_area_exit", c.goal_at_area_exit},
-                                    std::pair{"others_v_des_per_lane", c.others_v_des_per_lane}}) {
+                                    std::pair{"others_v_des_per_lane", c.others_v_des_per_lane},
+                                    std::pair{"mix_shared_intentions", c.mix_shared_intentions}}) {
     if (value != 0 && value != 1) {
       bad(name, value, "must be 0 or 1");
     }

@@ -21,28 +21,24 @@ geometry::OrientedBox box_of(const sumo::VehicleSnapshot& v) {
   return {v.centre_m, v.heading_rad, v.length_m, v.width_m};
 }
 
-// z = [position, velocity, heading] + N(0, R), R from the model configuration.
+// A noisy measurement of a SUMO vehicle under the observation model (observation_model.hpp).
 model::VehicleMeasurement measure(const sumo::VehicleSnapshot& v, const model::ModelConfig& c,
                                   core::Rng& rng) {
-  model::VehicleMeasurement z;
-  z.id = v.id;
-  const core::Vec2 heading = core::unit_from_heading(v.heading_rad);
-  const double sd_p = std::sqrt(c.r_position_m2);
-  const double sd_v = std::sqrt(c.r_velocity_m2ps2);
-  const double sd_h = std::sqrt(c.r_heading);
-  z.position_m = v.centre_m + core::Vec2(rng.normal(0.0, sd_p), rng.normal(0.0, sd_p));
-  z.velocity_mps = v.speed_mps * heading + core::Vec2(rng.normal(0.0, sd_v), rng.normal(0.0, sd_v));
-  z.heading = heading;
-  if (sd_h > 0.0) {
-    const core::Vec2 noisy = heading + core::Vec2(rng.normal(0.0, sd_h), rng.normal(0.0, sd_h));
-    if (noisy.norm() > 1e-9) {
-      z.heading = noisy.normalized();
-    }
-  }
-  z.length_m = v.length_m;
-  z.width_m = v.width_m;
-  z.lane_id = v.lane_id;
-  return z;
+  model::Kinematics truth;
+  truth.position_m = v.centre_m;
+  truth.heading = core::unit_from_heading(v.heading_rad);
+  truth.velocity_mps = v.speed_mps * truth.heading;
+  const model::Kinematics z =
+      model::measure(truth, model::MeasurementNoise::of(c), [&] { return rng.normal(); });
+  model::VehicleMeasurement out;
+  out.id = v.id;
+  out.position_m = z.position_m;
+  out.velocity_mps = z.velocity_mps;
+  out.heading = z.heading;
+  out.length_m = v.length_m;
+  out.width_m = v.width_m;
+  out.lane_id = v.lane_id;
+  return out;
 }
 
 // The model, controller and progress tracker of the ego's current path; rebuilt when the path

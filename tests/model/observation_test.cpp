@@ -5,6 +5,7 @@
 #include <unordered_set>
 
 #include "crossplan/model/intersection_model.hpp"
+#include "crossplan/model/observation_model.hpp"
 #include "model/support/synthetic_paths.hpp"
 
 namespace crossplan::model {
@@ -107,6 +108,36 @@ TEST(Observation, KeyBinsPositionAndSpeed) {
     keys.insert(model.observation_key(model.observe(s, rng)));
   }
   EXPECT_LE(keys.size(), 8u);
+}
+
+// The one observation model (observation_model.hpp): z - E[z] under R is χ² with one degree of
+// freedom per measured component, and the noisy heading is a unit vector.
+TEST(ObservationModel, MahalanobisOfNoiseIsChiSquaredAndHeadingIsUnit) {
+  ModelConfig c;
+  c.r_position_m2 = 0.04;
+  c.r_velocity_m2ps2 = 0.25;
+  c.r_heading = 0.0;
+  const MeasurementNoise sd = MeasurementNoise::of(c);
+  Kinematics truth;
+  truth.position_m = {3.0, -4.0};
+  truth.heading = core::Vec2(1.0, 1.0).normalized();
+  truth.velocity_mps = 7.0 * truth.heading;
+  core::Rng rng(5);
+  const int n = 20000;
+  double sum = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const Kinematics z = measure(truth, sd, [&] { return rng.normal(); });
+    sum += mahalanobis2(z, truth, c);
+    ASSERT_EQ(z.heading, truth.heading);  // zero heading variance: exact
+  }
+  EXPECT_NEAR(sum / n, 4.0, 0.1);  // χ²(4): mean 4, sd of the mean sqrt(8 / n) = 0.02
+  c.r_heading = 0.01;
+  const MeasurementNoise with_heading = MeasurementNoise::of(c);
+  for (int i = 0; i < 1000; ++i) {
+    const Kinematics z = measure(truth, with_heading, [&] { return rng.normal(); });
+    ASSERT_NEAR(z.heading.norm(), 1.0, 1e-12);
+    ASSERT_NE(z.heading, truth.heading);
+  }
 }
 
 }  // namespace

@@ -16,10 +16,13 @@
 //   - When every particle of a vehicle is implausible (best squared Mahalanobis distance above
 //     collapse_mahalanobis2, or every one gated out) its slot is rebuilt from the measurement.
 //   - A tracked vehicle that is not measured (or no longer selected) has left and is dropped.
-//   - Intention mixing: a particle on lanes its path shares with other paths (a kShare zone)
-//     gets its μ re-drawn among those paths ∝ q after every update. The measurements so far are
-//     equally likely under each of them, so this keeps the posterior there at the prior ∝ q
-//     instead of letting resampling drift it to one branch before the branches part.
+//   - Intention on shared lanes: every particle keeps its μ (the paper's rule), so on lanes its
+//     path shares with others (a kShare zone) the measurements weight the paths by how well
+//     each predicts them: a car braking for a slow turn lane ahead raises P(turn) before the
+//     split. Where the sharing paths predict the same dynamics (equal desired speed) the update
+//     keeps their odds (keep_tied_path_odds), so Monte Carlo noise cannot drift P(μ) to one
+//     branch. model.mix_shared_intentions = 1 restores the old rule: μ re-drawn ∝ q among those
+//     paths after every update, P at the prior until the paths part.
 //   - Resampling is within each μ (resample_slot): it keeps every path's particles and weight.
 //   - Which vehicles (at most kMaxOthers): the vehicle directly ahead of the ego on its lanes
 //     always; then by IntersectionModel::relevance (time until it reaches a conflict zone with the
@@ -87,7 +90,15 @@ class Belief {
                           std::vector<std::size_t>& indices) const;
   // Re-draws μ of every particle of a slot that is on lanes its path shares with others (all
   // shared paths are indistinguishable there; the draw is ∝ q, the first-sight prior).
+  // ModelConfig::mix_shared_intentions = 1 only.
   void mix_shared_intentions(int slot, core::Rng& rng);
+  // Total weight of a slot's particles per path (index = path).
+  void path_masses(int slot, std::vector<double>& masses) const;
+  // After a weight update: paths that share the lanes where the particles are and predict the
+  // same dynamics there (equal others_v_des) get back their odds from before the update, since
+  // the measurement is equally likely under each (only Monte Carlo noise told them apart, and
+  // over many updates it would drift P(μ) to one branch). Their group's total is kept.
+  void keep_tied_path_odds(int slot, const std::vector<double>& before);
   // Resampling of one slot's vehicle, within each of its paths (classes): when a class's
   // effective sample size fell below ess_threshold times its particle count, systematic within
   // every class, each keeping its total weight spread evenly over its particles (so resampling
@@ -109,6 +120,8 @@ class Belief {
   mutable std::vector<std::size_t> order_;  // scratch of stratified_indices
   mutable std::vector<double> sorted_;      // scratch of stratified_indices
   std::vector<char> lane_mask_;
+  std::vector<double> masses_before_;  // scratch of update: path masses before weighting
+  std::vector<std::size_t> tie_root_;  // scratch of keep_tied_path_odds
   std::vector<OtherVehicle> scratch_vehicles_;
   IntersectionModel::Observation observation_;
   bool has_ego_ = false;

@@ -48,6 +48,7 @@
 #include "crossplan/model/idm.hpp"
 #include "crossplan/model/measurement.hpp"
 #include "crossplan/model/model_config.hpp"
+#include "crossplan/model/observation_model.hpp"
 #include "crossplan/model/path_table.hpp"
 #include "crossplan/model/state.hpp"
 #include "crossplan/pomdp/model.hpp"
@@ -115,7 +116,10 @@ class IntersectionModel {
   geometry::OrientedBox ego_box(const State& s) const;
   geometry::OrientedBox other_box(const OtherVehicle& v) const;
 
-  // Noise-free observation of one vehicle (the mean of z_i).
+  // The observation model is observation_model.hpp; these apply it to the model's vehicles.
+  // Noise-free kinematics of one vehicle at its path pose (the mean of z_i).
+  Kinematics kinematics(const OtherVehicle& v) const;
+  // The same as a VehicleObservation (default, not present, if v is inactive).
   VehicleObservation expected_observation(const OtherVehicle& v) const;
   Observation observe(const State& s, core::Rng& rng) const;  // z with noise N(0, R)
   // Squared Mahalanobis distance of a measurement from a vehicle's expected observation, over
@@ -243,9 +247,7 @@ class IntersectionModel {
   double grid_y0_m_ = 0.0;
   double inv_position_bin_ = 1.0;
   double inv_speed_bin_ = 1.0;
-  double sd_position_m_ = 0.0;
-  double sd_velocity_mps_ = 0.0;
-  double sd_heading_ = 0.0;
+  MeasurementNoise noise_;  // R's standard deviations (observation_model.hpp)
   State initial_state_;
 };
 

@@ -117,6 +117,12 @@ struct ModelConfig {
   // A tracked vehicle keeps its slot against a new one unless the new one is expected at a
   // conflict zone with the ego's path this much sooner (s).
   double tracking_hysteresis_s = 1.0;
+  // Intention on lanes several paths share (issue 8 item 6): 0 = the paper's rule, every particle
+  // keeps its μ and is weighted by its measurement, so a car braking for a turn (its predicted
+  // speed differs per path through the lane speed limits ahead) raises P(turn) before the paths
+  // split; 1 = the old rule, μ re-drawn ∝ q among the sharing paths after every update (P stays
+  // at the prior until the split).
+  int mix_shared_intentions = 0;
   // Resample a vehicle's particles when ESS < ess_threshold * n_par.
   double ess_threshold = 0.5;
   // A vehicle's weights have collapsed when the best particle's squared Mahalanobis distance to

@@ -1,0 +1,89 @@
+// Intention on a lane two paths share (issue 8 item 6): every particle keeps its μ, so a car
+// braking for its turn raises P(turn) before the paths split (the paper's weighting), while
+// model.mix_shared_intentions = 1 (the old rule) keeps P at the prior q until the split.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "crossplan/model/belief.hpp"
+#include "crossplan/model/intersection_model.hpp"
+#include "model/support/synthetic_paths.hpp"
+
+namespace crossplan::model {
+namespace {
+
+constexpr double kApproach_mps = 10.0;
+constexpr double kTurn_mps = 5.0;
+constexpr double kSplit_m = 90.0;  // fork_paths: the paths share [0, 90]
+
+// fork_paths with SUMO-like lane limits: the shared approach at 10 m/s, the right turn's
+// internal lane (15 m radius, 23.6 m) at 5 m/s, the straight internal lane at 10 m/s.
+road::PathSet fork_with_lane_speeds() {
+  road::PathSet paths = testing::fork_paths();
+  road::RoadPath& straight = paths.paths[0];
+  straight.lanes = {"S_in_0", ":F_0_0", "N_out_0"};
+  straight.lane_start_m = {0.0, kSplit_m, kSplit_m + 10.0};
+  straight.lane_speed_mps = {kApproach_mps, kApproach_mps, kApproach_mps};
+  road::RoadPath& turn = paths.paths[1];
+  turn.lanes = {"S_in_0", ":F_1_0", "E_out_0"};
+  turn.lane_start_m = {0.0, kSplit_m, kSplit_m + 23.6};
+  turn.lane_speed_mps = {kApproach_mps, kTurn_mps, kApproach_mps};
+  turn.speed_limit_mps = kTurn_mps;
+  return paths;
+}
+
+VehicleMeasurement measure_on(const road::PathSet& paths, int path, double p, double v,
+                              core::Rng& noise) {
+  const geometry::Path& line = paths.paths[static_cast<std::size_t>(path)].centreline;
+  VehicleMeasurement z;
+  z.id = "car";
+  z.position_m = line.position(p) + 0.1 * core::Vec2(noise.normal(), noise.normal());
+  z.heading = line.heading(p);
+  z.velocity_mps = v * z.heading + 0.1 * core::Vec2(noise.normal(), noise.normal());
+  return z;
+}
+
+// P(turn) of a car that drives exactly as the model predicts a turning car (IDM towards the
+// turn's lane limits, no noise), at the last update before the split.
+double p_turn_before_split(int mix_shared_intentions, std::uint64_t seed) {
+  const road::PathSet paths = fork_with_lane_speeds();
+  ModelConfig config;
+  config.track_by_relevance = 0;  // the ego (path 2) is far away: track by distance
+  config.mix_shared_intentions = mix_shared_intentions;
+  config.others_a_min_mps2 = -3.0;  // comfortable braking: the turn shows from 12.5 m before it
+  const IntersectionModel model(paths, 2, config);
+  const double dt = model.config().dt_s;
+  Belief belief(model, 300);
+  core::Rng rng(seed);
+  core::Rng noise(1000 + seed);
+  State truth;
+  truth.num_others = 1;
+  truth.others[0].path = 1;
+  truth.others[0].p_m = 40.0;
+  truth.others[0].v_mps = kApproach_mps;
+  double p_turn = -1.0;
+  while (truth.others[0].p_m < kSplit_m) {
+    OtherVehicle& car = truth.others[0];
+    belief.update(10.0, 0.0, 0.0, {measure_on(paths, 1, car.p_m, car.v_mps, noise)}, rng);
+    p_turn = belief.intention_probabilities("car")[1];
+    const double a = model.other_mean_accel_mps2(truth, 0);
+    car.p_m += car.v_mps * dt + 0.5 * a * dt * dt;
+    car.v_mps = std::max(0.0, car.v_mps + a * dt);
+  }
+  return p_turn;
+}
+
+TEST(SharedLaneIntention, BrakingForTheTurnRaisesPTurnBeforeTheSplit) {
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    EXPECT_GT(p_turn_before_split(0, seed), 0.9) << "seed " << seed;
+  }
+}
+
+TEST(SharedLaneIntention, TheOldMixingRuleKeepsThePriorUntilTheSplit) {
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    EXPECT_NEAR(p_turn_before_split(1, seed), 0.5, 0.15) << "seed " << seed;
+  }
+}
+
+}  // namespace
+}  // namespace crossplan::model
