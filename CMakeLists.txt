@@ -54,8 +54,9 @@ crossplan_warnings(crossplan)
 if(CROSSPLAN_TESTS)
   crossplan_tests(app DEPS crossplan::sim)
 endif()
-# The sim sumo and slow tests run the crossplan binary (one SUMO per process): build it with them.
-foreach(runner sim_sumo_tests sim_slow_tests)
+# The app, sim sumo and slow tests run the crossplan binary (one SUMO per process): build it with
+# them.
+foreach(runner app_sumo_tests sim_sumo_tests sim_slow_tests)
   if(CROSSPLAN_TESTS AND TARGET ${runner})
     add_dependencies(${runner} crossplan)
   endif()

@@ -1,9 +1,11 @@
 // `crossplan run SCENARIO_DIR [--seed S] [--set key=value ...] [--out DIR] [--quiet]` or
 // `crossplan run --sumocfg FILE --ego ID [--junctions IDS] ...`: one closed loop with SUMO
-// (issues 5, 9). Exit 0 when the run completed, whatever its outcome; 128 + signal
+// (issues 5, 9); how SUMO is reached (embedded, sumo-gui, attached over TraCI): sumo_connection.hpp
+// (issue 11). Exit 0 when the run completed, whatever its outcome; 128 + signal
 // when SIGINT/SIGTERM ended it (README § Outputs, overwriting, signals and exit codes).
 #include <boost/program_options.hpp>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -19,6 +21,7 @@
 #include "crossplan/sim/run_config.hpp"
 #include "crossplan/sim/scenario.hpp"
 #include "crossplan/sumo/world.hpp"
+#include "sumo_connection.hpp"
 
 namespace crossplan::app {
 namespace {
@@ -43,7 +46,7 @@ int run_run(const std::vector<std::string>& args) {
   std::uint64_t seed = 1;
   std::vector<std::string> sets;
   std::string out_dir;
-  std::string world_kind = "libsumo";
+  SumoConnectionArgs connection_args;
   options.add_options()("help,h", "this help")(
       "seed", po::value(&seed)->default_value(1),
       "seed of SUMO, the measurement noise and the planner")(
@@ -52,9 +55,6 @@ int run_run(const std::vector<std::string>& args) {
       "repeatable")("out", po::value(&out_dir),
                     "output directory (default runs/<scenario>-seed<S>)")(
       "quiet,q", "no progress line per planning step")(
-      "world", po::value(&world_kind)->default_value(world_kind),
-      "how SUMO is reached: libsumo (embedded) or libtraci (a sumo process over TraCI)")(
-      "gui", "watch the run in sumo-gui (implies --world libtraci; needs a display)")(
       "sumocfg", po::value(&sumocfg), "run this SUMO configuration (no scenario.ini needed)")(
       "ego", po::value(&ego),
       "the vehicle crossplan drives: a <vehicle>, <trip> or <flow> vehicle (id f.N)")(
@@ -63,6 +63,7 @@ int run_run(const std::vector<std::string>& args) {
       "route where it must yield)")(
       "continue", "after the goal, let SUMO drive the ego on to the end of the scenario")(
       "overwrite", "replace an earlier run in --out (only once the new run has started)");
+  add_sumo_connection_options(options, connection_args);
   std::string scenario_dir;
   const po::variables_map vm = parse_with_positional(args, options, scenario_dir);
   if (vm.count("help")) {
@@ -111,22 +112,13 @@ int run_run(const std::vector<std::string>& args) {
       std::fflush(stdout);
     };
   }
-  const bool gui = vm.count("gui") > 0;
-  if (gui) {
-    world_kind = "libtraci";
-    run_options.sumo_binary = "sumo-gui";
-    run_options.sumo_extra_args = {"--start", "--quit-on-end"};
-  }
-  std::unique_ptr<sumo::World> world;
-  if (world_kind == "libsumo") {
-    world = sumo::make_libsumo_world();
-  } else if (world_kind == "libtraci") {
-    world = sumo::make_libtraci_world();
-  } else {
-    throw core::Error("--world " + world_kind + ": expected libsumo or libtraci");
-  }
+  SumoConnection connection = sumo_connection_from(vm, connection_args, std::getenv("DISPLAY"));
+  run_options.sumo_binary = connection.sumo_binary;
+  run_options.sumo_extra_args = connection.sumo_extra_args;
+  run_options.attach = connection.attach;
+  sumo::World& world = *connection.world;
   const sim::InterruptScope interrupts;  // SIGINT/SIGTERM end the run after the current step
-  const sim::RunSummary summary = sim::run_episode(spec, config, run_options, *world);
+  const sim::RunSummary summary = sim::run_episode(spec, config, run_options, world);
   if (!quiet) {
     std::printf(
         "%s seed %llu: %s after %d planning steps, normalized reward %.1f, min gap %s m; "
@@ -135,6 +127,11 @@ int run_run(const std::vector<std::string>& args) {
         sim::to_string(summary.outcome).c_str(), summary.planning_steps, summary.normalized_reward,
         summary.min_gap_m ? core::format_double(*summary.min_gap_m).c_str() : "-",
         run_options.out_dir.string().c_str());
+  }
+  if (summary.outcome == sim::Outcome::kSumoClosed) {
+    std::fprintf(stderr,
+                 "crossplan run: SUMO closed the connection after %d planning steps; wrote %s\n",
+                 summary.planning_steps, run_options.out_dir.string().c_str());
   }
   if (summary.outcome == sim::Outcome::kInterrupted) {
     std::fprintf(stderr, "crossplan run: interrupted by %s after %d planning steps; wrote %s\n",

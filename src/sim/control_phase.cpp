@@ -120,8 +120,13 @@ class ControlLoop {
     }
     last_moving_s_ = world_.time_s();
     t_start_ = world_.time_s();
-    while (!outcome_) {
-      period();
+    try {
+      while (!outcome_) {
+        period();
+      }
+    } catch (const sumo::ConnectionLost&) {
+      outcome_ = Outcome::kSumoClosed;  // the periods done are written; SUMO can't be read now
+      ego_.reset();
     }
     if (ego_) {
       write_step_rows(in_.trajectory, in_.area.paths, planner_.controller().belief(),

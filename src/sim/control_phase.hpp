@@ -12,7 +12,8 @@
 // Outcomes: goal (the ego's box has left the area past its exit, or its front reached the end of
 // its path), crash (ours or SUMO's), ego_lost (teleported, or gone from SUMO before the goal),
 // ego_stuck (it stood for run.stuck_s with nothing ahead on its path), timeout (end_time_s),
-// interrupted (a SIGINT/SIGTERM, after the current planning step; interrupt.hpp).
+// interrupted (a SIGINT/SIGTERM, after the current planning step; interrupt.hpp), sumo_closed
+// (SUMO closed the connection: sumo::ConnectionLost; the periods done are kept).
 
 #include <chrono>
 #include <cstdint>

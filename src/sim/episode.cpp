@@ -18,11 +18,17 @@
 namespace crossplan::sim {
 namespace {
 
-// Closes the world however the episode ends (errors included).
+// Closes the world however the episode ends (errors included; a connection SUMO has closed
+// meanwhile is no error then).
 class CloseOnExit {
  public:
   explicit CloseOnExit(sumo::World& world) : world_(world) {}
-  ~CloseOnExit() { world_.close(); }
+  ~CloseOnExit() {
+    try {
+      world_.close();
+    } catch (const core::Error&) {  // NOLINT(bugprone-empty-catch): the run's results stand
+    }
+  }
   CloseOnExit(const CloseOnExit&) = delete;
   CloseOnExit& operator=(const CloseOnExit&) = delete;
 
@@ -38,6 +44,7 @@ sumo::WorldOptions world_options(const ScenarioSpec& spec, const RunConfig& conf
   w.seed = options.seed;
   w.sumo_binary = options.sumo_binary;
   w.extra_args = options.sumo_extra_args;
+  w.attach = options.attach;
   return w;
 }
 
@@ -62,7 +69,7 @@ RunSummary summarize(const ScenarioSpec& spec, const RunConfig& config, const Ru
   summary.outcome = r.outcome;
   summary.crashed = r.crashed;
   summary.sumo_collisions = r.sumo_collisions;
-  summary.reached_goal = r.outcome == Outcome::kGoal;
+  summary.reached_goal = r.goal_time_s.has_value();
   if (r.goal_time_s) {
     summary.time_to_goal_s = *r.goal_time_s - handover_s;
   }
@@ -95,6 +102,55 @@ ControlResult without_control(Approach approach) {
   return r;
 }
 
+// What the phases have done so far (kept when SUMO closes the connection midway).
+struct EpisodeProgress {
+  std::optional<double> handover_s;  // simulation time of the handover, once it happened
+  ControlResult result;
+};
+
+struct EpisodeContext {
+  const std::string& context;  // names the scenario in errors
+  const road::Net& net;
+  std::chrono::steady_clock::time_point run_start;
+  TrajectoryWriter& trajectory;
+  RunDirectory& out;
+};
+
+// Phases 1-4 in a started world. Throws sumo::ConnectionLost when SUMO closes the connection
+// outside the control phase (which ends with outcome sumo_closed itself); `progress` then holds
+// what was done.
+void run_phases(const ScenarioSpec& spec, const RunConfig& config, const RunOptions& options,
+                sumo::World& world, const EpisodeContext& c, EpisodeProgress& progress) {
+  // Phase 1: the scenario runs until the ego departs; its route comes from SUMO.
+  const sumo::VehicleSnapshot departed = wait_for_departure(world, spec.ego, c.context);
+  const double end_time_s = world.time_s() + spec.end_s;
+  const Area area = build_area(c.net, spec.junctions, spec.ego, world.route_edges(spec.ego), config,
+                               c.context, departed.lane_id);
+  write_paths_json(c.out.path() / "paths.json", area.paths, area.ego_path);
+  world.set_view(area.centre_m, area.radius_m + area.tracking_range_m);
+
+  // Phase 2: SUMO's driver brings the ego to the handover distance.
+  const double handover_m =
+      config.handover_m.value_or(std::max(kMinHandoverM, area.tracking_range_m));
+  const Approach approach = drive_to_handover(world, area, spec.ego, handover_m, end_time_s);
+  progress.handover_s = world.time_s();
+  progress.result = without_control(approach);
+  if (approach != Approach::kHandover) {
+    return;
+  }
+  // Phase 3: crossplan drives through the area.
+  world.take_control(spec.ego, sumo::World::LaneChanges::kStrategic);
+  progress.result = run_control_phase(
+      world, {area, config, options, spec.ego, end_time_s, c.run_start, c.trajectory, c.out});
+  // Phase 4: SUMO's driver takes the ego back.
+  if (progress.result.outcome == Outcome::kGoal && world.vehicle(spec.ego)) {
+    world.release_control(spec.ego);
+    if (options.continue_after_goal) {
+      drive_on(world, spec.ego);
+    }
+  }
+}
+
 }  // namespace
 
 RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const RunOptions& options,
@@ -113,34 +169,14 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
 
   world.start(world_options(spec, config, options));
   const CloseOnExit close_world(world);
-
-  // Phase 1: the scenario runs until the ego departs; its route comes from SUMO.
-  const sumo::VehicleSnapshot departed = wait_for_departure(world, spec.ego, context);
-  const double end_time_s = world.time_s() + spec.end_s;
-  const Area area = build_area(net, spec.junctions, spec.ego, world.route_edges(spec.ego), config,
-                               context, departed.lane_id);
-  write_paths_json(out.path() / "paths.json", area.paths, area.ego_path);
-  world.set_view(area.centre_m, area.radius_m + area.tracking_range_m);
-
-  // Phase 2: SUMO's driver brings the ego to the handover distance.
-  const double handover_m =
-      config.handover_m.value_or(std::max(kMinHandoverM, area.tracking_range_m));
-  const Approach approach = drive_to_handover(world, area, spec.ego, handover_m, end_time_s);
-  const double handover_s = world.time_s();
-  ControlResult result = without_control(approach);
-  if (approach == Approach::kHandover) {
-    // Phase 3: crossplan drives through the area.
-    world.take_control(spec.ego, sumo::World::LaneChanges::kStrategic);
-    result = run_control_phase(
-        world, {area, config, options, spec.ego, end_time_s, run_start, trajectory, out});
-    // Phase 4: SUMO's driver takes the ego back.
-    if (result.outcome == Outcome::kGoal && world.vehicle(spec.ego)) {
-      world.release_control(spec.ego);
-      if (options.continue_after_goal) {
-        drive_on(world, spec.ego);
-      }
-    }
+  EpisodeProgress progress;
+  try {
+    run_phases(spec, config, options, world, {context, net, run_start, trajectory, out}, progress);
+  } catch (const sumo::ConnectionLost&) {
+    progress.result.outcome = Outcome::kSumoClosed;  // the results so far stand
   }
+  const double handover_s = progress.handover_s.value_or(world.time_s());
+  const ControlResult& result = progress.result;
   out.commit();
   const double t_end = world.time_s();
   const RunSummary summary = summarize(spec, config, options, result, handover_s, t_end);

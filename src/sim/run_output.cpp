@@ -45,6 +45,8 @@ std::string to_string(Outcome outcome) {
       return "interrupted";
     case Outcome::kEgoStuck:
       return "ego_stuck";
+    case Outcome::kSumoClosed:
+      return "sumo_closed";
   }
   return "unknown";
 }

@@ -5,6 +5,7 @@
 // that includes its SUMO header and then this one, with an Api struct naming the namespace's
 // classes:
 //   struct Api { using Simulation = ...; using Vehicle = ...; using Junction = ...;
+//                using Polygon = ...; using POI = ...;
 //                static constexpr bool kRemote = ...; static constexpr const char* kName; };
 // Embedded (kRemote = false): Simulation::load in this process, plain getters (function calls).
 // Remote (kRemote = true): starts a SUMO binary and connects to it under its own label; every
@@ -38,19 +39,6 @@ inline std::string format_number(double value) {
   return std::string(buffer, result.ptr);
 }
 
-// Runs a SUMO API call; SUMO's exceptions (TraCIException, FatalTraCIError, socket errors)
-// become core::Error("sumo: <what>: <SUMO's message>").
-template <class F>
-auto translated(const std::string& what, F&& f) -> decltype(f()) {
-  try {
-    return f();
-  } catch (const core::Error&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw core::Error("sumo: " + what + ": " + e.what());
-  }
-}
-
 // SUMO options crossplan always sets (DESIGN.md § SUMO facts). extra_args must not repeat them:
 // SUMO rejects an option given twice.
 inline std::vector<std::string> crossplan_sumo_args(const WorldOptions& options) {
@@ -79,7 +67,7 @@ inline std::vector<std::string> crossplan_sumo_args(const WorldOptions& options)
 }
 
 inline void validate_options(const WorldOptions& options) {
-  if (options.sumocfg.empty()) {
+  if (options.sumocfg.empty() && !options.attach) {
     throw core::Error("sumo: WorldOptions.sumocfg is empty");
   }
   // SUMO counts time in milliseconds.
@@ -93,7 +81,7 @@ inline void validate_options(const WorldOptions& options) {
     throw core::Error("sumo: seed " + std::to_string(options.seed) +
                       " is out of SUMO's range [0, 2147483647]");
   }
-  if (options.sumo_binary.empty()) {
+  if (options.sumo_binary.empty() && !options.attach) {
     throw core::Error("sumo: WorldOptions.sumo_binary is empty");
   }
 }
@@ -135,10 +123,7 @@ class ApiWorld final : public World {
   static constexpr int kConnectRetries = 10;
 
  public:
-  ApiWorld() {
-    static std::atomic<unsigned> counter{0};
-    label_ = std::string("crossplan-") + Api::kName + "-" + std::to_string(counter.fetch_add(1));
-  }
+  ApiWorld() = default;
   ApiWorld(const ApiWorld&) = delete;
   ApiWorld& operator=(const ApiWorld&) = delete;
   ~ApiWorld() override {
@@ -152,6 +137,11 @@ class ApiWorld final : public World {
     close();
     validate_options(options);
     if constexpr (!kRemote) {
+      if (options.attach) {
+        throw core::Error(
+            "sumo: the embedded libsumo World cannot attach to a running SUMO (use "
+            "the libtraci World)");
+      }
       const void* expected = nullptr;
       if (!libsumo_owner().compare_exchange_strong(expected, this)) {
         throw core::Error(
@@ -160,49 +150,31 @@ class ApiWorld final : public World {
       }
       owns_libsumo_ = true;
     }
-    const std::vector<std::string> args = crossplan_sumo_args(options);
-    const SigpipeGuard sigpipe(kRemote);
-    OutputCapture sumo_stderr(2);  // SUMO prints its load errors there
-    OutputCapture sumo_stdout(1);  // libtraci prints its connection retries there
-    try {
-      if constexpr (kRemote) {
-        std::vector<std::string> command = {options.sumo_binary};
-        command.insert(command.end(), args.begin(), args.end());
-        Simulation::start(command, -1, kConnectRetries, label_);
-        connected_ = true;
-      } else {
-        if (Simulation::isLoaded()) {
-          Simulation::close();  // someone used libsumo directly; we own it now
-        }
-        Simulation::load(args);
-      }
-      sumo_stdout.finish();
-      sumo_stderr.finish();
-    } catch (const std::exception& e) {
-      std::string message = e.what();
-      if constexpr (kRemote) {
-        // A sumo child that fails to load may drop the TraCI connection before it prints why:
-        // give it a moment (bounded) to write its message.
-        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
-        while (sumo_stderr.peek().empty() && std::chrono::steady_clock::now() < deadline) {
-          std::this_thread::sleep_for(std::chrono::milliseconds(20));
-        }
-      }
-      std::string printed = without_connection_retries(sumo_stdout.finish());
-      const std::string printed_stderr = sumo_stderr.finish();
-      printed += (printed.empty() || printed_stderr.empty() ? "" : "\n") + printed_stderr;
-      if (!printed.empty() && printed.find(message) == std::string::npos) {
-        message = message == "Process Error" ? printed : message + "\n" + printed;
-      }
-      abandon();
-      throw core::Error("sumo: cannot load '" + options.sumocfg.string() + "': " + message);
+    static std::atomic<unsigned> connections{0};
+    label_ =
+        std::string("crossplan-") + Api::kName + "-" + std::to_string(connections.fetch_add(1));
+    lost_ = false;
+    attached_ = options.attach.has_value();
+    if (attached_) {
+      attach(*options.attach);
+    } else {
+      launch(options);
     }
     running_ = true;
     try {
       call("start", [&] {
         step_length_s_ = Simulation::getDeltaT();
         time_s_ = Simulation::getTime();
+        if (attached_ && std::abs(step_length_s_ - options.step_length_s) > 1e-9) {
+          throw core::Error("the SUMO at " + address(*options.attach) + " steps " +
+                            format_number(step_length_s_) + " s, this run needs " +
+                            format_number(options.step_length_s) +
+                            " s (start SUMO with --step-length " +
+                            format_number(options.step_length_s) +
+                            ", or --set run.sumo_step_s=" + format_number(step_length_s_) + ")");
+        }
         if constexpr (kRemote) {
+          has_gui_ = Simulation::hasGUI();
           const std::vector<std::string> junctions = Junction::getIDList();
           if (junctions.empty()) {
             throw core::Error("the net has no junction");
@@ -368,8 +340,75 @@ class ApiWorld final : public World {
     }
   }
 
+  bool can_draw() const override { return kRemote && running_ && !lost_ && has_gui_; }
+
+  void draw_polyline(const std::string& id, const std::vector<core::Vec2>& points_m, Rgba colour,
+                     double width_m, int layer) override {
+    if (!can_draw()) {
+      return;
+    }
+    if (points_m.size() < 2) {
+      throw core::Error("sumo: draw_polyline '" + id + "': needs at least 2 points");
+    }
+    libsumo::TraCIPositionVector shape;
+    for (const auto& p : points_m) {
+      libsumo::TraCIPosition point;
+      point.x = p.x();
+      point.y = p.y();
+      shape.value.push_back(point);
+    }
+    const libsumo::TraCIColor c(colour.r, colour.g, colour.b, colour.a);
+    call("draw_polyline '" + id + "'", [&] {
+      activate();
+      remove_drawing(id);  // replace: its shape, colour and width may all change
+      Api::Polygon::add(id, shape, c, false, "crossplan", layer, width_m);
+    });
+    drawings_[id] = Drawn::kPolyline;
+  }
+
+  void draw_point(const std::string& id, core::Vec2 point_m, Rgba colour, double diameter_m,
+                  int layer) override {
+    if (!can_draw()) {
+      return;
+    }
+    const libsumo::TraCIColor c(colour.r, colour.g, colour.b, colour.a);
+    call("draw_point '" + id + "'", [&] {
+      activate();
+      remove_drawing(id);
+      Api::POI::add(id, point_m.x(), point_m.y(), c, "crossplan", layer, "", diameter_m,
+                    diameter_m);
+    });
+    drawings_[id] = Drawn::kPoint;
+  }
+
+  void erase_drawing(const std::string& id) override {
+    if (!can_draw() || drawings_.count(id) == 0) {
+      return;
+    }
+    call("erase_drawing '" + id + "'", [&] {
+      activate();
+      remove_drawing(id);
+    });
+    drawings_.erase(id);
+  }
+
+  void erase_drawings() override {
+    if (!can_draw()) {
+      drawings_.clear();
+      return;
+    }
+    call("erase_drawings", [&] {
+      activate();
+      for (const auto& [id, kind] : drawings_) {
+        remove_drawing(id);
+      }
+    });
+    drawings_.clear();
+  }
+
   void close() override {
-    const bool was_running = running_;
+    erase_drawings();  // a sumo-gui window may stay open after the run; leave it clean
+    const bool was_running = running_ && !lost_;
     running_ = false;
     ids_.clear();
     id_set_.clear();
@@ -400,6 +439,98 @@ class ApiWorld final : public World {
   }
 
  private:
+  // Loads the configuration (libsumo) or starts the SUMO binary and connects (libtraci); a
+  // failure throws core::Error with SUMO's message.
+  void launch(const WorldOptions& options) {
+    const std::vector<std::string> args = crossplan_sumo_args(options);
+    const SigpipeGuard sigpipe(kRemote);
+    OutputCapture sumo_stderr(2);  // SUMO prints its load errors there
+    OutputCapture sumo_stdout(1);  // libtraci prints its connection retries there
+    try {
+      if constexpr (kRemote) {
+        std::vector<std::string> command = {options.sumo_binary};
+        command.insert(command.end(), args.begin(), args.end());
+        Simulation::start(command, -1, kConnectRetries, label_);
+        connected_ = true;
+      } else {
+        if (Simulation::isLoaded()) {
+          Simulation::close();  // someone used libsumo directly; we own it now
+        }
+        Simulation::load(args);
+      }
+      sumo_stdout.finish();
+      sumo_stderr.finish();
+    } catch (const std::exception& e) {
+      std::string message = e.what();
+      if constexpr (kRemote) {
+        // A sumo child that fails to load may drop the TraCI connection before it prints why:
+        // give it a moment (bounded) to write its message.
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+        while (sumo_stderr.peek().empty() && std::chrono::steady_clock::now() < deadline) {
+          std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        }
+      }
+      std::string printed = without_connection_retries(sumo_stdout.finish());
+      const std::string printed_stderr = sumo_stderr.finish();
+      printed += (printed.empty() || printed_stderr.empty() ? "" : "\n") + printed_stderr;
+      if (!printed.empty() && printed.find(message) == std::string::npos) {
+        message = message == "Process Error" ? printed : message + "\n" + printed;
+      }
+      abandon();
+      throw core::Error("sumo: cannot load '" + options.sumocfg.string() + "': " + message);
+    }
+  }
+
+  // Removes our drawing `id` from SUMO if it is there (a polygon or a POI); the caller updates
+  // drawings_.
+  void remove_drawing(const std::string& id) const {
+    const auto it = drawings_.find(id);
+    if (it == drawings_.end()) {
+      return;
+    }
+    if (it->second == Drawn::kPolyline) {
+      Api::Polygon::remove(id);
+    } else {
+      Api::POI::remove(id);
+    }
+  }
+
+  static std::string address(const TraciAttach& a) { return a.host + ":" + std::to_string(a.port); }
+
+  // libtraci: connects to a running SUMO (retrying once a second for timeout_s) and sets the
+  // client order; throws core::Error naming host:port when it cannot be reached.
+  void attach(const TraciAttach& a) {
+    if constexpr (kRemote) {
+      if (a.port < 1 || a.port > 65535 || !std::isfinite(a.timeout_s) || a.timeout_s < 0.0) {
+        throw core::Error("sumo: attach: port " + std::to_string(a.port) +
+                          " must be in 1..65535 and the timeout " + format_number(a.timeout_s) +
+                          " s >= 0");
+      }
+      const SigpipeGuard sigpipe(true);
+      OutputCapture retries(1);  // libtraci prints each failed attempt on stdout
+      try {
+        Simulation::init(a.port, static_cast<int>(std::ceil(a.timeout_s)), a.host, label_);
+        connected_ = true;
+        Simulation::setOrder(a.client_order);
+        retries.finish();
+      } catch (const std::exception& e) {
+        retries.finish();
+        const bool reached = connected_;
+        abandon();
+        if (reached) {
+          throw core::Error("sumo: the SUMO at " + address(a) + " refused client order " +
+                            std::to_string(a.client_order) + ": " + e.what());
+        }
+        throw core::Error("sumo: cannot reach SUMO at " + address(a) + " within " +
+                          format_number(a.timeout_s) + " s; is it running with --remote-port " +
+                          std::to_string(a.port) + " (and --num-clients for every client)? (" +
+                          e.what() + ")");
+      }
+    } else {
+      (void)a;
+    }
+  }
+
   struct RemoteVehicle {
     VehicleSnapshot snapshot;
     double acceleration_mps2 = 0.0;
@@ -410,14 +541,34 @@ class ApiWorld final : public World {
       libsumo::VAR_LENGTH,       libsumo::VAR_WIDTH, libsumo::VAR_LANE_ID,
       libsumo::VAR_ACCELERATION, libsumo::VAR_DECEL, libsumo::VAR_EMERGENCY_DECEL};
 
-  // A SUMO API call: errors become core::Error; libtraci calls run with SIGPIPE ignored.
+  // A SUMO API call; libtraci calls run with SIGPIPE ignored. SUMO's exceptions become
+  // core::Error("sumo: <what>: <SUMO's message>"); with libtraci, anything but a TraCIException
+  // (a FatalTraCIError, a socket error) means the connection is gone: ConnectionLost, and every
+  // later call throws it too.
   template <class F>
-  static auto call(const std::string& what, F&& f) -> decltype(f()) {
+  auto call(const std::string& what, F&& f) const -> decltype(f()) {
     [[maybe_unused]] const SigpipeGuard guard(kRemote);
-    return translated(what, std::forward<F>(f));
+    try {
+      return f();
+    } catch (const core::Error&) {
+      throw;
+    } catch (const libsumo::TraCIException& e) {
+      throw core::Error("sumo: " + what + ": " + e.what());
+    } catch (const std::exception& e) {
+      if constexpr (kRemote) {
+        lost_ = true;
+        throw ConnectionLost("sumo: " + what + ": SUMO closed the connection at t = " +
+                             format_number(time_s_) + " s (" + e.what() + ")");
+      }
+      throw core::Error("sumo: " + what + ": " + e.what());
+    }
   }
 
   void require_running(const char* what) const {
+    if (lost_) {
+      throw ConnectionLost(std::string("sumo: ") + what +
+                           ": SUMO closed the connection at t = " + format_number(time_s_) + " s");
+    }
     if (!running_) {
       throw core::Error(std::string("sumo: ") + what + ": no simulation is running (call start)");
     }
@@ -559,7 +710,12 @@ class ApiWorld final : public World {
 
   std::string label_;  // libtraci connection label
   bool running_ = false;
-  bool connected_ = false;        // libtraci: a connection under label_ is open
+  mutable bool lost_ = false;  // libtraci: SUMO closed the connection (see call)
+  bool attached_ = false;      // libtraci: connected to someone else's SUMO (TraciAttach)
+  bool has_gui_ = false;       // libtraci: the SUMO is sumo-gui
+  enum class Drawn { kPolyline, kPoint };
+  std::unordered_map<std::string, Drawn> drawings_;  // what we drew in SUMO, by id
+  bool connected_ = false;                           // libtraci: a connection under label_ is open
   bool owns_libsumo_ = false;     // libsumo: this World holds the process's simulation
   std::string context_junction_;  // libtraci: centre of the all-vehicles subscription
   double step_length_s_ = 0.0;

@@ -10,6 +10,8 @@ struct LibsumoApi {
   using Simulation = libsumo::Simulation;
   using Vehicle = libsumo::Vehicle;
   using Junction = libsumo::Junction;
+  using Polygon = libsumo::Polygon;
+  using POI = libsumo::POI;
   static constexpr bool kRemote = false;
   static constexpr const char* kName = "libsumo";
 };

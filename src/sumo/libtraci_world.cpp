@@ -12,6 +12,8 @@ struct LibtraciApi {
   using Simulation = libtraci::Simulation;
   using Vehicle = libtraci::Vehicle;
   using Junction = libtraci::Junction;
+  using Polygon = libtraci::Polygon;
+  using POI = libtraci::POI;
   static constexpr bool kRemote = true;
   static constexpr const char* kName = "libtraci";
 };

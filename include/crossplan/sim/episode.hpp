@@ -10,10 +10,13 @@
 //   4. After the goal SUMO's driver takes it back; the run ends (RunOptions::continue_after_goal:
 //      SUMO drives on to the end of the scenario first).
 // Time to goal counts from the handover. Outputs in options.out_dir: see run_output.hpp.
+// SUMO closing the connection (sumo::ConnectionLost, libtraci) in any phase ends the run with
+// outcome sumo_closed and the results so far (reached_goal stays true if the goal came first).
 
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,6 +48,9 @@ struct RunOptions {
   // (e.g. "sumo-gui" with "--start", "--quit-on-end"). Ignored by embedded libsumo.
   std::string sumo_binary = "sumo";
   std::vector<std::string> sumo_extra_args;
+  // libtraci: attach to a SUMO someone else started instead (sumo::TraciAttach); it is left
+  // running for its other clients when the run ends.
+  std::optional<sumo::TraciAttach> attach;
   bool continue_after_goal = false;  // --continue: SUMO drives the ego on after the goal
 };
 

@@ -34,7 +34,8 @@
 
 namespace crossplan::sim {
 
-enum class Outcome { kGoal, kCrash, kTimeout, kEgoLost, kInterrupted, kEgoStuck };
+// kSumoClosed: SUMO ended the connection mid-run (a libtraci World; sumo::ConnectionLost).
+enum class Outcome { kGoal, kCrash, kTimeout, kEgoLost, kInterrupted, kEgoStuck, kSumoClosed };
 std::string to_string(Outcome outcome);
 
 struct RunSummary {

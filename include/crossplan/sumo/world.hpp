@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "crossplan/core/error.hpp"
 #include "crossplan/core/vec2.hpp"
 
 namespace crossplan::sumo {
@@ -40,6 +41,17 @@ struct CollisionReport {
   double time_s = 0.0;  // simulation time after the step in which it was registered
 };
 
+// libtraci World only: attach to a SUMO that another program started with --remote-port PORT
+// --num-clients n (n >= 2 when that program steps it too) instead of starting one. That SUMO runs
+// with its own options: WorldOptions' sumocfg, seed, extra_args and sumo_binary are not used, and
+// its step length must equal step_length_s.
+struct TraciAttach {
+  std::string host = "localhost";
+  int port = 0;             // 1..65535
+  int client_order = 1;     // SUMO's setOrder: each step the clients' commands run in this order
+  double timeout_s = 10.0;  // how long to try to connect (libtraci retries once a second)
+};
+
 struct WorldOptions {
   std::filesystem::path sumocfg;  // the .sumocfg to load
   double step_length_s = 0.1;     // SUMO --step-length
@@ -50,6 +62,19 @@ struct WorldOptions {
   // libtraci World only: the SUMO binary to start, e.g. "sumo-gui" (then add "--start" and
   // "--quit-on-end" to extra_args to run without clicking).
   std::string sumo_binary = "sumo";
+  std::optional<TraciAttach> attach = std::nullopt;  // libtraci World only; see TraciAttach
+};
+
+// SUMO ended the connection (it quit, was killed, or another client closed it) while a libtraci
+// World was running. The World is not running afterwards (close() is a no-op).
+class ConnectionLost : public core::Error {
+ public:
+  explicit ConnectionLost(const std::string& message) : core::Error(message) {}
+};
+
+// An RGBA colour for World drawings (0..255 each).
+struct Rgba {
+  unsigned char r = 0, g = 0, b = 0, a = 255;
 };
 
 class World {
@@ -114,7 +139,24 @@ class World {
   // SUMO's acceleration of the vehicle in the last step (m/s²).
   virtual double acceleration_mps2(const std::string& id) const = 0;
 
-  // Ends the simulation; start() may be called again afterwards. Safe to call twice.
+  // Drawings for a watching user (sumo-gui): shapes in net coordinates that stay until replaced
+  // or erased; ids are this World's own (one namespace for polylines and points). Worlds without
+  // a GUI ignore them: can_draw() is false and the calls do nothing (the embedded libsumo World,
+  // a headless sumo). close() removes what is still drawn (when it is not SUMO's end anyway).
+  virtual bool can_draw() const { return false; }
+  // Adds or replaces an open polyline (>= 2 points) of width_m, drawn above the roads at `layer`.
+  virtual void draw_polyline(const std::string& /*id*/, const std::vector<core::Vec2>& /*points_m*/,
+                             Rgba /*colour*/, double /*width_m*/, int /*layer*/) {}
+  // Adds or replaces a disc of diameter_m at point_m.
+  virtual void draw_point(const std::string& /*id*/, core::Vec2 /*point_m*/, Rgba /*colour*/,
+                          double /*diameter_m*/, int /*layer*/) {}
+  // Removes one drawing (unknown ids are ignored) or all of this World's drawings.
+  virtual void erase_drawing(const std::string& /*id*/) {}
+  virtual void erase_drawings() {}
+
+  // Ends the simulation; start() may be called again afterwards. Safe to call twice. A libtraci
+  // World attached to someone else's SUMO (WorldOptions::attach) only leaves it: SUMO goes on
+  // with its other clients (with none left, SUMO ends, as TraCI does).
   virtual void close() = 0;
 };
 

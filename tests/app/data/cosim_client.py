@@ -1,0 +1,93 @@
+#!/usr/bin/env python3
+"""A second TraCI client beside `crossplan run --traci-port` (issue 11; tests/app/attach_sumo_test).
+
+Starts sumo with crossplan's SUMO options plus --remote-port P --num-clients 2 (P: a free port,
+found by binding port 0), starts `crossplan run ... --traci-port P --client-order 2` as the other
+client, connects as client 1 and, every step, holds the speed of one vehicle (--hold ID at
+--hold-speed m/s, once it is in the net). It steps until SUMO has no vehicle left or --end s, then
+closes; with --kill-at T it kills SUMO when the simulation time reaches T instead. Waits (bounded)
+for crossplan to exit and writes --report (JSON): steps made, the last time, crossplan's exit
+status and the times at which the held vehicle was seen.
+"""
+import argparse
+import json
+import os
+import socket
+import subprocess
+import sys
+
+sys.path.append(os.path.join(os.environ.get("SUMO_HOME", "/usr/share/sumo"), "tools"))
+import traci  # noqa: E402  (SUMO ships it under $SUMO_HOME/tools)
+
+# crossplan's own SUMO options (src/sumo/api_world.hpp crossplan_sumo_args), which a co-simulating
+# program must give the SUMO it starts.
+CROSSPLAN_SUMO_OPTIONS = [
+    "--step-length", "0.1", "--collision.check-junctions", "true",
+    "--collision.mingap-factor", "0", "--collision.action", "warn", "--time-to-teleport", "-1",
+    "--step-method.ballistic", "true", "--no-step-log", "true", "--no-warnings", "true",
+]
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(("localhost", 0))
+        return s.getsockname()[1]
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--crossplan", required=True, help="the crossplan binary")
+    ap.add_argument("--sumocfg", required=True)
+    ap.add_argument("--seed", default="1")
+    ap.add_argument("--hold", help="vehicle whose speed this client sets every step")
+    ap.add_argument("--hold-speed", type=float, default=5.0)
+    ap.add_argument("--end", type=float, default=60.0)
+    ap.add_argument("--kill-at", type=float, help="kill SUMO at this simulation time (s)")
+    ap.add_argument("--report", required=True)
+    ap.add_argument("--log-dir", required=True, help="crossplan's stdout and stderr go here")
+    ap.add_argument("crossplan_args", nargs=argparse.REMAINDER, help="after --: `run` arguments")
+    a = ap.parse_args()
+    extra = a.crossplan_args[1:] if a.crossplan_args[:1] == ["--"] else a.crossplan_args
+
+    port = free_port()
+    sumo = subprocess.Popen(["sumo", "-c", a.sumocfg, "--seed", a.seed, *CROSSPLAN_SUMO_OPTIONS,
+                             "--remote-port", str(port), "--num-clients", "2"],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    os.makedirs(a.log_dir, exist_ok=True)
+    with open(os.path.join(a.log_dir, "out"), "w") as out, \
+            open(os.path.join(a.log_dir, "err"), "w") as err:
+        crossplan = subprocess.Popen([a.crossplan, "run", *extra, "--seed", a.seed,
+                                      "--traci-port", str(port), "--client-order", "2"],
+                                     stdout=out, stderr=err)
+    traci.init(port, numRetries=60)
+    traci.setOrder(1)
+    steps, held_times, killed = 0, [], False
+    while True:
+        traci.simulationStep()
+        steps += 1
+        t = traci.simulation.getTime()
+        if a.hold and a.hold in traci.vehicle.getIDList():
+            traci.vehicle.setSpeed(a.hold, a.hold_speed)
+            held_times.append(t)
+        if a.kill_at is not None and t >= a.kill_at - 1e-9:
+            sumo.kill()
+            killed = True
+            break
+        if t >= a.end - 1e-9 or traci.simulation.getMinExpectedNumber() == 0:
+            break
+    if not killed:
+        traci.close()
+    try:
+        crossplan_status = crossplan.wait(timeout=300)
+    except subprocess.TimeoutExpired:
+        crossplan.kill()
+        crossplan_status = "timeout"
+    sumo_status = sumo.wait(timeout=60)
+    with open(a.report, "w") as f:
+        json.dump({"steps": steps, "last_time_s": t, "killed": killed,
+                   "crossplan_status": crossplan_status, "sumo_status": sumo_status,
+                   "held_times_s": held_times}, f)
+
+
+if __name__ == "__main__":
+    main()
