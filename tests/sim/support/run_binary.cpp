@@ -137,15 +137,28 @@ std::vector<std::map<std::string, std::string>> read_csv(const std::filesystem::
   std::string line;
   std::vector<std::string> header;
   std::vector<std::map<std::string, std::string>> rows;
+  // One line of RFC 4180 CSV (quoted fields with doubled quotes; no line breaks inside).
   auto split = [](const std::string& text) {
-    std::vector<std::string> cells;
-    std::string cell;
-    std::istringstream stream(text);
-    while (std::getline(stream, cell, ',')) {
-      cells.push_back(cell);
-    }
-    if (!text.empty() && text.back() == ',') {
-      cells.emplace_back();
+    std::vector<std::string> cells(1);
+    bool quoted = false;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+      const char c = text[i];
+      if (quoted) {
+        if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
+          cells.back() += '"';
+          ++i;
+        } else if (c == '"') {
+          quoted = false;
+        } else {
+          cells.back() += c;
+        }
+      } else if (c == '"') {
+        quoted = true;
+      } else if (c == ',') {
+        cells.emplace_back();
+      } else {
+        cells.back() += c;
+      }
     }
     return cells;
   };

@@ -1,0 +1,64 @@
+#pragma once
+// A sweep's plan (issue 10; README § Sweeps): the cross product of grid axes (each a setting key
+// with its values, or the scenario) times the seeds, in a fixed order, and its disjoint shards.
+// Pure data: running the plan is app/cmd_sweep.cpp's job.
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace crossplan::sim {
+
+// One swept setting: `key` as `crossplan run --set` takes it (planner.horizon, model.r_crash, ...)
+// and its values, in the order given.
+struct GridAxis {
+  std::string key;
+  std::vector<std::string> values;
+};
+
+// "A,B,C" -> {"A", "B", "C"} (blanks trimmed); core::Error naming `what` if an item is empty or
+// repeats.
+std::vector<std::string> parse_list(std::string_view text, const std::string& what);
+
+// "KEY=V1,V2,..." -> GridAxis; core::Error naming the text if the key or a value is empty, a
+// value repeats, or there is no '='.
+GridAxis parse_grid_axis(std::string_view text);
+
+// "1,2,5" -> {1, 2, 5}; core::Error on an empty list, a repeated seed or a non-integer.
+std::vector<std::uint64_t> parse_seed_list(std::string_view text);
+
+// One run of a sweep: its scenario, the value of every grid key (in axis order) and its seed.
+struct SweepRun {
+  std::string id;  // unique within the sweep, usable as a directory name (see run_id)
+  std::string scenario;
+  std::vector<std::pair<std::string, std::string>> settings;
+  std::uint64_t seed = 0;
+};
+
+// "<scenario name>__<key>=<value>__...__seed<S>", every character outside [A-Za-z0-9._=+-]
+// replaced by '_' (so the id never needs quoting in CSV and is a valid file name).
+std::string run_id(const std::string& scenario,
+                   const std::vector<std::pair<std::string, std::string>>& settings,
+                   std::uint64_t seed);
+
+// Every combination: scenarios (outermost), then the axes in order, then the seeds (innermost).
+// core::Error if there are no scenarios or seeds, two axes share a key, or two runs get the same
+// id (e.g. values that differ only in characters run_id replaces).
+std::vector<SweepRun> expand_sweep(const std::vector<std::string>& scenarios,
+                                   const std::vector<GridAxis>& axes,
+                                   const std::vector<std::uint64_t>& seeds);
+
+// --shard I/N: the I-th (1-based) of N parts.
+struct Shard {
+  int index = 1;
+  int count = 1;
+};
+// "I/N" with 1 <= I <= N; core::Error naming the text otherwise.
+Shard parse_shard(std::string_view text);
+// The runs of one shard: run k (0-based, in plan order) belongs to shard (k mod N) + 1, so the
+// shards are disjoint, their union is the plan, and their sizes differ by at most one.
+std::vector<SweepRun> select_shard(const std::vector<SweepRun>& runs, const Shard& shard);
+
+}  // namespace crossplan::sim

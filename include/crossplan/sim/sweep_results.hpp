@@ -1,0 +1,53 @@
+#pragma once
+// A sweep's results table (issue 10; README § Sweeps): one CSV row per finished run, appended
+// and flushed as each run ends, so a killed sweep loses nothing it finished and a rerun of the
+// same command resumes (runs whose id is already in the file are skipped).
+//
+// Columns: id, scenario, every grid key (in axis order), seed, exit_code, error, then every scalar
+// key of the run's summary.json (sim::to_json(RunSummary), without scenario and seed). A run that
+// failed (exit code != 0, or no summary) has its error text (one line) and empty figures.
+// Every row is written whole in one write; a partial last line (a kill mid-write) is dropped on
+// reopening, so that run is done again.
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "crossplan/sim/sweep.hpp"
+
+namespace crossplan::sim {
+
+// The summary.json keys that become columns, in to_json's order.
+std::vector<std::string> summary_columns();
+
+// One CSV field (RFC 4180): quoted when it holds a comma, quote, CR or LF; quotes doubled.
+std::string csv_field(std::string_view text);
+
+class SweepResults {
+ public:
+  // Opens `path` for appending, creating it with the header if it does not exist. An existing
+  // file must have exactly this header (else core::Error: it belongs to another sweep).
+  SweepResults(std::filesystem::path path, const std::vector<std::string>& grid_keys);
+
+  bool done(const std::string& run_id) const { return done_.count(run_id) != 0; }
+  std::size_t rows() const { return done_.size(); }
+  const std::vector<std::string>& header() const { return header_; }
+
+  // Appends one row and flushes it. summary: the run's summary.json, or null when it wrote none.
+  void append(const SweepRun& run, int exit_code, std::string_view error,
+              const nlohmann::json& summary);
+
+ private:
+  std::filesystem::path path_;
+  std::vector<std::string> header_;
+  std::set<std::string> done_;
+  std::ofstream out_;
+};
+
+}  // namespace crossplan::sim

@@ -1,0 +1,170 @@
+// A sweep's plan: grid parsing, expansion and sharding (sweep.hpp).
+#include "crossplan/sim/sweep.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <set>
+
+#include "crossplan/core/error.hpp"
+#include "crossplan/core/text.hpp"
+
+namespace crossplan::sim {
+namespace {
+
+std::vector<std::string> split_list(std::string_view text) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    out.push_back(core::trim(std::string(text.substr(start, comma - start))));
+    if (comma == std::string_view::npos) {
+      return out;
+    }
+    start = comma + 1;
+  }
+}
+
+std::string safe_name(std::string_view text) {
+  std::string out(text);
+  for (char& c : out) {
+    const bool ok = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
+                    c == '.' || c == '_' || c == '=' || c == '+' || c == '-';
+    if (!ok) {
+      c = '_';
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> parse_list(std::string_view text, const std::string& what) {
+  std::vector<std::string> items = split_list(text);
+  std::set<std::string> seen;
+  for (const auto& v : items) {
+    if (v.empty()) {
+      throw core::Error(what + ": an empty item");
+    }
+    if (!seen.insert(v).second) {
+      throw core::Error(what + ": '" + v + "' appears twice");
+    }
+  }
+  return items;
+}
+
+GridAxis parse_grid_axis(std::string_view text) {
+  const std::string where = "--grid " + std::string(text);
+  const std::size_t eq = text.find('=');
+  if (eq == std::string_view::npos) {
+    throw core::Error(where + ": expected KEY=V1,V2,... (e.g. planner.horizon=3,5,8)");
+  }
+  GridAxis axis;
+  axis.key = core::trim(std::string(text.substr(0, eq)));
+  if (axis.key.empty()) {
+    throw core::Error(where + ": the key is empty");
+  }
+  axis.values = parse_list(text.substr(eq + 1), where);
+  return axis;
+}
+
+std::vector<std::uint64_t> parse_seed_list(std::string_view text) {
+  const std::string where = "--seed-list " + std::string(text);
+  std::vector<std::uint64_t> seeds;
+  std::set<std::uint64_t> seen;
+  for (const auto& item : split_list(text)) {
+    if (item.empty()) {
+      throw core::Error(where + ": an empty seed");
+    }
+    const std::uint64_t s = core::parse_uint64(item, where);
+    if (!seen.insert(s).second) {
+      throw core::Error(where + ": seed " + item + " appears twice");
+    }
+    seeds.push_back(s);
+  }
+  return seeds;
+}
+
+std::string run_id(const std::string& scenario,
+                   const std::vector<std::pair<std::string, std::string>>& settings,
+                   std::uint64_t seed) {
+  std::string name = std::filesystem::path(scenario).lexically_normal().filename().string();
+  if (name.empty()) {  // "dir/"
+    name = std::filesystem::path(scenario).lexically_normal().parent_path().filename().string();
+  }
+  std::string id = safe_name(name);
+  for (const auto& [key, value] : settings) {
+    id += "__" + safe_name(key) + "=" + safe_name(value);
+  }
+  return id + "__seed" + std::to_string(seed);
+}
+
+std::vector<SweepRun> expand_sweep(const std::vector<std::string>& scenarios,
+                                   const std::vector<GridAxis>& axes,
+                                   const std::vector<std::uint64_t>& seeds) {
+  if (scenarios.empty()) {
+    throw core::Error("sweep: no scenario");
+  }
+  if (seeds.empty()) {
+    throw core::Error("sweep: no seed");
+  }
+  std::set<std::string> keys;
+  for (const auto& axis : axes) {
+    if (!keys.insert(axis.key).second) {
+      throw core::Error("--grid " + axis.key + ": the key is swept twice");
+    }
+  }
+  std::vector<SweepRun> runs;
+  std::set<std::string> ids;
+  std::vector<std::size_t> digit(axes.size(), 0);  // mixed-radix counter over the axes
+  for (const auto& scenario : scenarios) {
+    std::fill(digit.begin(), digit.end(), 0);
+    while (true) {
+      std::vector<std::pair<std::string, std::string>> settings;
+      for (std::size_t a = 0; a < axes.size(); ++a) {
+        settings.emplace_back(axes[a].key, axes[a].values[digit[a]]);
+      }
+      for (const std::uint64_t seed : seeds) {
+        SweepRun run{run_id(scenario, settings, seed), scenario, settings, seed};
+        if (!ids.insert(run.id).second) {
+          throw core::Error("sweep: two runs would share the id " + run.id +
+                            " (values or scenario names that differ only in characters other "
+                            "than letters, digits and ._=+-)");
+        }
+        runs.push_back(std::move(run));
+      }
+      std::size_t a = axes.size();
+      while (a > 0 && ++digit[a - 1] == axes[a - 1].values.size()) {
+        digit[a - 1] = 0;
+        --a;
+      }
+      if (a == 0) {
+        break;
+      }
+    }
+  }
+  return runs;
+}
+
+Shard parse_shard(std::string_view text) {
+  const std::string where = "--shard " + std::string(text);
+  const std::size_t slash = text.find('/');
+  if (slash == std::string_view::npos) {
+    throw core::Error(where + ": expected I/N (e.g. 2/8)");
+  }
+  Shard shard;
+  shard.count = core::parse_int(text.substr(slash + 1), where, 1, 1000000);
+  shard.index = core::parse_int(text.substr(0, slash), where, 1, shard.count);
+  return shard;
+}
+
+std::vector<SweepRun> select_shard(const std::vector<SweepRun>& runs, const Shard& shard) {
+  std::vector<SweepRun> out;
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    if (static_cast<int>(k % static_cast<std::size_t>(shard.count)) + 1 == shard.index) {
+      out.push_back(runs[k]);
+    }
+  }
+  return out;
+}
+
+}  // namespace crossplan::sim

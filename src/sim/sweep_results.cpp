@@ -1,0 +1,149 @@
+// A sweep's results.csv (sweep_results.hpp).
+#include "crossplan/sim/sweep_results.hpp"
+
+#include <sstream>
+
+#include "crossplan/core/error.hpp"
+#include "crossplan/sim/run_output.hpp"
+
+namespace crossplan::sim {
+namespace {
+
+std::string join_row(const std::vector<std::string>& fields) {
+  std::string line;
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    if (i > 0) {
+      line += ',';
+    }
+    line += csv_field(fields[i]);
+  }
+  return line + "\n";
+}
+
+std::string one_line(std::string_view text) {
+  std::string out(text);
+  for (char& c : out) {
+    if (c == '\n' || c == '\r') {
+      c = ' ';
+    }
+  }
+  return out;
+}
+
+std::string cell(const nlohmann::json& value) {
+  if (value.is_null()) {
+    return "";
+  }
+  if (value.is_string()) {
+    return value.get<std::string>();
+  }
+  return value.dump();
+}
+
+// The file's complete lines; a last line without '\n' (a kill mid-write) is cut off the file.
+std::vector<std::string> complete_lines(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw core::Error("sweep: cannot read " + path.string());
+  }
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  const std::size_t end = text.rfind('\n');
+  const std::size_t complete = end == std::string::npos ? 0 : end + 1;
+  if (complete != text.size()) {
+    std::filesystem::resize_file(path, complete);
+  }
+  std::vector<std::string> lines;
+  std::size_t start = 0;
+  while (start < complete) {
+    const std::size_t nl = text.find('\n', start);
+    lines.push_back(text.substr(start, nl - start));
+    start = nl + 1;
+  }
+  return lines;
+}
+
+}  // namespace
+
+std::vector<std::string> summary_columns() {
+  static const std::vector<std::string> keys = [] {
+    const nlohmann::ordered_json example = to_json(RunSummary{});
+    std::vector<std::string> out;
+    for (auto it = example.begin(); it != example.end(); ++it) {
+      if (it.key() != "scenario" && it.key() != "seed" && !it->is_structured()) {
+        out.push_back(it.key());
+      }
+    }
+    return out;
+  }();
+  return keys;
+}
+
+std::string csv_field(std::string_view text) {
+  if (text.find_first_of(",\"\r\n") == std::string_view::npos) {
+    return std::string(text);
+  }
+  std::string out = "\"";
+  for (const char c : text) {
+    out += c;
+    if (c == '"') {
+      out += '"';
+    }
+  }
+  return out + "\"";
+}
+
+SweepResults::SweepResults(std::filesystem::path path, const std::vector<std::string>& grid_keys)
+    : path_(std::move(path)) {
+  header_ = {"id", "scenario"};
+  header_.insert(header_.end(), grid_keys.begin(), grid_keys.end());
+  for (const char* key : {"seed", "exit_code", "error"}) {
+    header_.emplace_back(key);
+  }
+  const auto summary = summary_columns();
+  header_.insert(header_.end(), summary.begin(), summary.end());
+  const std::string header_line = join_row(header_);
+  const bool exists = std::filesystem::exists(path_);
+  if (exists) {
+    const std::vector<std::string> lines = complete_lines(path_);
+    if (!lines.empty()) {
+      if (lines.front() + "\n" != header_line) {
+        throw core::Error("sweep: " + path_.string() +
+                          " holds another sweep's results (its columns differ); use another --out");
+      }
+      // Ids never need quoting (run_id), so the id is everything before the first comma.
+      for (std::size_t i = 1; i < lines.size(); ++i) {
+        done_.insert(lines[i].substr(0, lines[i].find(',')));
+      }
+    }
+  }
+  out_.open(path_, std::ios::binary | std::ios::app);
+  if (!out_) {
+    throw core::Error("sweep: cannot write " + path_.string());
+  }
+  if (!exists || std::filesystem::file_size(path_) == 0) {
+    out_ << header_line << std::flush;
+  }
+}
+
+void SweepResults::append(const SweepRun& run, int exit_code, std::string_view error,
+                          const nlohmann::json& summary) {
+  std::vector<std::string> row = {run.id, run.scenario};
+  for (const auto& [key, value] : run.settings) {
+    row.push_back(value);
+  }
+  row.push_back(std::to_string(run.seed));
+  row.push_back(std::to_string(exit_code));
+  row.push_back(one_line(error));
+  for (const auto& key : summary_columns()) {
+    row.push_back(summary.is_object() && summary.contains(key) ? cell(summary[key]) : "");
+  }
+  out_ << join_row(row) << std::flush;
+  if (!out_) {
+    throw core::Error("sweep: cannot append to " + path_.string());
+  }
+  done_.insert(run.id);
+}
+
+}  // namespace crossplan::sim

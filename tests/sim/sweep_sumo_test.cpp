@@ -1,0 +1,106 @@
+// `crossplan sweep` for real (issue 10): one process per run, failures recorded, resume after a
+// rerun and after a SIGTERM without a duplicate or a lost row.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <csignal>
+#include <set>
+#include <thread>
+
+#include "sim/support/run_binary.hpp"
+
+namespace crossplan::sim {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::read_csv;
+using testing::run_crossplan;
+
+std::vector<std::string> ids_of(const fs::path& csv) {
+  std::vector<std::string> ids;
+  for (const auto& row : read_csv(csv)) {
+    ids.push_back(row.at("id"));
+  }
+  return ids;
+}
+
+TEST(SweepCommand, RecordsFailuresAndResumesWithoutDuplicates) {
+  const fs::path out = testing::fresh_dir("SweepCommand_Failures");
+  const std::vector<std::string> args = {"sweep",   testing::scenario_dir("threeway").string(),
+                                         "--grid",  "planner.horizon=3,5",
+                                         "--grid",  "model.r_crash=10000,-1",
+                                         "--seeds", "1",
+                                         "-j",      "2",
+                                         "--out",   out.string()};
+  const auto first = run_crossplan(args);
+  EXPECT_EQ(first.exit_status, 1) << first.err;  // the r_crash = -1 runs fail
+  const auto rows = read_csv(out / "results.csv");
+  ASSERT_EQ(rows.size(), 4u) << first.err;
+  std::set<std::string> ids;
+  for (const auto& row : rows) {
+    ids.insert(row.at("id"));
+    if (row.at("model.r_crash") == "-1") {
+      EXPECT_EQ(row.at("exit_code"), "2");
+      EXPECT_NE(row.at("error").find("model.r_crash"), std::string::npos) << row.at("error");
+      EXPECT_EQ(row.at("outcome"), "");
+    } else {
+      EXPECT_EQ(row.at("exit_code"), "0");
+      EXPECT_EQ(row.at("error"), "");
+      EXPECT_EQ(row.at("outcome"), "goal");
+      // The row is the run's own summary.json.
+      const auto summary = testing::read_json(out / "runs" / row.at("id") / "summary.json");
+      EXPECT_EQ(row.at("planning_steps"), summary["planning_steps"].dump());
+    }
+  }
+  EXPECT_EQ(ids.size(), 4u);
+  const auto second = run_crossplan(args);
+  EXPECT_EQ(second.exit_status, 0) << second.err;
+  EXPECT_NE(second.err.find("4 already in"), std::string::npos) << second.err;
+  EXPECT_EQ(read_csv(out / "results.csv").size(), 4u);
+  // Bad sweeps name the culprit.
+  auto bad = run_crossplan({"sweep", testing::scenario_dir("threeway").string(), "--grid",
+                            "planner.horizon", "--out", out.string()});
+  EXPECT_EQ(bad.exit_status, 2);
+  EXPECT_NE(bad.err.find("planner.horizon"), std::string::npos) << bad.err;
+  bad = run_crossplan({"sweep", testing::scenario_dir("threeway").string(), "--grid",
+                       "model.r_crash=1", "--out", out.string()});
+  EXPECT_EQ(bad.exit_status, 2);  // another sweep's results.csv
+  EXPECT_NE(bad.err.find("another sweep"), std::string::npos) << bad.err;
+}
+
+TEST(SweepCommand, ResumesAfterSigtermWithNoDuplicateAndNoLostRow) {
+  const fs::path out = testing::fresh_dir("SweepCommand_Resume");
+  const std::vector<std::string> args = {
+      "sweep",     testing::scenario_dir("threeway").string(), "--seeds", "6", "-j", "1", "--out",
+      out.string()};
+  std::vector<std::string> before;
+  {
+    testing::BackgroundRun sweep(args);
+    // Wait (no time limit: ctest's timeout is the backstop) for two finished rows.
+    while (true) {
+      if (fs::exists(out / "results.csv") && read_csv(out / "results.csv").size() >= 2) {
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    sweep.signal(SIGTERM);
+    const int status = sweep.wait();
+    EXPECT_TRUE(status == 143 || status == 0) << status;  // 0: it had finished anyway
+    before = ids_of(out / "results.csv");
+  }
+  ASSERT_GE(before.size(), 2u);
+  const auto resumed = run_crossplan(args);
+  EXPECT_EQ(resumed.exit_status, 0) << resumed.err;
+  const std::vector<std::string> after = ids_of(out / "results.csv");
+  ASSERT_EQ(after.size(), 6u) << resumed.err;
+  EXPECT_EQ(std::set<std::string>(after.begin(), after.end()).size(), 6u);
+  for (std::size_t i = 0; i < before.size(); ++i) {
+    EXPECT_EQ(after[i], before[i]);  // rows written before the signal are kept as they were
+  }
+  for (const auto& row : read_csv(out / "results.csv")) {
+    EXPECT_EQ(row.at("exit_code"), "0") << row.at("id") << ": " << row.at("error");
+  }
+}
+
+}  // namespace
+}  // namespace crossplan::sim
