@@ -36,10 +36,11 @@ std::pair<std::string, std::string> split_assignment(const std::string& text) {
 int run_run(const std::vector<std::string>& args) {
   po::options_description options(
       "crossplan run SCENARIO_DIR [options]\n"
-      "crossplan run --sumocfg FILE --ego VEHICLE_ID [--junctions IDS] [options]");
+      "crossplan run --sumocfg FILE --ego VEHICLE_ID [--junctions IDS] [--traffic MODE] [options]");
   std::string sumocfg;
   std::string ego;
   std::string junctions;
+  std::string traffic;
   std::uint64_t seed = 1;
   std::vector<std::string> sets;
   std::string out_dir;
@@ -61,6 +62,9 @@ int run_run(const std::vector<std::string>& args) {
       "junctions", po::value(&junctions),
       "the area's junction ids, comma-separated (default: the first junction on the ego's "
       "route where it must yield)")(
+      "traffic", po::value(&traffic),
+      "interactive (default: SUMO's drivers react to the ego) or replay (the others replay the "
+      "unmodified scenario and ignore the ego; the recording is cached in <out>/../replay_cache)")(
       "continue", "after the goal, let SUMO drive the ego on to the end of the scenario")(
       "overwrite", "replace an earlier run in --out (only once the new run has started)");
   std::string scenario_dir;
@@ -87,6 +91,9 @@ int run_run(const std::vector<std::string>& args) {
   }
   if (vm.count("junctions")) {
     spec.junctions = sim::split_ids(junctions);
+  }
+  if (vm.count("traffic")) {
+    spec.traffic = sim::parse_traffic(traffic, "--traffic");
   }
   std::vector<std::pair<std::string, std::string>> overrides;
   for (const auto& text : sets) {

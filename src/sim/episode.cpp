@@ -1,19 +1,26 @@
 #include "crossplan/sim/episode.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "control_phase.hpp"
 #include "crossplan/core/error.hpp"
+#include "crossplan/core/file.hpp"
+#include "crossplan/model/intersection_model.hpp"
 #include "crossplan/road/net.hpp"
 #include "crossplan/sim/area.hpp"
 #include "crossplan/sim/interrupt.hpp"
 #include "crossplan/sim/metrics.hpp"
 #include "crossplan/sim/run_directory.hpp"
+#include "ego_progress.hpp"
 #include "handover.hpp"
+#include "replay.hpp"
 
 namespace crossplan::sim {
 namespace {
@@ -95,6 +102,120 @@ ControlResult without_control(Approach approach) {
   return r;
 }
 
+// Phases 1 and 2 in `world`: start, the ego's departure, its area, SUMO's driver to the handover.
+struct Approached {
+  Area area;
+  double end_time_s = 0.0;  // the run's simulation time limit
+  Approach approach = Approach::kTimeout;
+};
+
+Approached approach_area(sumo::World& world, const ScenarioSpec& spec, const RunConfig& config,
+                         const RunOptions& options, const road::Net& net,
+                         const std::string& context) {
+  world.start(world_options(spec, config, options));
+  // Phase 1: the scenario runs until the ego departs; its route comes from SUMO.
+  const sumo::VehicleSnapshot departed = wait_for_departure(world, spec.ego, context);
+  Approached a;
+  a.end_time_s = world.time_s() + spec.end_s;
+  a.area = build_area(net, spec.junctions, spec.ego, world.route_edges(spec.ego), config, context,
+                      departed.lane_id);
+  world.set_view(a.area.centre_m, a.area.radius_m + a.area.tracking_range_m);
+  // Phase 2: SUMO's driver brings the ego to the handover distance.
+  const double handover_m =
+      config.handover_m.value_or(std::max(kMinHandoverM, a.area.tracking_range_m));
+  a.approach = drive_to_handover(world, a.area, spec.ego, handover_m, a.end_time_s);
+  return a;
+}
+
+// The goal test of the ego as the control phase applies it (the model's, on the path of the
+// lane the ego is on until it enters the area), for SUMO's own driver of the ego.
+class SumoDriverGoal {
+ public:
+  SumoDriverGoal(const sumo::World& world, const Area& area, const RunConfig& config)
+      : world_(world), area_(area), config_(config), path_(area.ego_path) {}
+  bool operator()(const sumo::VehicleSnapshot& ego) {
+    if (!EgoProgress(area_, path_).entered(ego)) {
+      path_ = path_for_lane(area_, ego.lane_id, path_);
+    }
+    model::ModelConfig model_config = config_.model;
+    model_config.dt_s = config_.planner.dt_s;
+    if (!model_ || model_path_ != path_) {
+      model_ = std::make_shared<model::IntersectionModel>(area_.paths, path_, model_config);
+      model_path_ = path_;
+    }
+    return model_->at_goal(EgoProgress(area_, path_).progress_m(world_, ego));
+  }
+
+ private:
+  const sumo::World& world_;
+  const Area& area_;
+  const RunConfig& config_;
+  int path_;
+  int model_path_ = -1;
+  std::shared_ptr<model::IntersectionModel> model_;  // shared: std::function copies it
+};
+
+// Everything a recording depends on: the scenario's files, the ego, seed, SUMO options and the
+// settings that decide the area, the handover and the run's length.
+std::string replay_key(const ScenarioSpec& spec, const RunConfig& config,
+                       const RunOptions& options) {
+  std::vector<std::string> parts = {core::read_file(spec.sumocfg), core::read_file(spec.net_file)};
+  for (const auto& file : spec.route_files) {
+    parts.push_back(core::read_file(file));
+  }
+  for (const auto& [key, value] : effective_settings(spec, config, options.seed)) {
+    const bool relevant = key.rfind("scenario.", 0) == 0 || key.rfind("run.", 0) == 0 ||
+                          key.rfind("model.", 0) == 0 || key == "planner.dt_s" ||
+                          key == "planner.horizon";
+    if (relevant && key != "scenario.name" && key != "scenario.dir" && key != "scenario.sumocfg" &&
+        key != "scenario.traffic") {
+      parts.push_back(key + "=" + value);
+    }
+  }
+  parts.insert(parts.end(), options.sumo_extra_args.begin(), options.sumo_extra_args.end());
+  return recording_key(parts);
+}
+
+std::filesystem::path replay_cache_file(const ScenarioSpec& spec, const RunOptions& options,
+                                        const std::string& key) {
+  std::string ego = spec.ego;
+  for (char& c : ego) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-' && c != '_') {
+      c = '_';
+    }
+  }
+  const std::filesystem::path dir = options.replay_cache_dir.empty()
+                                        ? options.out_dir.parent_path() / "replay_cache"
+                                        : options.replay_cache_dir;
+  return dir / (ego + "-seed" + std::to_string(options.seed) + "-" + key + ".csv");
+}
+
+// The recording of the unmodified scenario: from the cache, or recorded now (and cached).
+Recording recorded_traffic(sumo::World& world, const ScenarioSpec& spec, const RunConfig& config,
+                           const RunOptions& options, const road::Net& net,
+                           const std::string& context) {
+  const std::string key = replay_key(spec, config, options);
+  const std::filesystem::path file = replay_cache_file(spec, options, key);
+  if (std::filesystem::exists(file)) {
+    Recording cached = read_recording(file);
+    if (cached.key == key) {
+      return cached;
+    }
+  }
+  const CloseOnExit close_world(world);
+  const Approached a = approach_area(world, spec, config, options, net, context);
+  Recording recording;
+  if (a.approach == Approach::kHandover) {
+    recording =
+        record_traffic(world, spec.ego, a.end_time_s, SumoDriverGoal(world, a.area, config));
+  } else {
+    recording.handover_s = world.time_s();
+  }
+  recording.key = key;
+  write_recording(file, recording);
+  return recording;
+}
+
 }  // namespace
 
 RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const RunOptions& options,
@@ -111,39 +232,45 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
   write_status(out.path() / "status.json", "starting", 0.0, 0);
   TrajectoryWriter trajectory(out.path() / "trajectory.csv");
 
-  world.start(world_options(spec, config, options));
+  // Replay: the unmodified scenario first (or its cached recording), then the rerun replays it.
+  std::optional<Recording> recording;
+  std::optional<ReplayWorld> replay_world;
+  if (spec.traffic == Traffic::kReplay) {
+    recording = recorded_traffic(world, spec, config, options, net, context);
+    replay_world.emplace(world, *recording, spec.ego);
+  }
+  sumo::World& w = replay_world ? static_cast<sumo::World&>(*replay_world) : world;
   const CloseOnExit close_world(world);
-
-  // Phase 1: the scenario runs until the ego departs; its route comes from SUMO.
-  const sumo::VehicleSnapshot departed = wait_for_departure(world, spec.ego, context);
-  const double end_time_s = world.time_s() + spec.end_s;
-  const Area area = build_area(net, spec.junctions, spec.ego, world.route_edges(spec.ego), config,
-                               context, departed.lane_id);
+  const Approached a = approach_area(w, spec, config, options, net, context);
+  const Area& area = a.area;
   write_paths_json(out.path() / "paths.json", area.paths, area.ego_path);
-  world.set_view(area.centre_m, area.radius_m + area.tracking_range_m);
-
-  // Phase 2: SUMO's driver brings the ego to the handover distance.
-  const double handover_m =
-      config.handover_m.value_or(std::max(kMinHandoverM, area.tracking_range_m));
-  const Approach approach = drive_to_handover(world, area, spec.ego, handover_m, end_time_s);
-  const double handover_s = world.time_s();
-  ControlResult result = without_control(approach);
-  if (approach == Approach::kHandover) {
+  const double handover_s = w.time_s();
+  ControlResult result = without_control(a.approach);
+  if (a.approach == Approach::kHandover) {
     // Phase 3: crossplan drives through the area.
-    world.take_control(spec.ego, sumo::World::LaneChanges::kStrategic);
+    w.take_control(spec.ego, sumo::World::LaneChanges::kStrategic);
     result = run_control_phase(
-        world, {area, config, options, spec.ego, end_time_s, run_start, trajectory, out});
+        w, {area, config, options, spec.ego, a.end_time_s, run_start, trajectory, out});
     // Phase 4: SUMO's driver takes the ego back.
-    if (result.outcome == Outcome::kGoal && world.vehicle(spec.ego)) {
-      world.release_control(spec.ego);
+    if (result.outcome == Outcome::kGoal && w.vehicle(spec.ego)) {
+      w.release_control(spec.ego);
       if (options.continue_after_goal) {
-        drive_on(world, spec.ego);
+        drive_on(w, spec.ego);
       }
     }
   }
   out.commit();
-  const double t_end = world.time_s();
-  const RunSummary summary = summarize(spec, config, options, result, handover_s, t_end);
+  const double t_end = w.time_s();
+  RunSummary summary = summarize(spec, config, options, result, handover_s, t_end);
+  summary.traffic = to_string(spec.traffic);
+  if (replay_world) {
+    if (recording->sumo_goal_s) {
+      summary.sumo_time_to_goal_s = *recording->sumo_goal_s - recording->handover_s;
+    }
+    summary.replay_max_error_m = replay_world->max_error_m();
+    summary.replay_missing = replay_world->missing();
+    summary.replayed_vehicles = replay_world->replayed_vehicles();
+  }
   write_summary(out.path() / "summary.json", summary);
   write_status(out.path() / "status.json",
                summary.outcome == Outcome::kInterrupted ? "interrupted" : "done", t_end,

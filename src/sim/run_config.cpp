@@ -107,6 +107,7 @@ std::vector<std::pair<std::string, std::string>> effective_settings(const Scenar
       {"scenario.junctions", join(spec.junctions)},
       {"scenario.ego_speed_mps", format_double(spec.ego_speed_mps)},
       {"scenario.end_s", format_double(spec.end_s)},
+      {"scenario.traffic", to_string(spec.traffic)},
       {"run.seed", std::to_string(seed)},
       {"run.sumo_step_s", format_double(config.sumo_step_s)},
       {"run.handover_m", config.handover_m ? format_double(*config.handover_m) : "auto"},

@@ -74,6 +74,14 @@ nlohmann::ordered_json to_json(const RunSummary& s) {
   j["peak_rss_mb"] = s.peak_rss_mb;
   j["handover_time_s"] = s.handover_time_s;
   j["startup_s"] = s.startup_s;
+  j["traffic"] = s.traffic;
+  j["sumo_time_to_goal_s"] = optional_number(s.sumo_time_to_goal_s);
+  j["replay_max_error_m"] = optional_number(s.replay_max_error_m);
+  auto optional_int = [](const std::optional<int>& v) {
+    return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json();
+  };
+  j["replay_missing"] = optional_int(s.replay_missing);
+  j["replayed_vehicles"] = optional_int(s.replayed_vehicles);
   return j;
 }
 

@@ -148,9 +148,12 @@ ScenarioSpec read_scenario(const fs::path& dir_or_ini) {
         if (spec.end_s <= 0.0) {
           throw core::Error(spec.ini_file.string() + ": [scenario] end_s must be > 0");
         }
+      } else if (key == "traffic") {
+        spec.traffic = parse_traffic(value, spec.ini_file.string() + ": [scenario] traffic");
       } else {
         throw core::Error(spec.ini_file.string() + ": unknown key '" + key +
-                          "' in [scenario] (known: sumocfg, ego, junctions, ego_speed_mps, end_s)");
+                          "' in [scenario] (known: sumocfg, ego, junctions, ego_speed_mps, end_s, "
+                          "traffic)");
       }
     }
     if (!seen.contains("sumocfg")) {
@@ -180,6 +183,20 @@ ScenarioSpec scenario_from_sumocfg(const fs::path& sumocfg, const std::string& e
   spec.junctions = junctions;
   read_sumocfg(spec);
   return spec;
+}
+
+Traffic parse_traffic(const std::string& text, const std::string& context) {
+  if (text == "interactive") {
+    return Traffic::kInteractive;
+  }
+  if (text == "replay") {
+    return Traffic::kReplay;
+  }
+  throw core::Error(context + " '" + text + "': expected interactive or replay");
+}
+
+std::string to_string(Traffic traffic) {
+  return traffic == Traffic::kReplay ? "replay" : "interactive";
 }
 
 std::vector<std::string> split_ids(const std::string& text) {

@@ -359,6 +359,36 @@ class ApiWorld final : public World {
     });
   }
 
+  void place(const std::string& id, core::Vec2 centre_m, double heading_rad,
+             double speed_mps) override {
+    require_vehicle("place", id);
+    if (!centre_m.allFinite() || !std::isfinite(heading_rad) || !std::isfinite(speed_mps) ||
+        speed_mps < 0.0) {
+      throw core::Error("sumo: place: pose of '" + id + "' must be finite, its speed >= 0");
+    }
+    call("place '" + id + "'", [&] {
+      activate();
+      if (sumo_modes_.count(id) == 0) {
+        sumo_modes_[id] = {Vehicle::getSpeedMode(id), Vehicle::getLaneChangeMode(id)};
+        Vehicle::setSpeedMode(id, 32);
+        Vehicle::setLaneChangeMode(id, 0);
+      }
+      const double length = Vehicle::getLength(id);
+      const core::Vec2 front = front_from_centre(centre_m, heading_rad, length);
+      Vehicle::setSpeed(id, speed_mps);
+      Vehicle::moveToXY(id, "", -1, front.x(), front.y(), sumo_angle_from_heading(heading_rad), 2);
+    });
+  }
+
+  void remove(const std::string& id) override {
+    require_vehicle("remove", id);
+    call("remove '" + id + "'", [&] {
+      activate();
+      Vehicle::remove(id);
+    });
+    sumo_modes_.erase(id);
+  }
+
   double acceleration_mps2(const std::string& id) const override {
     require_vehicle("acceleration_mps2", id);
     if constexpr (kRemote) {

@@ -4,8 +4,11 @@
 // nets with route files written here.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <map>
+#include <sstream>
 
 #include "sim/support/run_binary.hpp"
 
@@ -153,6 +156,115 @@ TEST(AnyScenario, CommandLineErrors) {
                "not both");
   expect_error(run_crossplan({"run", "--sumocfg", "/no/such.sumocfg", "--ego", "e"}),
                "/no/such.sumocfg");
+}
+
+// Replay (issue 9 § Traffic modes): the threeway net with major-road traffic both ways, and
+// optionally a follower right behind the ego on the minor road. (SUMO reads route files in
+// departure order.)
+std::string replay_routes(bool follower) {
+  return std::string(
+             R"(<vehicle id="e" type="ego_car" depart="0" departPos="40" departSpeed="8"><route edges="S_in E_out"/></vehicle>
+  <flow id="west" type="car" begin="0" end="40" period="5" departPos="30" departSpeed="max" from="W_in" to="E_out"/>
+)") +
+         (follower
+              ? R"(  <vehicle id="follower" type="car" depart="1.5" departPos="20" departSpeed="8"><route edges="S_in E_out"/></vehicle>
+)"
+              : "") +
+         R"(  <flow id="east" type="car" begin="2" end="40" period="6" departPos="30" departSpeed="max" from="E_in" to="W_out"/>)";
+}
+
+// The recording a replay run left in <out>/../replay_cache: per vehicle id, time (rounded to
+// the ms) -> centre.
+std::map<std::string, std::map<long, std::pair<double, double>>> read_recording_file(
+    const fs::path& out) {
+  std::map<std::string, std::map<long, std::pair<double, double>>> result;
+  const fs::path cache = out.parent_path() / "replay_cache";
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(cache)) {
+    files.push_back(entry.path());
+  }
+  EXPECT_EQ(files.size(), 1u);
+  std::ifstream in(files.at(0));
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#' || line.rfind("time_s", 0) == 0) {
+      continue;
+    }
+    std::vector<std::string> f;
+    std::stringstream row(line);
+    for (std::string field; std::getline(row, field, ',');) {
+      f.push_back(field);
+    }
+    if (f.size() >= 4 && !f[2].empty()) {
+      result[f[1]][std::lround(std::stod(f[0]) * 1000.0)] = {std::stod(f[2]), std::stod(f[3])};
+    }
+  }
+  return result;
+}
+
+// The largest distance between the follower's centre in trajectory.csv and in the recording at
+// the same times (-1 when they share no time).
+double follower_deviation_m(const fs::path& out) {
+  const auto recorded = read_recording_file(out).at("follower");
+  double worst = -1.0;
+  for (const auto& row : read_csv(out / "trajectory.csv")) {
+    if (row.at("id") != "follower") {
+      continue;
+    }
+    const auto it = recorded.find(std::lround(std::stod(row.at("time_s")) * 1000.0));
+    if (it != recorded.end()) {
+      worst = std::max(worst, std::hypot(std::stod(row.at("x_m")) - it->second.first,
+                                         std::stod(row.at("y_m")) - it->second.second));
+    }
+  }
+  return worst;
+}
+
+TEST(Replay, OthersFollowTheRecordingToOneCentimetre) {
+  // Without the follower (replayed, it runs into the ego when the ego is slower than SUMO's
+  // driver): the run lasts until the ego has passed the major-road traffic.
+  const auto cfg = write_scenario("replay_fidelity", threeway_net(), replay_routes(false));
+  const SumocfgRun run = run_sumocfg(cfg, "e", {"--traffic", "replay"});
+  ASSERT_EQ(run.process.exit_status, 0) << run.process.err;
+  const auto& s = run.summary;
+  EXPECT_EQ(s["traffic"], "replay");
+  EXPECT_LT(s["replay_max_error_m"].get<double>(), 0.01) << s.dump();
+  EXPECT_EQ(s["replay_missing"], 0) << s.dump();
+  EXPECT_GE(s["replayed_vehicles"].get<int>(), 4) << s.dump();   // follower, west and east cars
+  ASSERT_FALSE(s["sumo_time_to_goal_s"].is_null()) << s.dump();  // SUMO's own driver got there
+  EXPECT_GT(s["sumo_time_to_goal_s"].get<double>(), 0.0);
+  // The same run again reads the cached recording (left as it was) and gives the same outcome.
+  const fs::path cache = run.out.parent_path() / "replay_cache";
+  ASSERT_TRUE(fs::is_directory(cache));
+  const fs::path file = fs::directory_iterator(cache)->path();
+  const auto written = fs::last_write_time(file);
+  const SumocfgRun again = run_sumocfg(cfg, "e", {"--traffic", "replay", "--overwrite"});
+  ASSERT_EQ(again.process.exit_status, 0) << again.process.err;
+  EXPECT_EQ(again.summary["outcome"], s["outcome"]);
+  EXPECT_EQ(again.summary["planning_steps"], s["planning_steps"]);
+  EXPECT_EQ(fs::last_write_time(file), written);
+}
+
+TEST(Replay, AReplayedFollowerIgnoresTheEgo) {
+  // Interactive: the follower reacts to crossplan's ego (which drives unlike SUMO's driver), so
+  // it leaves its recorded trajectory; replayed, it stays on it.
+  const auto cfg = write_scenario("replay_follower", threeway_net(), replay_routes(true));
+  const SumocfgRun replay = run_sumocfg(cfg, "e", {"--traffic", "replay"});
+  ASSERT_EQ(replay.process.exit_status, 0) << replay.process.err;
+  const double replayed = follower_deviation_m(replay.out);
+  EXPECT_GE(replayed, 0.0);
+  EXPECT_LT(replayed, 0.01);
+  const SumocfgRun interactive = run_sumocfg(cfg, "e", {"--overwrite"});
+  ASSERT_EQ(interactive.process.exit_status, 0) << interactive.process.err;
+  EXPECT_EQ(interactive.summary["traffic"], "interactive");
+  EXPECT_TRUE(interactive.summary["replay_max_error_m"].is_null());
+  EXPECT_GT(follower_deviation_m(interactive.out), 1.0);
+}
+
+TEST(Replay, UnknownTrafficModeIsNamed) {
+  const auto cfg = write_scenario("replay_bad_mode", threeway_net(), replay_routes(false));
+  expect_error(run_sumocfg(cfg, "e", {"--traffic", "recorded"}).process,
+               "--traffic 'recorded': expected interactive or replay");
 }
 
 }  // namespace

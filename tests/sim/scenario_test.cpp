@@ -56,6 +56,7 @@ TEST_F(ScenarioTest, ReadsScenarioAndSettings) {
         "junctions = J1, J2,J3\n"
         "ego_speed_mps = 7.5\n"
         "end_s = 45\n"
+        "traffic = replay\n"
         "[planner]                  ; any planner key\n"
         "episodes = 1000\n"
         "[model]\n"
@@ -71,6 +72,7 @@ TEST_F(ScenarioTest, ReadsScenarioAndSettings) {
   EXPECT_EQ(spec.junctions, (std::vector<std::string>{"J1", "J2", "J3"}));
   EXPECT_DOUBLE_EQ(spec.ego_speed_mps, 7.5);
   EXPECT_DOUBLE_EQ(spec.end_s, 45.0);
+  EXPECT_EQ(spec.traffic, Traffic::kReplay);
   EXPECT_EQ(spec.settings, (std::map<std::string, std::string>{{"planner.episodes", "1000"},
                                                                {"model.r_crash", "1e6"}}));
   EXPECT_EQ(ego_route_edges(spec), (std::vector<std::string>{"E1", "E2", "E3"}));
@@ -83,6 +85,7 @@ TEST_F(ScenarioTest, ReadsScenarioAndSettings) {
   EXPECT_TRUE(minimal.junctions.empty());
   EXPECT_DOUBLE_EQ(minimal.ego_speed_mps, 8.0);
   EXPECT_DOUBLE_EQ(minimal.end_s, 60.0);
+  EXPECT_EQ(minimal.traffic, Traffic::kInteractive);
   EXPECT_TRUE(minimal.settings.empty());
   EXPECT_EQ(ego_route_edges(minimal), (std::vector<std::string>{"E1", "E2", "E3"}));
 }
@@ -105,6 +108,11 @@ TEST_F(ScenarioTest, ErrorsNameTheCulprit) {
 
   write("scenario.ini", "[scenario]\nsumocfg = sumo/x.sumocfg\nego = e\nend_s = soon\n");
   EXPECT_NE(error_of(dir_).find("end_s"), std::string::npos);
+
+  write("scenario.ini", "[scenario]\nsumocfg = sumo/x.sumocfg\nego = e\ntraffic = recorded\n");
+  EXPECT_NE(error_of(dir_).find("[scenario] traffic 'recorded': expected interactive or replay"),
+            std::string::npos)
+      << error_of(dir_);
 
   write("scenario.ini", "[scenario\nsumocfg = sumo/x.sumocfg\n");
   EXPECT_NE(error_of(dir_).find("scenario.ini:1"), std::string::npos) << error_of(dir_);

@@ -10,6 +10,12 @@
 //   4. After the goal SUMO's driver takes it back; the run ends (RunOptions::continue_after_goal:
 //      SUMO drives on to the end of the scenario first).
 // Time to goal counts from the handover. Outputs in options.out_dir: see run_output.hpp.
+// Traffic replay (ScenarioSpec::traffic, issue 9 § Traffic modes): phases 1-2 run first with
+// SUMO driving the ego on to the run's end time, recording the others near the area (replay.hpp);
+// the recording is cached in RunOptions::replay_cache_dir (default: <out_dir>/../replay_cache) as
+// <ego>-seed<S>-<key>.csv, the key a digest of the sumocfg, net and route files, the ego, the seed,
+// SUMO's extra options and the scenario/run/model settings (and planner.dt_s, planner.horizon).
+// Then the run proper, the others replayed exactly (moveToXY, speed mode 32): they ignore the ego.
 
 #include <cstdint>
 #include <filesystem>
@@ -45,7 +51,8 @@ struct RunOptions {
   // (e.g. "sumo-gui" with "--start", "--quit-on-end"). Ignored by embedded libsumo.
   std::string sumo_binary = "sumo";
   std::vector<std::string> sumo_extra_args;
-  bool continue_after_goal = false;  // --continue: SUMO drives the ego on after the goal
+  bool continue_after_goal = false;        // --continue: SUMO drives the ego on after the goal
+  std::filesystem::path replay_cache_dir;  // traffic replay: empty = out_dir's parent/replay_cache
 };
 
 // Runs one episode in `world` (started and closed here). Throws core::Error for bad input (net,

@@ -63,9 +63,20 @@ struct RunSummary {
   // wall time from the start of the run to the first planning step (s).
   double handover_time_s = 0.0;
   double startup_s = 0.0;
+  // Issue 9 § Traffic modes: "interactive" or "replay". Replay only (else null): when SUMO's own
+  // driver of the ego reached the goal in the unmodified (recorded) run, from the same handover
+  // (s; null if it did not within the recording); the largest distance (m) between a replayed
+  // vehicle's centre and its recorded one over the run (replay fidelity), how many (vehicle,
+  // step) pairs of the recording were missing from the net, and how many vehicles were replayed.
+  std::string traffic = "interactive";
+  std::optional<double> sumo_time_to_goal_s;
+  std::optional<double> replay_max_error_m;
+  std::optional<int> replay_missing;
+  std::optional<int> replayed_vehicles;
 };
 
-// Exactly the keys of issue 5, in its order, then those of issue 9 (handover_time_s, startup_s).
+// Exactly the keys of issue 5, in its order, then those of issue 9 (handover_time_s, startup_s,
+// traffic, sumo_time_to_goal_s, replay_max_error_m, replay_missing, replayed_vehicles).
 nlohmann::ordered_json to_json(const RunSummary& summary);
 
 // Writes text to path atomically (path.tmp, then rename). Throws core::Error naming the path.

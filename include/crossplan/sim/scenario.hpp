@@ -7,6 +7,8 @@
 //                  ego route
 //   ego_speed_mps  the ego's start speed for bench-world (a run takes the ego at its speed)
 //   end_s          simulated time limit after the ego's departure (default 60)
+//   traffic        interactive (default: SUMO's drivers react to the ego) or replay (the others
+//                  replay the unmodified scenario's trajectories and ignore the ego; episode.hpp)
 // Any other section ([planner], [model], ...): keys kept verbatim as "section.key" = value.
 // Unknown keys in [scenario] are rejected (named); keys of other sections are validated by
 // whoever consumes them (sim::apply_planner_setting, ...).
@@ -17,6 +19,16 @@
 #include <vector>
 
 namespace crossplan::sim {
+
+// How the other vehicles drive (issue 9 § Traffic modes).
+enum class Traffic {
+  kInteractive,  // SUMO's drivers, reacting to the ego
+  kReplay,       // the unmodified scenario's recorded trajectories (sim/replay.hpp)
+};
+
+// "interactive" / "replay"; core::Error naming `context` and the value otherwise.
+Traffic parse_traffic(const std::string& text, const std::string& context);
+std::string to_string(Traffic traffic);
 
 struct ScenarioSpec {
   std::string name;                // the scenario directory's name, e.g. "roundabout"
@@ -29,6 +41,7 @@ struct ScenarioSpec {
   std::vector<std::string> junctions;  // area junction ids; empty = default area on the ego route
   double ego_speed_mps = 8.0;
   double end_s = 60.0;
+  Traffic traffic = Traffic::kInteractive;
   // Every key of the other sections as "section.key" -> value (trimmed), e.g. "planner.episodes".
   std::map<std::string, std::string> settings;
 };

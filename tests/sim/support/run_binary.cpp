@@ -186,7 +186,12 @@ const std::vector<std::string>& issue_summary_keys() {
                                                 "realtime_factor",
                                                 "peak_rss_mb",
                                                 "handover_time_s",
-                                                "startup_s"};
+                                                "startup_s",
+                                                "traffic",
+                                                "sumo_time_to_goal_s",
+                                                "replay_max_error_m",
+                                                "replay_missing",
+                                                "replayed_vehicles"};
   return keys;
 }
 

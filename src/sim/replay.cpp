@@ -1,0 +1,245 @@
+#include "replay.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <unordered_set>
+#include <utility>
+
+#include "crossplan/core/error.hpp"
+#include "crossplan/core/file.hpp"
+#include "crossplan/core/text.hpp"
+#include "crossplan/sim/interrupt.hpp"
+#include "crossplan/sim/run_output.hpp"
+
+namespace crossplan::sim {
+namespace {
+
+constexpr const char* kMagic = "# crossplan replay recording v1";
+constexpr const char* kHeader = "time_s,id,x_m,y_m,heading_rad,speed_mps,event";
+
+// Splits a CSV row (no quoting: SUMO ids hold no commas in our scenarios; checked on write).
+std::vector<std::string> fields_of(const std::string& line) {
+  std::vector<std::string> fields;
+  std::size_t begin = 0;
+  for (;;) {
+    const std::size_t comma = line.find(',', begin);
+    fields.push_back(line.substr(begin, comma - begin));
+    if (comma == std::string::npos) {
+      return fields;
+    }
+    begin = comma + 1;
+  }
+}
+
+RecordedStep record_step(const sumo::World& world, const std::string& ego,
+                         const std::unordered_set<std::string>& before) {
+  RecordedStep step;
+  step.time_s = world.time_s();
+  for (const auto& v : world.vehicles()) {
+    if (v.id != ego) {
+      step.vehicles.push_back({v.id, v.centre_m, v.heading_rad, v.speed_mps});
+    }
+  }
+  for (const auto& id : world.arrived()) {
+    if (before.count(id) > 0) {
+      step.arrived.push_back(id);
+    }
+  }
+  return step;
+}
+
+}  // namespace
+
+const RecordedStep* Recording::at(double time_s, double step_length_s) const {
+  if (steps.empty()) {
+    return nullptr;
+  }
+  const double index = std::round((time_s - steps.front().time_s) / step_length_s);
+  if (index < 0.0 || index >= static_cast<double>(steps.size())) {
+    return nullptr;
+  }
+  const RecordedStep& step = steps[static_cast<std::size_t>(index)];
+  return std::abs(step.time_s - time_s) < 0.5 * step_length_s ? &step : nullptr;
+}
+
+Recording record_traffic(sumo::World& world, const std::string& ego, double end_time_s,
+                         const std::function<bool(const sumo::VehicleSnapshot&)>& ego_at_goal) {
+  Recording recording;
+  recording.handover_s = world.time_s();
+  std::unordered_set<std::string> in_view;
+  for (;;) {
+    if (const int signal = pending_interrupt()) {
+      throw Interrupted(signal);
+    }
+    if (!recording.sumo_goal_s) {
+      if (const auto e = world.vehicle(ego); e && ego_at_goal(*e)) {
+        recording.sumo_goal_s = world.time_s();
+      }
+    }
+    if (world.time_s() >= end_time_s - 1e-9 || world.expected_vehicles() == 0) {
+      return recording;
+    }
+    world.step();
+    recording.steps.push_back(record_step(world, ego, in_view));
+    in_view.clear();
+    for (const auto& v : recording.steps.back().vehicles) {
+      in_view.insert(v.id);
+    }
+  }
+}
+
+std::string recording_key(const std::vector<std::string>& parts) {
+  // FNV-1a, 64 bit, over the parts with their lengths (so that boundaries count).
+  std::uint64_t hash = 0xcbf29ce484222325ULL;
+  auto mix = [&](const std::string& text) {
+    for (const unsigned char c : text) {
+      hash = (hash ^ c) * 0x100000001b3ULL;
+    }
+  };
+  for (const auto& part : parts) {
+    mix(std::to_string(part.size()) + ":");
+    mix(part);
+  }
+  char buffer[17];
+  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(hash));
+  return buffer;
+}
+
+void write_recording(const std::filesystem::path& path, const Recording& recording) {
+  using core::format_double;
+  std::ostringstream out;
+  out << kMagic << "\n# key " << recording.key << "\n# handover_s "
+      << format_double(recording.handover_s) << "\n# sumo_goal_s "
+      << (recording.sumo_goal_s ? format_double(*recording.sumo_goal_s) : "none") << "\n"
+      << kHeader << "\n";
+  for (const auto& step : recording.steps) {
+    const std::string t = format_double(step.time_s);
+    for (const auto& v : step.vehicles) {
+      CROSSPLAN_ASSERT(v.id.find(',') == std::string::npos, "vehicle id with a comma");
+      out << t << ',' << v.id << ',' << format_double(v.centre_m.x()) << ','
+          << format_double(v.centre_m.y()) << ',' << format_double(v.heading_rad) << ','
+          << format_double(v.speed_mps) << ",\n";
+    }
+    for (const auto& id : step.arrived) {
+      out << t << ',' << id << ",,,,,arrived\n";
+    }
+    if (step.vehicles.empty() && step.arrived.empty()) {
+      out << t << ",,,,,,empty\n";  // keeps one step per SUMO step
+    }
+  }
+  std::filesystem::create_directories(path.parent_path());
+  write_file_atomically(path, out.str());
+}
+
+Recording read_recording(const std::filesystem::path& path) {
+  std::istringstream in(core::read_file(path));
+  Recording recording;
+  std::string line;
+  int line_no = 0;
+  auto fail = [&](const std::string& why) {
+    throw core::Error(path.string() + ":" + std::to_string(line_no) + ": " + why);
+  };
+  auto number = [&](const std::string& text) {
+    const auto value = core::to_double(text);
+    if (!value) {
+      fail("'" + text + "' is not a number");
+    }
+    return *value;
+  };
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line_no == 1 && line != kMagic) {
+      fail("not a crossplan replay recording");
+    }
+    if (line.rfind("# key ", 0) == 0) {
+      recording.key = line.substr(6);
+    } else if (line.rfind("# handover_s ", 0) == 0) {
+      recording.handover_s = number(line.substr(13));
+    } else if (line.rfind("# sumo_goal_s ", 0) == 0) {
+      const std::string text = line.substr(14);
+      if (text != "none") {
+        recording.sumo_goal_s = number(text);
+      }
+    }
+    if (line.empty() || line[0] == '#' || line == kHeader) {
+      continue;
+    }
+    const auto f = fields_of(line);
+    if (f.size() != 7) {
+      fail("expected 7 fields");
+    }
+    const double t = number(f[0]);
+    if (recording.steps.empty() || std::abs(recording.steps.back().time_s - t) > 1e-9) {
+      recording.steps.push_back(RecordedStep{t, {}, {}});
+    }
+    if (f[6] == "arrived") {
+      recording.steps.back().arrived.push_back(f[1]);
+    } else if (f[6].empty()) {
+      recording.steps.back().vehicles.push_back(RecordedVehicle{
+          f[1], core::Vec2(number(f[2]), number(f[3])), number(f[4]), number(f[5])});
+    } else if (f[6] != "empty") {
+      fail("unknown event '" + f[6] + "'");
+    }
+  }
+  return recording;
+}
+
+ReplayWorld::ReplayWorld(sumo::World& inner, const Recording& recording, std::string ego)
+    : inner_(inner), recording_(recording), ego_(std::move(ego)) {}
+
+void ReplayWorld::step() {
+  const double dt = inner_.step_length_s();
+  const double t_next = inner_.time_s() + dt;
+  const RecordedStep* next =
+      t_next > recording_.handover_s + 0.5 * dt ? recording_.at(t_next, dt) : nullptr;
+  if (next) {
+    apply(*next);
+  }
+  inner_.step();
+  if (next) {
+    measure(*next);
+  }
+}
+
+void ReplayWorld::apply(const RecordedStep& next) {
+  std::set<std::string> now;
+  for (const auto& v : next.vehicles) {
+    // Only vehicles in the net: one the recording has first after this step is inserted by SUMO
+    // itself in it (a <flow>'s vehicle does not even exist before); measure() counts it missing
+    // if it is not there after the step.
+    if (v.id != ego_ && inner_.vehicle(v.id)) {
+      inner_.place(v.id, v.centre_m, v.heading_rad, v.speed_mps);
+      now.insert(v.id);
+      replayed_.insert(v.id);
+    }
+  }
+  for (const auto& id : placed_) {
+    if (now.count(id) > 0 || !inner_.vehicle(id)) {
+      continue;
+    }
+    if (std::find(next.arrived.begin(), next.arrived.end(), id) != next.arrived.end()) {
+      inner_.remove(id);
+    } else {
+      inner_.release_control(id);  // it left the view: SUMO's driver again
+    }
+  }
+  placed_ = std::move(now);
+}
+
+void ReplayWorld::measure(const RecordedStep& expected) {
+  for (const auto& v : expected.vehicles) {
+    if (v.id == ego_) {
+      continue;
+    }
+    const auto actual = inner_.vehicle(v.id);
+    if (!actual) {
+      ++missing_;
+      continue;
+    }
+    max_error_m_ = std::max(max_error_m_, (actual->centre_m - v.centre_m).norm());
+  }
+}
+
+}  // namespace crossplan::sim

@@ -1,0 +1,140 @@
+#pragma once
+// Replayed traffic (issue 9 § Traffic modes, the paper's protocol; private to src/sim):
+//   1. record_traffic: in the unmodified scenario (SUMO's own driver drives the ego), from the
+//      handover on, every SUMO step records the other vehicles in the World's view (the area and
+//      its tracking range): centre, heading, speed; and which of them arrived (left the net).
+//   2. ReplayWorld: the rerun with the ego planned. Before each step it puts every vehicle the
+//      recording has after that step exactly there (World::place: moveToXY keepRoute 2, speed
+//      mode 32), so the others ignore the ego; a recorded vehicle that arrived is removed, one
+//      that left the view is given back to SUMO's driver. Only vehicles in the net are placed: in
+//      the step where the recording first has a vehicle, SUMO inserts it itself, as it did then.
+//      Before the handover it only steps: both runs are the same SUMO run (same seed, same calls)
+//      up to there.
+// A recording is a CSV file (write_recording/read_recording), cached under a key of everything
+// it depends on (recording_key).
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "crossplan/core/vec2.hpp"
+#include "crossplan/sim/area.hpp"
+#include "crossplan/sumo/world.hpp"
+
+namespace crossplan::sim {
+
+struct RecordedVehicle {
+  std::string id;
+  core::Vec2 centre_m = core::Vec2::Zero();  // world frame, box centre
+  double heading_rad = 0.0;                  // math: CCW from +x
+  double speed_mps = 0.0;
+};
+
+// The others after one SUMO step.
+struct RecordedStep {
+  double time_s = 0.0;
+  std::vector<RecordedVehicle> vehicles;  // in view, the ego excluded
+  std::vector<std::string> arrived;       // recorded before, left the net in this step
+};
+
+struct Recording {
+  std::string key;                    // recording_key of its inputs
+  double handover_s = 0.0;            // simulation time of the handover (steps follow it)
+  std::optional<double> sumo_goal_s;  // when SUMO's driver of the ego reached the goal
+  std::vector<RecordedStep> steps;    // one per SUMO step after the handover, in order
+
+  // The step recorded for simulation time t (within half a step), or nullptr.
+  const RecordedStep* at(double time_s, double step_length_s) const;
+};
+
+// Steps `world` (SUMO drives everyone, the ego too; the world stepped to the handover, its view
+// set) until end_time_s or the scenario runs out of vehicles, recording each step.
+// ego_at_goal(ego) is the goal test of the ego; the first time it holds gives sumo_goal_s. Throws
+// Interrupted on a SIGINT/SIGTERM.
+Recording record_traffic(sumo::World& world, const std::string& ego, double end_time_s,
+                         const std::function<bool(const sumo::VehicleSnapshot&)>& ego_at_goal);
+
+// A hex digest of `parts` (file contents, settings): the cache key.
+std::string recording_key(const std::vector<std::string>& parts);
+
+// Text form: '#' header lines (key, handover_s, sumo_goal_s), then one row per vehicle and step:
+// time_s,id,x_m,y_m,heading_rad,speed_mps,event (event "arrived": no pose). Numbers round-trip
+// exactly. write_recording writes atomically; read_recording throws core::Error naming the file
+// and line when it is malformed.
+void write_recording(const std::filesystem::path& path, const Recording& recording);
+Recording read_recording(const std::filesystem::path& path);
+
+// The World seen by the rerun: `inner` with the others replayed from `recording` (see above).
+// Everything but step() is inner's.
+class ReplayWorld final : public sumo::World {
+ public:
+  ReplayWorld(sumo::World& inner, const Recording& recording, std::string ego);
+
+  void step() override;
+
+  // Fidelity: the largest distance (m) between a recorded vehicle's centre after a step and its
+  // recorded one; how many (vehicle, step) pairs were recorded but not in the net (e.g. a flow
+  // vehicle whose insertion the ego delayed); how many vehicles were placed.
+  double max_error_m() const { return max_error_m_; }
+  int missing() const { return missing_; }
+  int replayed_vehicles() const { return static_cast<int>(replayed_.size()); }
+
+  void start(const sumo::WorldOptions& options) override { inner_.start(options); }
+  double time_s() const override { return inner_.time_s(); }
+  double step_length_s() const override { return inner_.step_length_s(); }
+  std::vector<sumo::VehicleSnapshot> vehicles() const override { return inner_.vehicles(); }
+  std::optional<sumo::VehicleSnapshot> vehicle(const std::string& id) const override {
+    return inner_.vehicle(id);
+  }
+  void set_view(core::Vec2 centre_m, double radius_m) override {
+    inner_.set_view(centre_m, radius_m);
+  }
+  std::vector<sumo::CollisionReport> collisions() const override { return inner_.collisions(); }
+  std::vector<std::string> teleported() const override { return inner_.teleported(); }
+  std::vector<std::string> arrived() const override { return inner_.arrived(); }
+  std::vector<std::string> departed() const override { return inner_.departed(); }
+  std::optional<double> end_time_s() const override { return inner_.end_time_s(); }
+  int expected_vehicles() const override { return inner_.expected_vehicles(); }
+  std::vector<std::string> route_edges(const std::string& id) const override {
+    return inner_.route_edges(id);
+  }
+  std::optional<double> driving_distance_m(const std::string& id, const std::string& edge,
+                                           double pos_m) const override {
+    return inner_.driving_distance_m(id, edge, pos_m);
+  }
+  void take_control(const std::string& id, LaneChanges lanes) override {
+    inner_.take_control(id, lanes);
+  }
+  void release_control(const std::string& id) override { inner_.release_control(id); }
+  void set_speed(const std::string& id, double speed_mps) override {
+    inner_.set_speed(id, speed_mps);
+  }
+  double acceleration_mps2(const std::string& id) const override {
+    return inner_.acceleration_mps2(id);
+  }
+  void place(const std::string& id, core::Vec2 centre_m, double heading_rad,
+             double speed_mps) override {
+    inner_.place(id, centre_m, heading_rad, speed_mps);
+  }
+  void remove(const std::string& id) override { inner_.remove(id); }
+  void close() override { inner_.close(); }
+
+ private:
+  // Puts the vehicles of `next` in place; hands back or removes those it no longer has.
+  void apply(const RecordedStep& next);
+  void measure(const RecordedStep& expected);
+
+  sumo::World& inner_;
+  const Recording& recording_;
+  std::string ego_;
+  std::set<std::string> placed_;    // placed for the coming step
+  std::set<std::string> replayed_;  // ever placed
+  double max_error_m_ = 0.0;
+  int missing_ = 0;
+};
+
+}  // namespace crossplan::sim
