@@ -25,11 +25,17 @@
 namespace crossplan::sim {
 namespace {
 
-// Closes the world however the episode ends (errors included).
+// Closes the world however the episode ends (errors included; a connection SUMO has closed
+// meanwhile is no error then).
 class CloseOnExit {
  public:
   explicit CloseOnExit(sumo::World& world) : world_(world) {}
-  ~CloseOnExit() { world_.close(); }
+  ~CloseOnExit() {
+    try {
+      world_.close();
+    } catch (const core::Error&) {  // NOLINT(bugprone-empty-catch): the run's results stand
+    }
+  }
   CloseOnExit(const CloseOnExit&) = delete;
   CloseOnExit& operator=(const CloseOnExit&) = delete;
 
@@ -45,6 +51,7 @@ sumo::WorldOptions world_options(const ScenarioSpec& spec, const RunConfig& conf
   w.seed = options.seed;
   w.sumo_binary = options.sumo_binary;
   w.extra_args = options.sumo_extra_args;
+  w.attach = options.attach;
   return w;
 }
 
@@ -69,7 +76,7 @@ RunSummary summarize(const ScenarioSpec& spec, const RunConfig& config, const Ru
   summary.outcome = r.outcome;
   summary.crashed = r.crashed;
   summary.sumo_collisions = r.sumo_collisions;
-  summary.reached_goal = r.outcome == Outcome::kGoal;
+  summary.reached_goal = r.goal_time_s.has_value();
   if (r.goal_time_s) {
     summary.time_to_goal_s = *r.goal_time_s - handover_s;
   }
@@ -102,7 +109,7 @@ ControlResult without_control(Approach approach) {
   return r;
 }
 
-// Phases 1 and 2 in `world`: start, the ego's departure, its area, SUMO's driver to the handover.
+// Phases 1 and 2 in a started world: the ego's departure, its area, SUMO's driver to the handover.
 struct Approached {
   Area area;
   double end_time_s = 0.0;  // the run's simulation time limit
@@ -110,9 +117,7 @@ struct Approached {
 };
 
 Approached approach_area(sumo::World& world, const ScenarioSpec& spec, const RunConfig& config,
-                         const RunOptions& options, const road::Net& net,
-                         const std::string& context) {
-  world.start(world_options(spec, config, options));
+                         const road::Net& net, const std::string& context) {
   // Phase 1: the scenario runs until the ego departs; its route comes from SUMO.
   const sumo::VehicleSnapshot departed = wait_for_departure(world, spec.ego, context);
   Approached a;
@@ -202,8 +207,9 @@ Recording recorded_traffic(sumo::World& world, const ScenarioSpec& spec, const R
       return cached;
     }
   }
+  world.start(world_options(spec, config, options));
   const CloseOnExit close_world(world);
-  const Approached a = approach_area(world, spec, config, options, net, context);
+  const Approached a = approach_area(world, spec, config, net, context);
   Recording recording;
   if (a.approach == Approach::kHandover) {
     recording =
@@ -214,6 +220,47 @@ Recording recorded_traffic(sumo::World& world, const ScenarioSpec& spec, const R
   recording.key = key;
   write_recording(file, recording);
   return recording;
+}
+
+// What the phases have done so far (kept when SUMO closes the connection midway).
+struct EpisodeProgress {
+  std::optional<double> handover_s;  // simulation time of the handover, once it happened
+  ControlResult result;
+};
+
+struct EpisodeContext {
+  const std::string& context;  // names the scenario in errors
+  const road::Net& net;
+  std::chrono::steady_clock::time_point run_start;
+  TrajectoryWriter& trajectory;
+  RunDirectory& out;
+};
+
+// Phases 1-4 in a started world. Throws sumo::ConnectionLost when SUMO closes the connection
+// outside the control phase (which ends with outcome sumo_closed itself); `progress` then holds
+// what was done.
+void run_phases(const ScenarioSpec& spec, const RunConfig& config, const RunOptions& options,
+                sumo::World& world, const EpisodeContext& c, EpisodeProgress& progress) {
+  const Approached a = approach_area(world, spec, config, c.net, c.context);
+  const Area& area = a.area;
+  const double end_time_s = a.end_time_s;
+  write_paths_json(c.out.path() / "paths.json", area.paths, area.ego_path);
+  progress.handover_s = world.time_s();
+  progress.result = without_control(a.approach);
+  if (a.approach != Approach::kHandover) {
+    return;
+  }
+  // Phase 3: crossplan drives through the area.
+  world.take_control(spec.ego, sumo::World::LaneChanges::kStrategic);
+  progress.result = run_control_phase(
+      world, {area, config, options, spec.ego, end_time_s, c.run_start, c.trajectory, c.out});
+  // Phase 4: SUMO's driver takes the ego back.
+  if (progress.result.outcome == Outcome::kGoal && world.vehicle(spec.ego)) {
+    world.release_control(spec.ego);
+    if (options.continue_after_goal) {
+      drive_on(world, spec.ego);
+    }
+  }
 }
 
 }  // namespace
@@ -236,29 +283,25 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
   std::optional<Recording> recording;
   std::optional<ReplayWorld> replay_world;
   if (spec.traffic == Traffic::kReplay) {
+    if (options.attach) {
+      throw core::Error(context +
+                        ": traffic replay runs the scenario twice in a SUMO of its own; it cannot "
+                        "attach to another's (--traci-port)");
+    }
     recording = recorded_traffic(world, spec, config, options, net, context);
     replay_world.emplace(world, *recording, spec.ego);
   }
   sumo::World& w = replay_world ? static_cast<sumo::World&>(*replay_world) : world;
+  w.start(world_options(spec, config, options));
   const CloseOnExit close_world(world);
-  const Approached a = approach_area(w, spec, config, options, net, context);
-  const Area& area = a.area;
-  write_paths_json(out.path() / "paths.json", area.paths, area.ego_path);
-  const double handover_s = w.time_s();
-  ControlResult result = without_control(a.approach);
-  if (a.approach == Approach::kHandover) {
-    // Phase 3: crossplan drives through the area.
-    w.take_control(spec.ego, sumo::World::LaneChanges::kStrategic);
-    result = run_control_phase(
-        w, {area, config, options, spec.ego, a.end_time_s, run_start, trajectory, out});
-    // Phase 4: SUMO's driver takes the ego back.
-    if (result.outcome == Outcome::kGoal && w.vehicle(spec.ego)) {
-      w.release_control(spec.ego);
-      if (options.continue_after_goal) {
-        drive_on(w, spec.ego);
-      }
-    }
+  EpisodeProgress progress;
+  try {
+    run_phases(spec, config, options, w, {context, net, run_start, trajectory, out}, progress);
+  } catch (const sumo::ConnectionLost&) {
+    progress.result.outcome = Outcome::kSumoClosed;  // the results so far stand
   }
+  const double handover_s = progress.handover_s.value_or(w.time_s());
+  const ControlResult& result = progress.result;
   out.commit();
   const double t_end = w.time_s();
   RunSummary summary = summarize(spec, config, options, result, handover_s, t_end);

@@ -121,6 +121,17 @@ class ReplayWorld final : public sumo::World {
     inner_.place(id, centre_m, heading_rad, speed_mps);
   }
   void remove(const std::string& id) override { inner_.remove(id); }
+  bool can_draw() const override { return inner_.can_draw(); }
+  void draw_polyline(const std::string& id, const std::vector<core::Vec2>& points_m,
+                     sumo::Rgba colour, double width_m, int layer) override {
+    inner_.draw_polyline(id, points_m, colour, width_m, layer);
+  }
+  void draw_point(const std::string& id, core::Vec2 point_m, sumo::Rgba colour, double diameter_m,
+                  int layer) override {
+    inner_.draw_point(id, point_m, colour, diameter_m, layer);
+  }
+  void erase_drawing(const std::string& id) override { inner_.erase_drawing(id); }
+  void erase_drawings() override { inner_.erase_drawings(); }
   void close() override { inner_.close(); }
 
  private:

@@ -10,16 +10,13 @@
 //   4. After the goal SUMO's driver takes it back; the run ends (RunOptions::continue_after_goal:
 //      SUMO drives on to the end of the scenario first).
 // Time to goal counts from the handover. Outputs in options.out_dir: see run_output.hpp.
-// Traffic replay (ScenarioSpec::traffic, issue 9 § Traffic modes): phases 1-2 run first with
-// SUMO driving the ego on to the run's end time, recording the others near the area (replay.hpp);
-// the recording is cached in RunOptions::replay_cache_dir (default: <out_dir>/../replay_cache) as
-// <ego>-seed<S>-<key>.csv, the key a digest of the sumocfg, net and route files, the ego, the seed,
-// SUMO's extra options and the scenario/run/model settings (and planner.dt_s, planner.horizon).
-// Then the run proper, the others replayed exactly (moveToXY, speed mode 32): they ignore the ego.
+// SUMO closing the connection (sumo::ConnectionLost, libtraci) in any phase ends the run with
+// outcome sumo_closed and the results so far (reached_goal stays true if the goal came first).
 
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -51,6 +48,9 @@ struct RunOptions {
   // (e.g. "sumo-gui" with "--start", "--quit-on-end"). Ignored by embedded libsumo.
   std::string sumo_binary = "sumo";
   std::vector<std::string> sumo_extra_args;
+  // libtraci: attach to a SUMO someone else started instead (sumo::TraciAttach); it is left
+  // running for its other clients when the run ends.
+  std::optional<sumo::TraciAttach> attach;
   bool continue_after_goal = false;        // --continue: SUMO drives the ego on after the goal
   std::filesystem::path replay_cache_dir;  // traffic replay: empty = out_dir's parent/replay_cache
 };
