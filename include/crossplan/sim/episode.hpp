@@ -51,7 +51,8 @@ struct RunOptions {
   // libtraci: attach to a SUMO someone else started instead (sumo::TraciAttach); it is left
   // running for its other clients when the run ends.
   std::optional<sumo::TraciAttach> attach;
-  bool continue_after_goal = false;  // --continue: SUMO drives the ego on after the goal
+  bool continue_after_goal = false;        // --continue: SUMO drives the ego on after the goal
+  std::filesystem::path replay_cache_dir;  // traffic replay: empty = out_dir's parent/replay_cache
 };
 
 // Runs one episode in `world` (started and closed here). Throws core::Error for bad input (net,
