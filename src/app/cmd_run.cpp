@@ -116,7 +116,13 @@ int run_run(const std::vector<std::string>& args) {
   run_options.sumo_binary = connection.sumo_binary;
   run_options.sumo_extra_args = connection.sumo_extra_args;
   run_options.attach = connection.attach;
+  run_options.screenshot_dir = connection.screenshot_dir;
   sumo::World& world = *connection.world;
+  if (connection.gui_stays_open) {
+    std::fprintf(stderr,
+                 "crossplan run: sumo-gui stays open when the run ends (its files are written "
+                 "then); close the window to return, or use --quit-on-end\n");
+  }
   const sim::InterruptScope interrupts;  // SIGINT/SIGTERM end the run after the current step
   const sim::RunSummary summary = sim::run_episode(spec, config, run_options, world);
   if (!quiet) {

@@ -17,6 +17,9 @@ void add_sumo_connection_options(po::options_description& options, SumoConnectio
       "delay", po::value(&args.delay_ms),
       "with --gui: sumo-gui's delay per step (ms; 0 = as fast as possible)")(
       "quit-on-end", "with --gui: close the sumo-gui window when the run ends")(
+      "screenshots", po::value(&args.screenshot_dir),
+      "with --gui (or an attached sumo-gui): save the view once per planning period as "
+      "DIR/plan_NNNN.png")(
       "traci-port", po::value(&args.traci_port),
       "attach to a SUMO already running with --remote-port P --num-clients N (another program "
       "starts and steps it too)")("traci-host",
@@ -40,9 +43,13 @@ void require_with(const po::variables_map& vm, const char* option, const char* n
   }
 }
 
-// The sumo-gui options of --gui: start at once; --delay; close the window only if asked.
+// The sumo-gui options of --gui: start at once; --delay; close the window only if asked; a fixed
+// window size for --screenshots (a window manager's default may be tiny, e.g. under xvfb-run).
 std::vector<std::string> gui_args(const po::variables_map& vm, const SumoConnectionArgs& args) {
   std::vector<std::string> extra = {"--start"};
+  if (vm.count("screenshots") > 0) {
+    extra.insert(extra.end(), {"--window-size", "1000,800"});
+  }
   if (vm.count("quit-on-end") > 0) {
     extra.emplace_back("--quit-on-end");
   }
@@ -106,10 +113,15 @@ SumoConnection sumo_connection_from(const po::variables_map& vm, const SumoConne
     }
     c.sumo_binary = "sumo-gui";
     c.sumo_extra_args = gui_args(vm, args);
+    c.gui_stays_open = vm.count("quit-on-end") == 0;
   } else {
     require_with(vm, "delay", "--gui");
     require_with(vm, "quit-on-end", "--gui");
+    if (!c.attach) {
+      require_with(vm, "screenshots", "--gui (or --traci-port to a sumo-gui)");
+    }
   }
+  c.screenshot_dir = args.screenshot_dir;
   c.world = remote ? sumo::make_libtraci_world() : sumo::make_libsumo_world();
   return c;
 }

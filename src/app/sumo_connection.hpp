@@ -1,8 +1,8 @@
 #pragma once
 // How `crossplan run` reaches SUMO (README § Watching and co-simulating): the command-line options
-// --world, --gui, --delay, --quit-on-end, --traci-port, --traci-host, --client-order and
-// --traci-timeout, checked together, and the World they give. One definition of these options
-// and of their errors (e.g. --gui without a display).
+// --world, --gui, --delay, --quit-on-end, --screenshots, --traci-port, --traci-host,
+// --client-order and --traci-timeout, checked together, and the World they give. One definition of
+// these options and of their errors (e.g. --gui without a display).
 
 #include <boost/program_options.hpp>
 #include <memory>
@@ -22,6 +22,7 @@ struct SumoConnectionArgs {
   std::string traci_host = "localhost";
   int client_order = 1;
   double traci_timeout_s = 10.0;
+  std::string screenshot_dir;
 };
 
 // Adds the options above to `options`, storing into `args`.
@@ -33,6 +34,10 @@ struct SumoConnection {
   std::string sumo_binary = "sumo";          // for a World that starts SUMO
   std::vector<std::string> sumo_extra_args;  // e.g. sumo-gui's --start, --delay
   std::optional<sumo::TraciAttach> attach;   // --traci-port: someone else's SUMO
+  std::string screenshot_dir;                // --screenshots: sumo-gui's view per period
+  // --gui without --quit-on-end: the window stays open after the run, and the World's close()
+  // (so `crossplan run`) returns only when it is closed (libtraci waits for the SUMO it started).
+  bool gui_stays_open = false;
 };
 
 // Checks the combination (core::Error naming the option at fault: --gui without DISPLAY,

@@ -13,6 +13,7 @@
 #include "crossplan/sim/interrupt.hpp"
 #include "ego_progress.hpp"
 #include "episode_outputs.hpp"
+#include "plan_drawing.hpp"
 
 namespace crossplan::sim {
 namespace {
@@ -105,6 +106,7 @@ class ControlLoop {
       : world_(world),
         in_(in),
         planner_(in.area, in.config, in.options.seed),
+        drawing_(world, in.area, in.options.screenshot_dir),
         noise_rng_(in.options.seed * 0xa0761d6478bd642fULL + 3) {}
 
   ControlResult run() {
@@ -164,6 +166,7 @@ class ControlLoop {
       measurements.push_back(measure(v, planner_.model_config(), noise_rng_));
     }
     const Decision decision = planner_.controller().decide(ego_p_, ego_k.speed_mps, measurements);
+    drawing_.update(planner_.model(), planner_.controller(), ego_p_, ego_k.speed_mps, others_k);
     if (result_.plan_ms.empty()) {
       result_.startup_s =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - in_.run_start).count();
@@ -292,6 +295,7 @@ class ControlLoop {
   sumo::World& world_;
   const ControlInputs& in_;
   EgoPlanner planner_;
+  PlanDrawing drawing_;  // sumo-gui's live view (nothing without a GUI)
   core::Rng noise_rng_;
   ControlResult result_;
   std::optional<sumo::VehicleSnapshot> ego_;

@@ -67,4 +67,18 @@ Decision Controller::decide(double ego_p_m, double ego_v_mps,
   return decision;
 }
 
+std::vector<double> Controller::planned_accelerations_mps2() const {
+  if (!last_) {
+    return {};
+  }
+  if (!solver_) {
+    return std::vector<double>(static_cast<std::size_t>(planner_.horizon), last_->accel_mps2);
+  }
+  std::vector<double> accelerations;
+  for (const pomdp::Action a : solver_->best_action_sequence(planner_.horizon)) {
+    accelerations.push_back(model_.action_accel_mps2(a));
+  }
+  return accelerations;
+}
+
 }  // namespace crossplan::sim

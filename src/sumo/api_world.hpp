@@ -5,7 +5,7 @@
 // that includes its SUMO header and then this one, with an Api struct naming the namespace's
 // classes:
 //   struct Api { using Simulation = ...; using Vehicle = ...; using Junction = ...;
-//                using Polygon = ...; using POI = ...;
+//                using Polygon = ...; using POI = ...; using GUI = ...;
 //                static constexpr bool kRemote = ...; static constexpr const char* kName; };
 // Embedded (kRemote = false): Simulation::load in this process, plain getters (function calls).
 // Remote (kRemote = true): starts a SUMO binary and connects to it under its own label; every
@@ -406,6 +406,24 @@ class ApiWorld final : public World {
     drawings_.clear();
   }
 
+  void show_area(core::Vec2 min_m, core::Vec2 max_m) override {
+    if (can_draw()) {
+      call("show_area", [&] {
+        activate();
+        Api::GUI::setBoundary(kView, min_m.x(), min_m.y(), max_m.x(), max_m.y());
+      });
+    }
+  }
+
+  void screenshot(const std::filesystem::path& png) override {
+    if (can_draw()) {
+      call("screenshot '" + png.string() + "'", [&] {
+        activate();
+        Api::GUI::screenshot(kView, png.string());
+      });
+    }
+  }
+
   void close() override {
     erase_drawings();  // a sumo-gui window may stay open after the run; leave it clean
     const bool was_running = running_ && !lost_;
@@ -535,6 +553,8 @@ class ApiWorld final : public World {
     VehicleSnapshot snapshot;
     double acceleration_mps2 = 0.0;
   };
+
+  static constexpr const char* kView = "View #0";  // sumo-gui's first (main) view
 
   inline static const std::vector<int> kSnapshotVariables = {
       libsumo::VAR_POSITION,     libsumo::VAR_ANGLE, libsumo::VAR_SPEED,

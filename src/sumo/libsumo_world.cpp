@@ -12,6 +12,7 @@ struct LibsumoApi {
   using Junction = libsumo::Junction;
   using Polygon = libsumo::Polygon;
   using POI = libsumo::POI;
+  using GUI = libsumo::GUI;
   static constexpr bool kRemote = false;
   static constexpr const char* kName = "libsumo";
 };

@@ -14,6 +14,7 @@ struct LibtraciApi {
   using Junction = libtraci::Junction;
   using Polygon = libtraci::Polygon;
   using POI = libtraci::POI;
+  using GUI = libtraci::GUI;
   static constexpr bool kRemote = true;
   static constexpr const char* kName = "libtraci";
 };

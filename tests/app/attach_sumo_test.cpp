@@ -89,6 +89,8 @@ TEST(Attach, TwoClientsCoSimulateAndBothFinish) {
   // The script stepped on alone after crossplan left (SUMO was not closed under it), to the
   // scenario's end (60 s) or its last vehicle.
   EXPECT_GT(c.report["last_time_s"].get<double>(), last_row_s + 1.0);
+  // A headless SUMO gets no drawings.
+  EXPECT_EQ(c.report["most_drawings"], 0);
 }
 
 // SUMO killed mid-run (in each phase): outcome sumo_closed, exit 0, the files of the steps done.

@@ -206,6 +206,37 @@ class AbtSolver {
   // Q̂ and visits of every root action, in id order.
   std::vector<ActionStatistics> root_statistics() const { return statistics(0); }
 
+  // The plan the tree holds now, for display (at most max_depth actions): at the root the action
+  // plan() chose (best_action), then below it the most visited observation child of that action
+  // and its tried action of highest Q̂ (ties: more visits, lower id), until a node without tried
+  // actions. Empty before the first plan() of a tree.
+  std::vector<Action> best_action_sequence(int max_depth) const {
+    std::vector<Action> sequence;
+    NodeId node = 0;
+    while (static_cast<int>(sequence.size()) < max_depth) {
+      const std::vector<ActionStatistics> actions = statistics(node);
+      const bool tried = std::any_of(actions.begin(), actions.end(),
+                                     [](const ActionStatistics& st) { return st.visits > 0; });
+      if (!tried) {
+        break;
+      }
+      const Action a = node == 0 ? best_action(actions) : highest_q(actions);
+      sequence.push_back(a);
+      const auto& act = tree_.action(tree_.belief(node).first_action + static_cast<NodeId>(a));
+      NodeId next = Tree::kNone;
+      for (NodeId c = act.first_child; c != Tree::kNone; c = tree_.belief(c).next_sibling) {
+        if (next == Tree::kNone || tree_.belief(c).visits > tree_.belief(next).visits) {
+          next = c;
+        }
+      }
+      if (next == Tree::kNone) {
+        break;
+      }
+      node = next;
+    }
+    return sequence;
+  }
+
   // The same for the child belief of (a, o) below the root; nullopt if that child does not exist.
   std::optional<std::vector<ActionStatistics>> child_statistics(Action a,
                                                                 const Observation& o) const {
@@ -481,6 +512,22 @@ class AbtSolver {
 
   // argmax Q̂ over tried actions legal in every root particle (over all tried actions if there
   // is none); ties -> more visits, then lower id. Action 0 if nothing was tried.
+  // argmax Q̂ over tried actions (ties: more visits, then the lower id); -1 if none was tried.
+  static Action highest_q(const std::vector<ActionStatistics>& actions) {
+    Action best = -1;
+    for (const ActionStatistics& st : actions) {
+      if (st.visits == 0) {
+        continue;
+      }
+      const ActionStatistics* b = best < 0 ? nullptr : &actions[static_cast<std::size_t>(best)];
+      if (b == nullptr || st.q_value > b->q_value ||
+          (st.q_value == b->q_value && st.visits > b->visits)) {
+        best = st.action;
+      }
+    }
+    return best;
+  }
+
   Action best_action(const std::vector<ActionStatistics>& actions) const {
     std::vector<const ActionStatistics*> order;
     for (const ActionStatistics& st : actions) {

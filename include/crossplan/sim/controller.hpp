@@ -41,6 +41,11 @@ class Controller {
   Decision decide(double ego_p_m, double ego_v_mps,
                   const std::vector<model::VehicleMeasurement>& measurements);
 
+  // The accelerations of the plan behind the last decision, one per Δt over the horizon (its
+  // first is the decision's; AbtSolver::best_action_sequence; the constant baseline: zeros).
+  // Empty before the first decision. For display.
+  std::vector<double> planned_accelerations_mps2() const;
+
   const model::Belief& belief() const { return belief_; }
   int decisions() const { return decisions_; }
 

@@ -51,6 +51,9 @@ struct RunOptions {
   // libtraci: attach to a SUMO someone else started instead (sumo::TraciAttach); it is left
   // running for its other clients when the run ends.
   std::optional<sumo::TraciAttach> attach;
+  // With a GUI (sumo-gui): save the view with the planner's drawings once per planning period
+  // as DIR/plan_NNNN.png (empty: none).
+  std::filesystem::path screenshot_dir;
   bool continue_after_goal = false;  // --continue: SUMO drives the ego on after the goal
 };
 

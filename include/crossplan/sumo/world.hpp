@@ -153,6 +153,10 @@ class World {
   // Removes one drawing (unknown ids are ignored) or all of this World's drawings.
   virtual void erase_drawing(const std::string& /*id*/) {}
   virtual void erase_drawings() {}
+  // Makes the GUI's view show at least the rectangle [min_m, max_m].
+  virtual void show_area(core::Vec2 /*min_m*/, core::Vec2 /*max_m*/) {}
+  // Saves the GUI's view as a PNG file (SUMO writes it when it draws the next step).
+  virtual void screenshot(const std::filesystem::path& /*png*/) {}
 
   // Ends the simulation; start() may be called again afterwards. Safe to call twice. A libtraci
   // World attached to someone else's SUMO (WorldOptions::attach) only leaves it: SUMO goes on

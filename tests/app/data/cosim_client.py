@@ -5,9 +5,12 @@ Starts sumo with crossplan's SUMO options plus --remote-port P --num-clients 2 (
 found by binding port 0), starts `crossplan run ... --traci-port P --client-order 2` as the other
 client, connects as client 1 and, every step, holds the speed of one vehicle (--hold ID at
 --hold-speed m/s, once it is in the net). It steps until SUMO has no vehicle left or --end s, then
-closes; with --kill-at T it kills SUMO when the simulation time reaches T instead. Waits (bounded)
+closes (stepping on while crossplan is still connected); with --kill-at T it kills SUMO when the
+simulation time reaches T instead. With --gui it runs sumo-gui (under a display: xvfb-run). It
+counts crossplan's drawings (polygons and POIs of type "crossplan") every step. Waits (bounded)
 for crossplan to exit and writes --report (JSON): steps made, the last time, crossplan's exit
-status and the times at which the held vehicle was seen.
+status, the times at which the held vehicle was seen, the most drawings seen at once and how many
+were left once crossplan had gone.
 """
 import argparse
 import json
@@ -43,6 +46,7 @@ def main():
     ap.add_argument("--hold-speed", type=float, default=5.0)
     ap.add_argument("--end", type=float, default=60.0)
     ap.add_argument("--kill-at", type=float, help="kill SUMO at this simulation time (s)")
+    ap.add_argument("--gui", action="store_true", help="run sumo-gui")
     ap.add_argument("--report", required=True)
     ap.add_argument("--log-dir", required=True, help="crossplan's stdout and stderr go here")
     ap.add_argument("crossplan_args", nargs=argparse.REMAINDER, help="after --: `run` arguments")
@@ -50,7 +54,8 @@ def main():
     extra = a.crossplan_args[1:] if a.crossplan_args[:1] == ["--"] else a.crossplan_args
 
     port = free_port()
-    sumo = subprocess.Popen(["sumo", "-c", a.sumocfg, "--seed", a.seed, *CROSSPLAN_SUMO_OPTIONS,
+    binary = ["sumo-gui", "--start", "--quit-on-end"] if a.gui else ["sumo"]
+    sumo = subprocess.Popen([*binary, "-c", a.sumocfg, "--seed", a.seed, *CROSSPLAN_SUMO_OPTIONS,
                              "--remote-port", str(port), "--num-clients", "2"],
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     os.makedirs(a.log_dir, exist_ok=True)
@@ -62,10 +67,16 @@ def main():
     traci.init(port, numRetries=60)
     traci.setOrder(1)
     steps, held_times, killed = 0, [], False
+    most_drawings, drawings_left = 0, None
     while True:
         traci.simulationStep()
         steps += 1
         t = traci.simulation.getTime()
+        ours = [i for i in traci.polygon.getIDList() if traci.polygon.getType(i) == "crossplan"]
+        ours += [i for i in traci.poi.getIDList() if traci.poi.getType(i) == "crossplan"]
+        most_drawings = max(most_drawings, len(ours))
+        if crossplan.poll() is not None and drawings_left is None:
+            drawings_left = len(ours)  # crossplan has left: all its commands have been run
         if a.hold and a.hold in traci.vehicle.getIDList():
             traci.vehicle.setSpeed(a.hold, a.hold_speed)
             held_times.append(t)
@@ -73,7 +84,9 @@ def main():
             sumo.kill()
             killed = True
             break
-        if t >= a.end - 1e-9 or traci.simulation.getMinExpectedNumber() == 0:
+        at_end = t >= a.end - 1e-9 or traci.simulation.getMinExpectedNumber() == 0
+        # SUMO steps only when every client asks: go on while crossplan is connected (bounded).
+        if (at_end and crossplan.poll() is not None) or t >= a.end + 300:
             break
     if not killed:
         traci.close()
@@ -86,7 +99,8 @@ def main():
     with open(a.report, "w") as f:
         json.dump({"steps": steps, "last_time_s": t, "killed": killed,
                    "crossplan_status": crossplan_status, "sumo_status": sumo_status,
-                   "held_times_s": held_times}, f)
+                   "held_times_s": held_times, "most_drawings": most_drawings,
+                   "drawings_left": drawings_left}, f)
 
 
 if __name__ == "__main__":
