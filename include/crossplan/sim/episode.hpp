@@ -54,7 +54,8 @@ struct RunOptions {
   // With a GUI (sumo-gui): save the view with the planner's drawings once per planning period
   // as DIR/plan_NNNN.png (empty: none).
   std::filesystem::path screenshot_dir;
-  bool continue_after_goal = false;  // --continue: SUMO drives the ego on after the goal
+  bool continue_after_goal = false;        // --continue: SUMO drives the ego on after the goal
+  std::filesystem::path replay_cache_dir;  // traffic replay: empty = out_dir's parent/replay_cache
 };
 
 // Runs one episode in `world` (started and closed here). Throws core::Error for bad input (net,
