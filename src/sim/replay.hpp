@@ -132,6 +132,8 @@ class ReplayWorld final : public sumo::World {
   }
   void erase_drawing(const std::string& id) override { inner_.erase_drawing(id); }
   void erase_drawings() override { inner_.erase_drawings(); }
+  void show_area(core::Vec2 min_m, core::Vec2 max_m) override { inner_.show_area(min_m, max_m); }
+  void screenshot(const std::filesystem::path& png) override { inner_.screenshot(png); }
   void close() override { inner_.close(); }
 
  private:
