@@ -1,6 +1,8 @@
 // `crossplan bench-world`: the cost of the sumo::World port per SUMO step, embedded (libsumo) and
 // remote (libtraci): start, step(), and what the closed loop reads each step (vehicles() plus
-// every vehicle's acceleration, set_speed of the ego). Median over repeated runs.
+// every vehicle's acceleration, set_speed of the ego). Median over repeated runs. With
+// --traci-port: one run as a client of a SUMO another program steps too (attach mode; step()
+// then includes waiting for the other clients).
 #include <algorithm>
 #include <boost/program_options.hpp>
 #include <chrono>
@@ -38,11 +40,11 @@ struct RunCost {
   double mean_vehicles = 0.0;
 };
 
-RunCost measure(sumo::World& world, const sim::ScenarioSpec& spec, std::uint64_t seed,
+RunCost measure(sumo::World& world, const sim::ScenarioSpec& spec, const sumo::WorldOptions& w,
                 double seconds) {
   RunCost cost;
   auto t0 = Clock::now();
-  world.start({spec.sumocfg, 0.1, seed, {}});
+  world.start(w);
   cost.start_ms = ms_since(t0);
   double step_ms = 0.0;
   double observe_ms = 0.0;
@@ -86,11 +88,21 @@ int run_bench_world(const std::vector<std::string>& args) {
   int repeat = 5;
   double seconds = 0.0;
   std::uint64_t seed = 1;
+  int traci_port = 0;
+  int client_order = 1;
+  double traci_timeout_s = 10.0;
   options.add_options()("help,h", "show this help")(
       "world", po::value(&which)->default_value(which), "libsumo, libtraci or both")(
       "repeat", po::value(&repeat)->default_value(repeat), "runs per world (median reported)")(
       "seconds", po::value(&seconds), "simulated seconds per run (default: the scenario's end_s)")(
-      "seed", po::value(&seed)->default_value(seed), "SUMO seed");
+      "seed", po::value(&seed)->default_value(seed), "SUMO seed")(
+      "traci-port", po::value(&traci_port),
+      "instead: one run as a client of a SUMO running with --remote-port P (another program "
+      "steps it too; it must run the scenario with --step-length 0.1)")(
+      "client-order", po::value(&client_order)->default_value(client_order),
+      "with --traci-port: this client's order")(
+      "traci-timeout", po::value(&traci_timeout_s)->default_value(traci_timeout_s),
+      "with --traci-port: how long to try to reach SUMO (s)");
   const po::variables_map vm = parse_with_positional(args, options, scenario);
   if (vm.count("help")) {
     std::cout << options << "\n";
@@ -119,15 +131,23 @@ int run_bench_world(const std::vector<std::string>& args) {
             << std::setw(12) << "step ms" << std::setw(14) << "observe ms" << std::setw(12)
             << "vehicles"
             << "\n";
-  for (const std::string name : {"libsumo", "libtraci"}) {
-    if (which != "both" && which != name) {
+  const bool attached = vm.count("traci-port") > 0;
+  if (attached) {
+    repeat = 1;  // the attached SUMO's run is one (its other clients step it)
+  }
+  for (const std::string name : {"libsumo", "libtraci", "attached"}) {
+    if (attached != (name == "attached") || (!attached && which != "both" && which != name)) {
       continue;
     }
     auto world = name == "libsumo" ? sumo::make_libsumo_world() : sumo::make_libtraci_world();
+    sumo::WorldOptions w{spec.sumocfg, 0.1, seed, {}};
+    if (attached) {
+      w.attach = sumo::TraciAttach{"localhost", traci_port, client_order, traci_timeout_s};
+    }
     std::vector<double> start_ms, step_ms, observe_ms;
     double vehicles = 0.0;
     for (int r = 0; r < repeat; ++r) {
-      const RunCost c = measure(*world, spec, seed, seconds);
+      const RunCost c = measure(*world, spec, w, seconds);
       start_ms.push_back(c.start_ms);
       step_ms.push_back(c.step_ms);
       observe_ms.push_back(c.observe_ms);

@@ -17,6 +17,7 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <thread>
@@ -174,7 +175,14 @@ class ApiWorld final : public World {
                             ", or --set run.sumo_step_s=" + format_number(step_length_s_) + ")");
         }
         if constexpr (kRemote) {
-          has_gui_ = Simulation::hasGUI();
+          // A SUMO we start is sumo-gui by its name. Asking a headless SUMO (hasGUI: a GUI
+          // command) makes it print "Error: ... GUI is not running" on its stderr, so only an
+          // attached SUMO is asked.
+          has_gui_ = attached_ ? Simulation::hasGUI()
+                               : std::filesystem::path(options.sumo_binary)
+                                         .filename()
+                                         .string()
+                                         .find("sumo-gui") != std::string::npos;
           const std::vector<std::string> junctions = Junction::getIDList();
           if (junctions.empty()) {
             throw core::Error("the net has no junction");

@@ -135,6 +135,23 @@ TEST(Attach, SumoKilledAfterTheGoal) {
   EXPECT_FALSE(s["time_to_goal_s"].is_null());
 }
 
+TEST(Attach, BenchWorldTimesTheSecondClient) {
+  const auto dir = fresh_dir("attach_bench");
+  const auto scenario = source_dir() / "sumo_scenarios" / "roundabout";
+  const CommandResult r = run_command(
+      "/usr/bin/python3 tests/app/data/cosim_client.py --idle --command bench-world --crossplan " +
+      quoted(crossplan_binary()) + " --sumocfg " +
+      quoted((scenario / "roundabout.sumocfg").string()) + " --end 5 --report " +
+      quoted((dir / "report.json").string()) + " --log-dir " + quoted((dir / "log").string()) +
+      " -- " + quoted(scenario.string()) + " --seconds 5");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(read_json(dir / "report.json")["crossplan_status"], 0);
+  std::ifstream in(dir / "log" / "out");
+  const std::string out(std::istreambuf_iterator<char>(in), {});
+  EXPECT_NE(out.find("\nattached "), std::string::npos) << out;
+  EXPECT_EQ(out.find("libsumo"), std::string::npos) << out;
+}
+
 int unused_port() {
   const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
   sockaddr_in address{};

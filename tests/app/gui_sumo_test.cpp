@@ -5,6 +5,8 @@
 // during the run and are all gone once crossplan has left (counted by that client).
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -14,8 +16,13 @@
 namespace crossplan::app::testing {
 namespace {
 
-// xvfb-run with a 24-bit screen (its default is 8 bits, which would change the colours).
-const char* kXvfb = "xvfb-run -a -s '-screen 0 1280x1024x24' ";
+// xvfb-run with a 24-bit screen (its default is 8 bits, which would change the colours). -a
+// searches a free display from -n on: start at one of our own (the default 99 races with other
+// xvfb-runs started at the same time, e.g. by parallel test runs).
+std::string xvfb() {
+  return "xvfb-run -a -n " + std::to_string(100 + ::getpid() % 4000) +
+         " -s '-screen 0 1280x1024x24' ";
+}
 
 bool have_xvfb() {
   return run_command("command -v xvfb-run").status == 0;
@@ -26,7 +33,7 @@ TEST(Gui, RunFinishesAndItsScreenshotsShowThePlannersView) {
     GTEST_SKIP() << "xvfb-run is not installed (tools/setup installs xvfb)";
   }
   const auto dir = fresh_dir("gui_run");
-  const CommandResult r = run_command(kXvfb + quoted(crossplan_binary()) +
+  const CommandResult r = run_command(xvfb() + quoted(crossplan_binary()) +
                                       " run sumo_scenarios/roundabout --gui --quit-on-end " +
                                       "--quiet --out " + quoted((dir / "run").string()) +
                                       " --screenshots " + quoted((dir / "shots").string()));
@@ -70,7 +77,7 @@ TEST(Gui, AttachedSumoGuiGetsTheDrawingsAndLosesThemAtTheEnd) {
   const auto dir = fresh_dir("gui_attach");
   const auto scenario = source_dir() / "sumo_scenarios" / "roundabout";
   const CommandResult r = run_command(
-      kXvfb + std::string("/usr/bin/python3 tests/app/data/cosim_client.py --gui --crossplan ") +
+      xvfb() + std::string("/usr/bin/python3 tests/app/data/cosim_client.py --gui --crossplan ") +
       quoted(crossplan_binary()) + " --sumocfg " +
       quoted((scenario / "roundabout.sumocfg").string()) + " --report " +
       quoted((dir / "report.json").string()) + " --log-dir " + quoted((dir / "log").string()) +

@@ -47,6 +47,9 @@ def main():
     ap.add_argument("--end", type=float, default=60.0)
     ap.add_argument("--kill-at", type=float, help="kill SUMO at this simulation time (s)")
     ap.add_argument("--gui", action="store_true", help="run sumo-gui")
+    ap.add_argument("--command", default="run", help="crossplan's command (bench-world: timing)")
+    ap.add_argument("--idle", action="store_true",
+                    help="only step (no drawing count): the cheapest other client, for timing")
     ap.add_argument("--report", required=True)
     ap.add_argument("--log-dir", required=True, help="crossplan's stdout and stderr go here")
     ap.add_argument("crossplan_args", nargs=argparse.REMAINDER, help="after --: `run` arguments")
@@ -61,7 +64,7 @@ def main():
     os.makedirs(a.log_dir, exist_ok=True)
     with open(os.path.join(a.log_dir, "out"), "w") as out, \
             open(os.path.join(a.log_dir, "err"), "w") as err:
-        crossplan = subprocess.Popen([a.crossplan, "run", *extra, "--seed", a.seed,
+        crossplan = subprocess.Popen([a.crossplan, a.command, *extra, "--seed", a.seed,
                                       "--traci-port", str(port), "--client-order", "2"],
                                      stdout=out, stderr=err)
     traci.init(port, numRetries=60)
@@ -72,11 +75,13 @@ def main():
         traci.simulationStep()
         steps += 1
         t = traci.simulation.getTime()
-        ours = [i for i in traci.polygon.getIDList() if traci.polygon.getType(i) == "crossplan"]
-        ours += [i for i in traci.poi.getIDList() if traci.poi.getType(i) == "crossplan"]
-        most_drawings = max(most_drawings, len(ours))
-        if crossplan.poll() is not None and drawings_left is None:
-            drawings_left = len(ours)  # crossplan has left: all its commands have been run
+        crossplan_gone = crossplan.poll() is not None  # once per step: both uses agree
+        if not a.idle:
+            ours = [i for i in traci.polygon.getIDList() if traci.polygon.getType(i) == "crossplan"]
+            ours += [i for i in traci.poi.getIDList() if traci.poi.getType(i) == "crossplan"]
+            most_drawings = max(most_drawings, len(ours))
+            if crossplan_gone and drawings_left is None:
+                drawings_left = len(ours)  # crossplan has left: all its commands have been run
         if a.hold and a.hold in traci.vehicle.getIDList():
             traci.vehicle.setSpeed(a.hold, a.hold_speed)
             held_times.append(t)
@@ -84,9 +89,9 @@ def main():
             sumo.kill()
             killed = True
             break
-        at_end = t >= a.end - 1e-9 or traci.simulation.getMinExpectedNumber() == 0
+        at_end = t >= a.end - 1e-9 or (not a.idle and traci.simulation.getMinExpectedNumber() == 0)
         # SUMO steps only when every client asks: go on while crossplan is connected (bounded).
-        if (at_end and crossplan.poll() is not None) or t >= a.end + 300:
+        if (at_end and crossplan_gone) or t >= a.end + 300:
             break
     if not killed:
         traci.close()
