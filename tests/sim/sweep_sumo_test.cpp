@@ -53,6 +53,15 @@ TEST(SweepCommand, RecordsFailuresAndResumesWithoutDuplicates) {
     }
   }
   EXPECT_EQ(ids.size(), 4u);
+  // The report: one configuration per grid point, the failed ones counted as failed.
+  const auto report = run_crossplan({"report", out.string()});
+  ASSERT_EQ(report.exit_status, 0) << report.err;
+  const auto configurations = read_csv(out / "summary.csv");
+  ASSERT_EQ(configurations.size(), 4u);
+  for (const auto& c : configurations) {
+    EXPECT_EQ(c.at("runs"), "1");
+    EXPECT_EQ(c.at("failed"), c.at("model.r_crash") == "-1" ? "1" : "0");
+  }
   const auto second = run_crossplan(args);
   EXPECT_EQ(second.exit_status, 0) << second.err;
   EXPECT_NE(second.err.find("4 already in"), std::string::npos) << second.err;

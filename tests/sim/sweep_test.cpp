@@ -2,6 +2,7 @@
 // lines, quoting), against hand-computed expectations.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -11,6 +12,7 @@
 
 #include "crossplan/core/error.hpp"
 #include "crossplan/sim/sweep.hpp"
+#include "crossplan/sim/sweep_report.hpp"
 #include "crossplan/sim/sweep_results.hpp"
 
 namespace crossplan::sim {
@@ -147,6 +149,67 @@ TEST(SweepResults, CsvFieldQuotesOnlyWhenNeeded) {
   EXPECT_EQ(csv_field("a,b"), "\"a,b\"");
   EXPECT_EQ(csv_field("say \"hi\""), "\"say \"\"hi\"\"\"");
   EXPECT_EQ(csv_field(""), "");
+}
+
+// The report against hand-computed figures: 1 crash in 3 completed runs has the Wilson interval
+// [0.0615, 0.7923] (the published value for 1/3 at 95 %).
+TEST(SweepReport, FiguresPerConfigurationMatchAHandComputation) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("sweep_report_test_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto runs = expand_sweep({"s"}, {parse_grid_axis("planner.horizon=1,3")}, {1, 2, 3, 4});
+  {
+    SweepResults results(dir / "results.csv", {"planner.horizon"});
+    const auto summary = [](double reward, bool crashed, bool goal, double t) {
+      nlohmann::json j = {{"crashed", crashed},
+                          {"sumo_collisions", 0},
+                          {"reached_goal", goal},
+                          {"time_to_goal_s", goal ? nlohmann::json(t) : nlohmann::json(nullptr)},
+                          {"normalized_reward", reward},
+                          {"foe_emergency_brakes", crashed ? 2 : 0},
+                          {"planning_ms_median", 4.0},
+                          {"realtime_factor", 0.01}};
+      return j;
+    };
+    results.append(runs[0], 0, "", summary(-10.0, false, true, 10.0));
+    results.append(runs[1], 0, "", summary(-20.0, true, false, 0.0));
+    results.append(runs[2], 0, "", summary(-30.0, false, true, 20.0));
+    results.append(runs[3], 2, "error: bad, really", nullptr);
+    for (int k = 4; k < 8; ++k) {
+      results.append(runs[static_cast<std::size_t>(k)], 0, "", summary(-5.0, false, true, 8.0));
+    }
+  }
+  const SweepReport report = report_of({dir / "results.csv"});
+  ASSERT_EQ(report.key_columns, (std::vector<std::string>{"scenario", "planner.horizon"}));
+  ASSERT_EQ(report.configurations.size(), 2u);
+  const ConfigurationFigures& a = report.configurations[0];
+  EXPECT_EQ(a.key, (std::vector<std::string>{"s", "1"}));
+  EXPECT_EQ(a.runs, 4);
+  EXPECT_EQ(a.failed, 1);
+  EXPECT_EQ(a.crashes, 1);
+  EXPECT_NEAR(a.crash_rate, 1.0 / 3.0, 1e-12);
+  EXPECT_NEAR(a.crash_rate_95.low, 0.0615, 5e-5);
+  EXPECT_NEAR(a.crash_rate_95.high, 0.7923, 5e-5);
+  EXPECT_NEAR(a.mean_normalized_reward, -20.0, 1e-12);
+  EXPECT_NEAR(a.stderr_normalized_reward, 10.0 / std::sqrt(3.0), 1e-12);
+  EXPECT_NEAR(a.goal_rate, 2.0 / 3.0, 1e-12);
+  EXPECT_NEAR(a.mean_time_to_goal_s, 15.0, 1e-12);
+  EXPECT_EQ(a.foe_emergency_brakes, 2);
+  const ConfigurationFigures& b = report.configurations[1];
+  EXPECT_EQ(b.crashes, 0);
+  EXPECT_NEAR(b.crash_rate_95.low, 0.0, 1e-12);
+  EXPECT_NEAR(b.crash_rate_95.high, 0.4899, 5e-5);  // Wilson 0/4
+  EXPECT_NEAR(b.stderr_normalized_reward, 0.0, 1e-12);
+  const std::string csv = summary_csv(report);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "scenario,planner.horizon,runs,failed,crashes,crash_rate,crash_rate_low95,"
+            "crash_rate_high95,mean_normalized_reward,stderr_normalized_reward,goal_rate,"
+            "mean_time_to_goal_s,foe_emergency_brakes,planning_ms_median,realtime_factor");
+  EXPECT_NE(csv.find("\ns,1,4,1,1,"), std::string::npos) << csv;
+  EXPECT_EQ(parse_csv_line("a,\"b,\"\"c\"\"\",,d"),
+            (std::vector<std::string>{"a", "b,\"c\"", "", "d"}));
+  fs::remove_all(dir);
 }
 
 }  // namespace
