@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <set>
 #include <thread>
 
@@ -61,6 +62,17 @@ TEST(SweepCommand, RecordsFailuresAndResumesWithoutDuplicates) {
   for (const auto& c : configurations) {
     EXPECT_EQ(c.at("runs"), "1");
     EXPECT_EQ(c.at("failed"), c.at("model.r_crash") == "-1" ? "1" : "0");
+  }
+  // tools/plot_sweep draws it: one figure per swept key and the runtime table.
+  const std::string plot =
+      "/usr/bin/python3 " +
+      testing::shell_quoted(std::string(CROSSPLAN_SOURCE_DIR) + "/tools/plot_sweep") + " " +
+      testing::shell_quoted(out.string()) + " > /dev/null";
+  ASSERT_EQ(std::system(plot.c_str()), 0);
+  for (const char* file :
+       {"reward_vs_planner.horizon.png", "reward_vs_model.r_crash.png", "runtime.md"}) {
+    ASSERT_TRUE(fs::exists(out / file)) << file;
+    EXPECT_GT(fs::file_size(out / file), 100u) << file;
   }
   const auto second = run_crossplan(args);
   EXPECT_EQ(second.exit_status, 0) << second.err;
