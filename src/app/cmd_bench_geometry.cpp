@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "command_line.hpp"
 #include "crossplan/core/error.hpp"
 #include "crossplan/core/rng.hpp"
 #include "crossplan/geometry/path.hpp"
@@ -48,20 +49,15 @@ int run_bench_geometry(const std::vector<std::string>& args) {
   int queries = 200000;
   std::string net_file;
   std::string junctions;
-  options.add_options()("help,h", "this help")("runs", po::value(&runs)->default_value(runs),
+  options.add_options()("help,h", "this help")("runs", number("runs", runs, 1, 10000),
                                                "repetitions (the median is reported)")(
-      "queries", po::value(&queries)->default_value(queries), "queries per run and path")(
+      "queries", number("queries", queries, 1, 100000000), "queries per run and path")(
       "net", po::value(&net_file), "use the paths of this .net.xml instead of the synthetic one")(
       "junctions", po::value(&junctions), "the area in --net (comma-separated junction ids)");
-  po::variables_map vm;
-  po::store(po::command_line_parser(args).options(options).run(), vm);
-  po::notify(vm);
+  const po::variables_map vm = parse_command_line(args, options, nullptr);
   if (vm.count("help")) {
     std::cout << options;
     return 0;
-  }
-  if (runs < 1 || queries < 1) {
-    throw core::Error("--runs and --queries must be >= 1");
   }
   std::vector<geometry::Path> paths;
   if (net_file.empty()) {

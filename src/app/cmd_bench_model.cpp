@@ -15,18 +15,24 @@
 #include <vector>
 
 #include "command.hpp"
+#include "command_line.hpp"
 #include "crossplan/core/error.hpp"
 #include "crossplan/core/rng.hpp"
+#include "crossplan/core/text.hpp"
 #include "crossplan/model/belief.hpp"
 #include "crossplan/model/intersection_model.hpp"
 #include "crossplan/pomdp/abt_solver.hpp"
 #include "crossplan/sim/area.hpp"
+#include "crossplan/sim/run_config.hpp"
 #include "crossplan/sim/scenario.hpp"
 
 namespace crossplan::app {
 namespace {
 
 namespace po = boost::program_options;
+
+constexpr int kMaxSteps = 100000;           // planning steps timed per case
+constexpr int kMaxModelSteps = 1000000000;  // raw model steps timed per case
 using Clock = std::chrono::steady_clock;
 
 // Concatenation through a stream (GCC 12's -Wrestrict misfires on "literal" + std::string).
@@ -183,6 +189,22 @@ Figures bench(const model::IntersectionModel& m, const pomdp::SolverConfig& base
   return f;
 }
 
+// "2,6" -> {2, 6}; every item a whole number in [0, model::kMaxOthers], at least one.
+std::vector<int> parse_others(const std::string& text) {
+  std::vector<int> others;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    const std::string item =
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    others.push_back(core::parse_int(item, "--others '" + text + "'", 0, model::kMaxOthers));
+    if (comma == std::string::npos) {
+      return others;
+    }
+    start = comma + 1;
+  }
+}
+
 int run_bench_model(const std::vector<std::string>& args) {
   std::string scenario = "sumo_scenarios/roundabout";
   std::string others_text = "2,6";
@@ -199,45 +221,23 @@ int run_bench_model(const std::vector<std::string>& args) {
       "scenario directory (its net, junctions and ego route give the path set)")(
       "others", po::value(&others_text)->default_value(others_text),
       "comma-separated numbers of other vehicles to bench")(
-      "episodes", po::value(&episodes)->default_value(episodes), "n_ep per planning step")(
-      "particles", po::value(&particles)->default_value(particles), "n_par")(
-      "horizon", po::value(&horizon)->default_value(horizon), "N")(
-      "steps", po::value(&steps)->default_value(steps), "planning steps timed per case")(
-      "model-steps", po::value(&model_steps)->default_value(model_steps),
-      "raw model steps timed per case")("seed", po::value(&seed)->default_value(seed),
-                                        "master seed");
-  po::variables_map vm;
-  po::store(po::command_line_parser(args).options(options).run(), vm);
+      "episodes", number("episodes", episodes, 1, sim::kMaxEpisodes), "n_ep per planning step")(
+      "particles", number("particles", particles, 1, sim::kMaxParticles), "n_par")(
+      "horizon", number("horizon", horizon, 1, sim::kMaxHorizon), "N")(
+      "steps", number("steps", steps, 1, kMaxSteps), "planning steps timed per case")(
+      "model-steps", number("model-steps", model_steps, 1, kMaxModelSteps),
+      "raw model steps timed per case")("seed", number("seed", seed, 0, UINT64_MAX), "master seed");
+  const po::variables_map vm = parse_command_line(args, options, nullptr);
   if (vm.count("help")) {
     std::cout << "usage: crossplan bench-model [options]\n" << options;
     return 0;
   }
-  po::notify(vm);
-  if (steps < 1 || model_steps < 1) {
-    throw core::Error("--steps and --model-steps must be >= 1");
-  }
-  std::vector<int> others_list;
-  std::stringstream list(others_text);
-  for (std::string item; std::getline(list, item, ',');) {
-    try {
-      others_list.push_back(std::stoi(item));
-    } catch (const std::exception&) {
-      throw core::Error(cat("--others '", others_text, "': expected numbers like 2,6"));
-    }
-    if (others_list.back() < 0 || others_list.back() > model::kMaxOthers) {
-      throw core::Error(cat("--others ", item, ": must be in 0..", model::kMaxOthers));
-    }
-  }
+  const std::vector<int> others_list = parse_others(others_text);
 
   const sim::ScenarioSpec spec = sim::read_scenario(scenario);
-  const sim::Area area =
-      sim::build_area(spec, sim::ego_route_edges(spec), sim::make_run_config(spec, {}));
-  model::ModelConfig model_config;
-  for (const auto& [key, value] : spec.settings) {
-    if (key.rfind("model.", 0) == 0) {
-      model::apply_setting(model_config, key.substr(6), value);
-    }
-  }
+  const sim::RunConfig run_config = sim::make_run_config(spec, {});  // validated
+  const sim::Area area = sim::build_area(spec, sim::ego_route_edges(spec), run_config);
+  const model::ModelConfig& model_config = run_config.model;
   const model::IntersectionModel m(area.paths, area.ego_path, model_config);
   pomdp::SolverConfig config;
   config.episodes_per_step = episodes;

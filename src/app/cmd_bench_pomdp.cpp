@@ -11,11 +11,13 @@
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "command.hpp"
+#include "command_line.hpp"
 #include "crossplan/core/error.hpp"
 #include "crossplan/core/rng.hpp"
 #include "crossplan/pomdp/abt_solver.hpp"
@@ -33,6 +35,15 @@ using pomdp::EpisodeMode;
 using pomdp::SolverConfig;
 using pomdp::problems::ChangeHandling;
 using pomdp::problems::ChangeSchedule;
+
+// Bounds of the numeric options: far beyond any benchmark, small enough to fit in memory.
+constexpr int kMaxEpisodes = 1000000;
+constexpr int kMaxRuns = 100000;
+constexpr int kMaxSteps = 100000;
+constexpr int kMaxHorizon = 10000;
+constexpr double kMaxUcbC = 1e9;
+constexpr int kMaxParticles = 1000000;
+constexpr double kMaxDeadlineMs = 3600000.0;  // one hour per planning step
 
 // The change schedule and how the solver handles it (no schedule: plain runs).
 struct Changes {
@@ -178,14 +189,14 @@ int run_bench_pomdp(const std::vector<std::string>& args) {
   int episodes = 10000;
   int runs = 100;
   std::uint64_t seed = 1;
-  int max_steps = 0;
+  std::optional<int> max_steps_option;
   std::string format = "text";
   std::string mode_text;
-  int horizon = 0;
-  double ucb_c = -1.0;
-  int particles = 0;
+  std::optional<int> horizon;
+  std::optional<double> ucb_c;
+  std::optional<int> particles;
   int max_node_particles = 0;
-  double deadline_ms = 0.0;
+  std::optional<double> deadline_ms;
   std::string changes_path;
   std::string handling_text = "revise";
   bool quiet = false;
@@ -193,51 +204,39 @@ int run_bench_pomdp(const std::vector<std::string>& args) {
   po::options_description options("crossplan bench-pomdp options");
   options.add_options()("help,h", "show this help")("problem", po::value(&problem_name)->required(),
                                                     "tiger | rocksample | tag")(
-      "episodes", po::value(&episodes)->default_value(episodes), "episodes per planning step")(
-      "runs", po::value(&runs)->default_value(runs), "independent simulated runs")(
-      "seed", po::value(&seed)->default_value(seed), "master seed (runs derive theirs from it)")(
-      "max-steps", po::value(&max_steps),
+      "episodes", number("episodes", episodes, 1, kMaxEpisodes), "episodes per planning step")(
+      "runs", number("runs", runs, 1, kMaxRuns), "independent simulated runs")(
+      "seed", number("seed", seed, 0, UINT64_MAX), "master seed (runs derive theirs from it)")(
+      "max-steps", optional_number("max-steps", max_steps_option, 1, kMaxSteps),
       "steps per run (default: tiger 50, rocksample 100, tag 100)")(
       "format", po::value(&format)->default_value(format), "text | json")(
       "mode", po::value(&mode_text), "full-depth | node-expansion (default: per problem)")(
-      "horizon", po::value(&horizon), "depth limit N (default: per problem)")(
-      "ucb-c", po::value(&ucb_c), "UCB constant c (default: per problem)")(
-      "particles", po::value(&particles), "n_par (default: 1000)")(
-      "max-node-particles", po::value(&max_node_particles)->default_value(max_node_particles),
-      "states kept per belief node (0 = all)")(
-      "deadline-ms", po::value(&deadline_ms),
+      "horizon", optional_number("horizon", horizon, 1, kMaxHorizon),
+      "depth limit N (default: per problem)")("ucb-c",
+                                              optional_number("ucb-c", ucb_c, 0.0, kMaxUcbC),
+                                              "UCB constant c (default: per problem)")(
+      "particles", optional_number("particles", particles, 1, kMaxParticles),
+      "n_par (default: 1000)")("max-node-particles",
+                               number("max-node-particles", max_node_particles, 0, kMaxParticles),
+                               "states kept per belief node (0 = all)")(
+      "deadline-ms", optional_number("deadline-ms", deadline_ms, 0.001, kMaxDeadlineMs),
       "wall-clock budget per planning step (without --episodes: the only budget)")(
       "changes", po::value(&changes_path),
       "TAPIR change file (rocksample, tag): obstacles added/removed at given steps")(
       "change-handling", po::value(&handling_text)->default_value(handling_text),
       "revise | rebuild | ignore (with --changes)")("quiet", po::bool_switch(&quiet),
                                                     "no progress lines on stderr");
-  po::variables_map vm;
-  po::store(po::command_line_parser(args).options(options).run(), vm);
+  const po::variables_map vm = parse_command_line(args, options, nullptr);
   if (vm.count("help")) {
     std::cout << "usage: crossplan bench-pomdp --problem tiger|rocksample|tag [options]\n"
               << options;
     return 0;
   }
-  po::notify(vm);
 
   const ProblemDefaults defaults = defaults_for(problem_name);
-  if (runs < 1) {
-    throw core::Error("--runs " + std::to_string(runs) + ": must be >= 1");
-  }
-  if (episodes < 1) {  // (0 = none is only implied by --deadline-ms alone)
-    throw core::Error("--episodes " + std::to_string(episodes) + ": must be >= 1");
-  }
+  const int max_steps = max_steps_option.value_or(defaults.max_steps);
   if (format != "text" && format != "json") {
     throw core::Error("--format '" + format + "': expected text or json");
-  }
-  if (!vm.count("max-steps")) {
-    max_steps = defaults.max_steps;
-  } else if (max_steps < 1) {
-    throw core::Error("--max-steps " + std::to_string(max_steps) + ": must be >= 1");
-  }
-  if (vm.count("deadline-ms") && !(std::isfinite(deadline_ms) && deadline_ms > 0.0)) {
-    throw core::Error("--deadline-ms " + std::to_string(deadline_ms) + ": must be > 0");
   }
   Changes changes;
   changes.handling = parse_handling(handling_text);
@@ -252,12 +251,12 @@ int run_bench_pomdp(const std::vector<std::string>& args) {
   }
   SolverConfig config;
   // With a deadline and no explicit --episodes, the deadline is the only budget.
-  config.episodes_per_step = vm.count("deadline-ms") && vm["episodes"].defaulted() ? 0 : episodes;
-  config.deadline_ms = vm.count("deadline-ms") ? deadline_ms : 0.0;
+  config.episodes_per_step = deadline_ms && vm["episodes"].defaulted() ? 0 : episodes;
+  config.deadline_ms = deadline_ms.value_or(0.0);
   config.mode = mode_text.empty() ? defaults.mode : parse_mode(mode_text);
-  config.horizon = vm.count("horizon") ? horizon : defaults.horizon;
-  config.ucb_c = vm.count("ucb-c") ? ucb_c : defaults.ucb_c;
-  config.particles = vm.count("particles") ? particles : defaults.particles;
+  config.horizon = horizon.value_or(defaults.horizon);
+  config.ucb_c = ucb_c.value_or(defaults.ucb_c);
+  config.particles = particles.value_or(defaults.particles);
   config.max_node_particles = max_node_particles;
   try {
     pomdp::validate(config);

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -84,14 +85,15 @@ int run_bench_world(const std::vector<std::string>& args) {
   std::string scenario;
   std::string which = "both";
   int repeat = 5;
-  double seconds = 0.0;
+  std::optional<double> seconds_option;
   std::uint64_t seed = 1;
   options.add_options()("help,h", "show this help")(
       "world", po::value(&which)->default_value(which), "libsumo, libtraci or both")(
-      "repeat", po::value(&repeat)->default_value(repeat), "runs per world (median reported)")(
-      "seconds", po::value(&seconds), "simulated seconds per run (default: the scenario's end_s)")(
-      "seed", po::value(&seed)->default_value(seed), "SUMO seed");
-  const po::variables_map vm = parse_with_positional(args, options, scenario);
+      "repeat", number("repeat", repeat, 1, 1000), "runs per world (median reported)")(
+      "seconds", optional_number("seconds", seconds_option, 0.001, sim::kMaxEndS),
+      "simulated seconds per run (default: the scenario's end_s)")(
+      "seed", number("seed", seed, 0, sumo::kMaxSeed), "SUMO seed");
+  const po::variables_map vm = parse_command_line(args, options, &scenario);
   if (vm.count("help")) {
     std::cout << options << "\n";
     return 0;
@@ -99,19 +101,11 @@ int run_bench_world(const std::vector<std::string>& args) {
   if (scenario.empty()) {
     throw core::Error("missing SCENARIO_DIR (e.g. sumo_scenarios/roundabout_random)");
   }
-  if (repeat < 1) {
-    throw core::Error("--repeat " + std::to_string(repeat) + ": must be >= 1");
-  }
   if (which != "libsumo" && which != "libtraci" && which != "both") {
     throw core::Error("--world '" + which + "': expected libsumo, libtraci or both");
   }
   const sim::ScenarioSpec spec = sim::read_scenario(scenario);
-  if (!vm.count("seconds")) {
-    seconds = spec.end_s;
-  }
-  if (!(seconds > 0.0)) {
-    throw core::Error("--seconds must be > 0");
-  }
+  const double seconds = seconds_option.value_or(spec.end_s);
 
   std::cout << "scenario " << spec.name << ", " << seconds << " s simulated per run, seed " << seed
             << ", median of " << repeat << " runs\n"

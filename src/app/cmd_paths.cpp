@@ -23,6 +23,9 @@ namespace {
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
 
+// --run-in / --run-out are limited by the lanes' lengths anyway; beyond this they are typos.
+constexpr double kMaxRunM = 10000.0;
+
 std::vector<std::string> split_ids(const std::string& text) {
   std::vector<std::string> ids;
   std::stringstream in(text);
@@ -157,12 +160,12 @@ int run_paths(const std::vector<std::string>& args) {
       "junctions, else the first junction where the ego must yield)")(
       "format,f", po::value(&format)->default_value("text"),
       "text | json (paths with points every metre, conflicts) | csv (one row per path point)")(
-      "run-in", po::value(&build.run_in_m)->default_value(build.run_in_m),
-      "metres of the entry lane before the area")(
-      "run-out", po::value(&build.run_out_m)->default_value(build.run_out_m),
-      "metres of the exit lane after the area");
+      "run-in", number("run-in", build.run_in_m, 0.0, kMaxRunM),
+      "metres of the entry lane before the area")("run-out",
+                                                  number("run-out", build.run_out_m, 0.0, kMaxRunM),
+                                                  "metres of the exit lane after the area");
   std::string input;
-  const po::variables_map vm = parse_with_positional(args, options, input);
+  const po::variables_map vm = parse_command_line(args, options, &input);
   if (vm.count("help")) {
     std::cout << options
               << "\nNET_OR_SCENARIO_DIR: a .net.xml (then --junctions is required) or a scenario "

@@ -45,7 +45,7 @@ int run_run(const std::vector<std::string>& args) {
   std::string out_dir;
   std::string world_kind = "libsumo";
   options.add_options()("help,h", "this help")(
-      "seed", po::value(&seed)->default_value(1),
+      "seed", number("seed", seed, 0, sumo::kMaxSeed),
       "seed of SUMO, the measurement noise and the planner")(
       "set", po::value(&sets)->composing(),
       "override a setting, key=value (planner.dt_s, planner.episodes, model.r_crash, ...); "
@@ -64,7 +64,7 @@ int run_run(const std::vector<std::string>& args) {
       "continue", "after the goal, let SUMO drive the ego on to the end of the scenario")(
       "overwrite", "replace an earlier run in --out (only once the new run has started)");
   std::string scenario_dir;
-  const po::variables_map vm = parse_with_positional(args, options, scenario_dir);
+  const po::variables_map vm = parse_command_line(args, options, &scenario_dir);
   if (vm.count("help")) {
     std::cout << options
               << "\nWrites DIR/summary.json, trajectory.csv, config.ini, paths.json "

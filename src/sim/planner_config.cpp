@@ -31,26 +31,66 @@ std::string to_string(PlannerKind kind) {
   return kind == PlannerKind::kAbt ? "abt" : "constant";
 }
 
+namespace {
+
+// The bounds table of the numeric planner.* keys (what is physically meaningful, or fits in
+// memory and time); a row cannot be written without its bounds.
+struct DoubleKey {
+  constexpr DoubleKey(const char* key, double PlannerConfig::*member, double lo, double hi)
+      : name(key), field(member), min(lo), max(hi) {}
+  const char* name;
+  double PlannerConfig::*field;
+  double min;
+  double max;
+};
+struct IntKey {
+  constexpr IntKey(const char* key, int PlannerConfig::*member, int lo, int hi)
+      : name(key), field(member), min(lo), max(hi) {}
+  const char* name;
+  int PlannerConfig::*field;
+  int min;
+  int max;
+};
+
+constexpr DoubleKey kDoubleKeys[] = {
+    {"dt_s", &PlannerConfig::dt_s, kMinDtS, kMaxDtS},
+    {"ucb_c", &PlannerConfig::ucb_c, 0.0, kMaxUcbC},
+    {"discount", &PlannerConfig::discount, kMinDiscount, 1.0},
+    {"deadline_ms", &PlannerConfig::deadline_ms, 0.0, kMaxDeadlineMs},
+};
+constexpr IntKey kIntKeys[] = {
+    {"horizon", &PlannerConfig::horizon, 1, kMaxHorizon},
+    {"episodes", &PlannerConfig::episodes, 1, kMaxEpisodes},
+    {"particles", &PlannerConfig::particles, 1, kMaxParticles},
+};
+
+// Sets `key` if it is in the bounds table (true); false for any other key.
+bool apply_numeric(PlannerConfig& config, const std::string& key, const std::string& value) {
+  for (const auto& k : kDoubleKeys) {
+    if (key == k.name) {
+      config.*k.field = parse_double(value, name_of(key), k.min, k.max);
+      return true;
+    }
+  }
+  for (const auto& k : kIntKeys) {
+    if (key == k.name) {
+      config.*k.field = parse_int(value, name_of(key), k.min, k.max);
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
 void apply_planner_setting(PlannerConfig& target, const std::string& key,
                            const std::string& value) {
   const std::string what = name_of(key);
   PlannerConfig config = target;  // the target changes only when the new value is valid
-  if (key == "dt_s") {
-    config.dt_s = parse_double(value, what);
-  } else if (key == "horizon") {
-    config.horizon = parse_int(value, what, 1, kMaxHorizon);
-  } else if (key == "episodes") {
-    config.episodes = parse_int(value, what, 1, kMaxEpisodes);
-  } else if (key == "particles") {
-    config.particles = parse_int(value, what, 1, kMaxParticles);
-  } else if (key == "ucb_c") {
-    config.ucb_c = parse_double(value, what);
-  } else if (key == "discount") {
-    config.discount = parse_double(value, what);
+  if (apply_numeric(config, key, value)) {
+    // a key of the bounds table
   } else if (key == "seed") {
     config.seed = parse_uint64(value, what);
-  } else if (key == "deadline_ms") {
-    config.deadline_ms = parse_double(value, what);
   } else if (key == "kind") {
     const std::string kind = trim(value);
     if (kind == "abt") {
@@ -70,21 +110,30 @@ void apply_planner_setting(PlannerConfig& target, const std::string& key,
 }
 
 void validate(const PlannerConfig& config, double sumo_step_s) {
-  // The bounds: what is physically meaningful (Δt) or fits in memory and time (counts).
-  core::check_range(config.dt_s, "planner.dt_s", kMinDtS, kMaxDtS);
+  for (const auto& k : kDoubleKeys) {
+    core::check_range(config.*k.field, name_of(k.name), k.min, k.max);
+  }
+  for (const auto& k : kIntKeys) {
+    core::check_range(config.*k.field, name_of(k.name), k.min, k.max);
+  }
   if (sumo_step_s > 0.0) {
     const double ratio = config.dt_s / sumo_step_s;
     require(std::abs(ratio - std::round(ratio)) < 1e-6 && std::round(ratio) >= 1.0, "dt_s",
             format_double(config.dt_s) + " s is not a multiple of the SUMO step " +
                 format_double(sumo_step_s) + " s (run.sumo_step_s)");
   }
-  core::check_range(config.horizon, "planner.horizon", 1, kMaxHorizon);
-  core::check_range(config.episodes, "planner.episodes", 1, kMaxEpisodes);
-  core::check_range(config.particles, "planner.particles", 1, kMaxParticles);
-  core::check_range(config.ucb_c, "planner.ucb_c", 0.0, kMaxUcbC);
-  require(config.discount > 0.0 && config.discount <= 1.0, "discount",
-          "must be in (0, 1], got " + format_double(config.discount));
-  core::check_range(config.deadline_ms, "planner.deadline_ms", 0.0, kMaxDeadlineMs);
+}
+
+std::vector<core::SettingBounds> planner_setting_bounds() {
+  std::vector<core::SettingBounds> out;
+  for (const auto& k : kDoubleKeys) {
+    out.push_back({name_of(k.name), k.min, k.max, false});
+  }
+  for (const auto& k : kIntKeys) {
+    out.push_back({name_of(k.name), static_cast<double>(k.min), static_cast<double>(k.max), true});
+  }
+  out.push_back({"planner.seed", 0.0, 18446744073709551615.0, true});
+  return out;
 }
 
 std::vector<std::pair<std::string, std::string>> settings_of(const PlannerConfig& config) {

@@ -25,7 +25,36 @@ std::string join(const std::vector<std::string>& items) {
   return out;
 }
 
+// The bounds table of the run.* keys (run.handover_m also takes "auto").
+struct RunKey {
+  const char* name;
+  double min;
+  double max;
+};
+constexpr RunKey kRunKeys[] = {
+    {"run.sumo_step_s", 0.001, 1.0},   // SUMO counts milliseconds; > 1 s is no simulation
+    {"run.handover_m", 1.0, 10000.0},  // along the ego's route
+    {"run.stuck_s", 0.1, kMaxEndS},
+};
+
+const RunKey* find_run_key(const std::string& key) {
+  for (const RunKey& k : kRunKeys) {
+    if (key == k.name) {
+      return &k;
+    }
+  }
+  return nullptr;
+}
+
 }  // namespace
+
+std::vector<core::SettingBounds> run_setting_bounds() {
+  std::vector<core::SettingBounds> out;
+  for (const RunKey& k : kRunKeys) {
+    out.push_back({k.name, k.min, k.max, false});
+  }
+  return out;
+}
 
 void apply_setting(RunConfig& target, const std::string& raw_key, const std::string& value) {
   const std::string key = trim(raw_key);
@@ -39,19 +68,17 @@ void apply_setting(RunConfig& target, const std::string& raw_key, const std::str
     }
     model::apply_setting(config.model, key.substr(6), trim(value));
     validate_model(config.model, config.planner);
-  } else if (key == "run.sumo_step_s") {
-    config.sumo_step_s = parse_double(value, key);
-    if (!(config.sumo_step_s > 0.0 && config.sumo_step_s <= 1.0)) {
-      throw core::Error(key + ": must be in (0, 1] s, got " + trim(value));
-    }
   } else if (key == "run.handover_m" && trim(value) == "auto") {
     config.handover_m.reset();
-  } else if (key == "run.handover_m" || key == "run.stuck_s") {
-    const double v = parse_double(value, key);
-    if (!(v > 0.0)) {
-      throw core::Error(key + ": must be > 0, got " + trim(value));
+  } else if (const RunKey* run_key = find_run_key(key)) {
+    const double v = parse_double(value, key, run_key->min, run_key->max);
+    if (key == "run.sumo_step_s") {
+      config.sumo_step_s = v;
+    } else if (key == "run.stuck_s") {
+      config.stuck_s = v;
+    } else {
+      config.handover_m = v;
     }
-    (key == "run.stuck_s" ? config.stuck_s : config.handover_m.emplace()) = v;
   } else {
     throw core::Error("unknown setting '" + key +
                       "' (settings are planner.<key>, model.<key> or run.<key> (sumo_step_s, "
@@ -62,6 +89,15 @@ void apply_setting(RunConfig& target, const std::string& raw_key, const std::str
 }
 
 void validate(const RunConfig& config) {
+  const auto check = [](const char* key, double value) {
+    const RunKey* k = find_run_key(key);
+    core::check_range(value, key, k->min, k->max);
+  };
+  check("run.sumo_step_s", config.sumo_step_s);
+  check("run.stuck_s", config.stuck_s);
+  if (config.handover_m) {
+    check("run.handover_m", *config.handover_m);
+  }
   validate(config.planner, config.sumo_step_s);
   validate_model(config.model, config.planner);
 }

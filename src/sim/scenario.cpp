@@ -5,7 +5,6 @@
 #include <boost/property_tree/ini_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
 #include <cmath>
-#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -36,20 +35,49 @@ std::vector<std::string> split_list(const std::string& text, const std::string& 
   return items;
 }
 
-double parse_number(const std::string& text, const fs::path& file, const std::string& key) {
-  const std::optional<double> value = core::to_double(text);
-  if (!value) {
-    throw core::Error(file.string() + ": [scenario] " + key + " = '" + text + "' is not a number");
-  }
-  return *value;
+double parse_number(const std::string& text, const fs::path& file, const std::string& key,
+                    double min, double max) {
+  return core::parse_double(text, file.string() + ": [scenario] " + key, min, max);
 }
 
 fs::path existing_file(const fs::path& path, const std::string& what) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) {
-    throw core::Error(what + " '" + path.string() + "' does not exist");
-  }
+  core::require_readable_file(path, what);
   return fs::absolute(path).lexically_normal();
+}
+
+// The ini text without a leading UTF-8 byte order mark, with `;` comments removed: a `;` at the
+// start of a line or after a blank (space, tab) starts a comment; one inside a value ("e;go")
+// is part of it.
+std::string strip_comments(std::string text) {
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) {
+    text.erase(0, 3);
+  }
+  std::string out;
+  bool in_comment = false;
+  char previous = '\n';
+  for (const char c : text) {
+    if (c == '\n') {
+      in_comment = false;
+    } else if (c == ';' && (previous == '\n' || previous == ' ' || previous == '\t')) {
+      in_comment = true;
+    }
+    if (!in_comment) {
+      out.push_back(c);
+    }
+    previous = c;
+  }
+  return out;
+}
+
+boost::property_tree::ptree read_ini(const fs::path& ini) {
+  std::stringstream cleaned(strip_comments(core::read_file(ini)));
+  boost::property_tree::ptree tree;
+  try {
+    boost::property_tree::ini_parser::read_ini(cleaned, tree);
+  } catch (const boost::property_tree::ini_parser_error& error) {
+    throw core::Error(ini.string() + ":" + std::to_string(error.line()) + ": " + error.message());
+  }
+  return tree;
 }
 
 pugi::xml_document load_xml(const fs::path& file) {
@@ -89,6 +117,39 @@ void read_sumocfg(ScenarioSpec& spec) {
 
 }  // namespace
 
+namespace {
+
+void read_scenario_key(ScenarioSpec& spec, const std::string& key, const std::string& value) {
+  const std::string& file = spec.ini_file.string();
+  if (key == "sumocfg") {
+    if (value.empty()) {
+      throw core::Error(file + ": [scenario] sumocfg is empty");
+    }
+    spec.sumocfg = existing_file(spec.dir / value, file + ": sumocfg");
+  } else if (key == "ego") {
+    spec.ego = value;
+  } else if (key == "junctions") {
+    spec.junctions = split_list(value, ", ");
+  } else if (key == "ego_speed_mps" || key == "end_s") {
+    const core::SettingBounds& b = scenario_setting_bounds()[key == "end_s" ? 1 : 0];
+    (key == "end_s" ? spec.end_s : spec.ego_speed_mps) =
+        parse_number(value, spec.ini_file, key, b.min, b.max);
+  } else {
+    throw core::Error(file + ": unknown key '" + key +
+                      "' in [scenario] (known: sumocfg, ego, junctions, ego_speed_mps, end_s)");
+  }
+}
+
+}  // namespace
+
+const std::vector<core::SettingBounds>& scenario_setting_bounds() {
+  static const std::vector<core::SettingBounds> bounds = {
+      {"scenario.ego_speed_mps", 0.0, kMaxEgoSpeedMps, false},
+      {"scenario.end_s", kMinEndS, kMaxEndS, false},
+  };
+  return bounds;
+}
+
 ScenarioSpec read_scenario(const fs::path& dir_or_ini) {
   std::error_code ec;
   const fs::path ini = fs::is_directory(dir_or_ini, ec) ? dir_or_ini / "scenario.ini" : dir_or_ini;
@@ -96,27 +157,12 @@ ScenarioSpec read_scenario(const fs::path& dir_or_ini) {
   spec.ini_file = existing_file(ini, "scenario file");
   spec.dir = spec.ini_file.parent_path();
   spec.name = spec.dir.filename().string();
-
-  // Boost's INI reader only knows whole-line comments: strip `;` comments ourselves.
-  std::ifstream in(spec.ini_file);
-  std::stringstream cleaned;
-  std::string line;
-  while (std::getline(in, line)) {
-    cleaned << line.substr(0, line.find(';')) << '\n';
-  }
-  boost::property_tree::ptree tree;
-  try {
-    boost::property_tree::ini_parser::read_ini(cleaned, tree);
-  } catch (const boost::property_tree::ini_parser_error& error) {
-    throw core::Error(spec.ini_file.string() + ":" + std::to_string(error.line()) + ": " +
-                      error.message());
-  }
+  const std::string& file = spec.ini_file.string();
 
   bool has_scenario = false;
-  for (const auto& [section, keys] : tree) {
+  for (const auto& [section, keys] : read_ini(spec.ini_file)) {
     if (keys.empty() && !keys.data().empty()) {
-      throw core::Error(spec.ini_file.string() + ": key '" + section +
-                        "' is outside of any [section]");
+      throw core::Error(file + ": key '" + section + "' is outside of any [section]");
     }
     if (section != "scenario") {
       for (const auto& [key, value] : keys) {
@@ -127,41 +173,18 @@ ScenarioSpec read_scenario(const fs::path& dir_or_ini) {
     has_scenario = true;
     std::set<std::string> seen;
     for (const auto& [key, node] : keys) {
-      const std::string value = trim(node.data());
       seen.insert(key);
-      if (key == "sumocfg") {
-        if (value.empty()) {
-          throw core::Error(spec.ini_file.string() + ": [scenario] sumocfg is empty");
-        }
-        spec.sumocfg = existing_file(spec.dir / value, spec.ini_file.string() + ": sumocfg");
-      } else if (key == "ego") {
-        spec.ego = value;
-      } else if (key == "junctions") {
-        spec.junctions = split_list(value, ", ");
-      } else if (key == "ego_speed_mps") {
-        spec.ego_speed_mps = parse_number(value, spec.ini_file, key);
-        if (spec.ego_speed_mps < 0.0) {
-          throw core::Error(spec.ini_file.string() + ": [scenario] ego_speed_mps must be >= 0");
-        }
-      } else if (key == "end_s") {
-        spec.end_s = parse_number(value, spec.ini_file, key);
-        if (spec.end_s <= 0.0) {
-          throw core::Error(spec.ini_file.string() + ": [scenario] end_s must be > 0");
-        }
-      } else {
-        throw core::Error(spec.ini_file.string() + ": unknown key '" + key +
-                          "' in [scenario] (known: sumocfg, ego, junctions, ego_speed_mps, end_s)");
-      }
+      read_scenario_key(spec, key, trim(node.data()));
     }
     if (!seen.contains("sumocfg")) {
-      throw core::Error(spec.ini_file.string() + ": [scenario] has no sumocfg");
+      throw core::Error(file + ": [scenario] has no sumocfg");
     }
     if (spec.ego.empty()) {
-      throw core::Error(spec.ini_file.string() + ": [scenario] has no ego");
+      throw core::Error(file + ": [scenario] has no ego");
     }
   }
   if (!has_scenario) {
-    throw core::Error(spec.ini_file.string() + ": no [scenario] section");
+    throw core::Error(file + ": no [scenario] section");
   }
   read_sumocfg(spec);
   return spec;

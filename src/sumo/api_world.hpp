@@ -89,7 +89,7 @@ inline void validate_options(const WorldOptions& options) {
     throw core::Error("sumo: step length " + format_number(options.step_length_s) +
                       " s must be a positive multiple of 0.001 s");
   }
-  if (options.seed > 2147483647ULL) {
+  if (options.seed > kMaxSeed) {
     throw core::Error("sumo: seed " + std::to_string(options.seed) +
                       " is out of SUMO's range [0, 2147483647]");
   }

@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "crossplan/core/setting_bounds.hpp"
+
 namespace crossplan::model {
 
 struct ModelConfig {
@@ -127,12 +129,16 @@ struct ModelConfig {
   double init_speed_std_mps = 0.0;
 };
 
-// Throws core::Error naming the key at fault, e.g. "model.tau_s = 0: must be > 0".
+// Throws core::Error naming the key at fault, e.g. "model.tau_s: must be in [0.05, 10], got 0":
+// every key must lie within its bounds (setting_bounds()).
 void validate(const ModelConfig& config);
 
+// The bounds table of the model.* keys (the one definition apply_setting and validate use).
+std::vector<core::SettingBounds> setting_bounds();
+
 // Sets one key given without its "model." prefix ("tau_s", "2.5"; "actions_mps2", "-2,-1,0,1").
-// Unknown key or a value that does not parse -> core::Error naming "model.<key>". Does not
-// validate the whole configuration (call validate()).
+// Unknown key, a value that does not parse or lies outside the key's bounds -> core::Error naming
+// "model.<key>". Does not validate the whole configuration (call validate()).
 void apply_setting(ModelConfig& config, std::string_view key, std::string_view value);
 
 // Every key as ("model.<key>", text) in a fixed order; apply_setting of each (without the prefix)

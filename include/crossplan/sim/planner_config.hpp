@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "crossplan/core/setting_bounds.hpp"
+
 namespace crossplan::sim {
 
 enum class PlannerKind {
@@ -23,6 +25,7 @@ inline constexpr int kMaxHorizon = 50;               // N
 inline constexpr int kMaxEpisodes = 200000;          // 67x Table 1; the tree must fit in memory
 inline constexpr int kMaxParticles = 100000;         // 333x Table 1
 inline constexpr double kMaxUcbC = 1e9;              // 50000x Table 1
+inline constexpr double kMinDiscount = 0.01;         // γ; (0, 1] in the theory
 inline constexpr double kMaxDeadlineMs = 3600000.0;  // one hour per decision
 
 struct PlannerConfig {
@@ -51,5 +54,9 @@ void validate(const PlannerConfig& config, double sumo_step_s);
 std::vector<std::pair<std::string, std::string>> settings_of(const PlannerConfig& config);
 
 std::string to_string(PlannerKind kind);
+
+// The bounds table of the numeric planner.* keys (the one definition apply_planner_setting and
+// validate use); planner.seed is any unsigned 64-bit integer.
+std::vector<core::SettingBounds> planner_setting_bounds();
 
 }  // namespace crossplan::sim

@@ -34,6 +34,10 @@ struct RunConfig {
 // planner.dt_s is a multiple of the SUMO step is checked by validate() (either may come first).
 void apply_setting(RunConfig& config, const std::string& key, const std::string& value);
 
+// The bounds table of the run.* keys; with model::setting_bounds() and planner_setting_bounds()
+// it covers every numeric key apply_setting takes.
+std::vector<core::SettingBounds> run_setting_bounds();
+
 // Checks both parts; throws core::Error naming the key at fault.
 void validate(const RunConfig& config);
 

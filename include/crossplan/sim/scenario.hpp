@@ -1,12 +1,15 @@
 #pragma once
 // A bundled or user scenario: sumo_scenarios/<name>/scenario.ini plus the SUMO files it names.
-// Keys of [scenario] (`;` starts a comment anywhere on a line; paths relative to the ini file):
+// Keys of [scenario] (paths relative to the ini file). A `;` at the start of a line or after a
+// blank starts a comment (`ego = e;go` is the id "e;go"); a UTF-8 byte order mark is skipped.
 //   sumocfg        required: the .sumocfg (its net-file and route-files are read from it)
 //   ego            required: vehicle id in the route files that the planner drives
 //   junctions      comma-separated area junction ids; empty/absent = road::default_area on the
 //                  ego route
-//   ego_speed_mps  the ego's start speed for bench-world (a run takes the ego at its speed)
-//   end_s          simulated time limit after the ego's departure (default 60)
+//   ego_speed_mps  the ego's start speed for bench-world (a run takes the ego at its speed),
+//                  in [0, kMaxEgoSpeedMps]
+//   end_s          simulated time limit after the ego's departure (default 60), in
+//                  [kMinEndS, kMaxEndS]
 // Any other section ([planner], [model], ...): keys kept verbatim as "section.key" = value.
 // Unknown keys in [scenario] are rejected (named); keys of other sections are validated by
 // whoever consumes them (sim::apply_planner_setting, ...).
@@ -16,7 +19,14 @@
 #include <string>
 #include <vector>
 
+#include "crossplan/core/setting_bounds.hpp"
+
 namespace crossplan::sim {
+
+// Bounds of the numeric [scenario] keys.
+inline constexpr double kMaxEgoSpeedMps = 70.0;  // 252 km/h: beyond any road vehicle's speed
+inline constexpr double kMinEndS = 0.1;
+inline constexpr double kMaxEndS = 86400.0;  // one simulated day
 
 struct ScenarioSpec {
   std::string name;                // the scenario directory's name, e.g. "roundabout"
@@ -32,6 +42,9 @@ struct ScenarioSpec {
   // Every key of the other sections as "section.key" -> value (trimmed), e.g. "planner.episodes".
   std::map<std::string, std::string> settings;
 };
+
+// The bounds table of the numeric [scenario] keys: ego_speed_mps, then end_s.
+const std::vector<core::SettingBounds>& scenario_setting_bounds();
 
 // dir_or_ini: a scenario directory (reads <dir>/scenario.ini) or an .ini file. Throws core::Error
 // naming the file/key at fault: missing or malformed ini, unknown [scenario] key, missing

@@ -40,10 +40,13 @@ struct CollisionReport {
   double time_s = 0.0;  // simulation time after the step in which it was registered
 };
 
+// SUMO's --seed is an int: the largest seed it takes.
+inline constexpr std::uint64_t kMaxSeed = 2147483647;
+
 struct WorldOptions {
   std::filesystem::path sumocfg;  // the .sumocfg to load
   double step_length_s = 0.1;     // SUMO --step-length
-  std::uint64_t seed = 0;         // SUMO --seed, at most 2^31 - 1
+  std::uint64_t seed = 0;         // SUMO --seed, at most kMaxSeed
   // Appended after crossplan's own SUMO options (which they must not repeat: SUMO rejects an
   // option given twice).
   std::vector<std::string> extra_args;
