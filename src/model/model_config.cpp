@@ -94,6 +94,7 @@ constexpr IntKey kIntKeys[] = {
     {"association_by_lane", &ModelConfig::association_by_lane, 0, 1},
     {"track_by_relevance", &ModelConfig::track_by_relevance, 0, 1},
     {"priority_ignores_ego", &ModelConfig::priority_ignores_ego, 0, 1},
+    {"mix_shared_intentions", &ModelConfig::mix_shared_intentions, 0, 1},
 };
 
 // model.actions_mps2: 1..kMaxActions accelerations, each within +-kMaxAccelMps2.
