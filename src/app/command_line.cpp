@@ -38,6 +38,13 @@ po::typed_value<std::string>* number(const std::string& option, std::uint64_t& t
       });
 }
 
+po::typed_value<std::string>* given_number(const std::string& option, int& target, int min,
+                                           int max) {
+  return po::value<std::string>()->notifier([&target, option, min, max](const std::string& text) {
+    target = core::parse_int(text, flag(option), min, max);
+  });
+}
+
 po::typed_value<std::string>* optional_number(const std::string& option,
                                               std::optional<double>& target, double min,
                                               double max) {

@@ -22,6 +22,11 @@ po::typed_value<std::string>* number(const std::string& option, int& target, int
 po::typed_value<std::string>* number(const std::string& option, std::uint64_t& target,
                                      std::uint64_t min, std::uint64_t max);
 
+// The same without a shown default: `target` keeps its value unless the option is given, and
+// vm.count(option) says whether it was.
+po::typed_value<std::string>* given_number(const std::string& option, int& target, int min,
+                                           int max);
+
 // The same without a default: `target` stays empty unless the option is given.
 po::typed_value<std::string>* optional_number(const std::string& option,
                                               std::optional<double>& target, double min,

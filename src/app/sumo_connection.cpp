@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "command_line.hpp"
 #include "crossplan/core/error.hpp"
 #include "crossplan/core/text.hpp"
 
@@ -14,17 +15,17 @@ void add_sumo_connection_options(po::options_description& options, SumoConnectio
       "world", po::value(&args.world)->default_value(args.world),
       "how SUMO is reached: libsumo (embedded) or libtraci (a sumo process over TraCI)")(
       "gui", "watch the run in sumo-gui with the planner's view drawn (libtraci; needs a display)")(
-      "delay", po::value(&args.delay_ms),
+      "delay", given_number("delay", args.delay_ms, 0, 3600000),
       "with --gui: sumo-gui's delay per step (ms; 0 = as fast as possible)")(
       "quit-on-end", "with --gui: close the sumo-gui window when the run ends")(
-      "traci-port", po::value(&args.traci_port),
+      "traci-port", given_number("traci-port", args.traci_port, 1, 65535),
       "attach to a SUMO already running with --remote-port P --num-clients N (another program "
       "starts and steps it too)")("traci-host",
                                   po::value(&args.traci_host)->default_value(args.traci_host),
                                   "with --traci-port: the host SUMO runs on")(
-      "client-order", po::value(&args.client_order)->default_value(args.client_order),
+      "client-order", number("client-order", args.client_order, 1, 1000),
       "with --traci-port: this client's order among SUMO's clients (SUMO's setOrder)")(
-      "traci-timeout", po::value(&args.traci_timeout_s)->default_value(args.traci_timeout_s),
+      "traci-timeout", number("traci-timeout", args.traci_timeout_s, 0.001, 3600.0),
       "with --traci-port: how long to try to reach SUMO (s)");
 }
 
