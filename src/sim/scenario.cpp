@@ -134,9 +134,12 @@ void read_scenario_key(ScenarioSpec& spec, const std::string& key, const std::st
     const core::SettingBounds& b = scenario_setting_bounds()[key == "end_s" ? 1 : 0];
     (key == "end_s" ? spec.end_s : spec.ego_speed_mps) =
         parse_number(value, spec.ini_file, key, b.min, b.max);
+  } else if (key == "traffic") {
+    spec.traffic = parse_traffic(value, file + ": [scenario] traffic");
   } else {
     throw core::Error(file + ": unknown key '" + key +
-                      "' in [scenario] (known: sumocfg, ego, junctions, ego_speed_mps, end_s)");
+                      "' in [scenario] (known: sumocfg, ego, junctions, ego_speed_mps, end_s, "
+                      "traffic)");
   }
 }
 
@@ -203,6 +206,20 @@ ScenarioSpec scenario_from_sumocfg(const fs::path& sumocfg, const std::string& e
   spec.junctions = junctions;
   read_sumocfg(spec);
   return spec;
+}
+
+Traffic parse_traffic(const std::string& text, const std::string& context) {
+  if (text == "interactive") {
+    return Traffic::kInteractive;
+  }
+  if (text == "replay") {
+    return Traffic::kReplay;
+  }
+  throw core::Error(context + " '" + text + "': expected interactive or replay");
+}
+
+std::string to_string(Traffic traffic) {
+  return traffic == Traffic::kReplay ? "replay" : "interactive";
 }
 
 std::vector<std::string> split_ids(const std::string& text) {
