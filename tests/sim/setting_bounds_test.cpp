@@ -12,6 +12,8 @@
 #include <set>
 #include <string>
 
+#include <unistd.h>
+
 #include "crossplan/core/error.hpp"
 #include "crossplan/core/text.hpp"
 #include "crossplan/model/model_config.hpp"
@@ -43,7 +45,9 @@ std::map<std::string, core::SettingBounds> all_bounds() {
 
 // A scenario directory whose [scenario] has `key = value` (for the scenario.* keys).
 fs::path scenario_with(const std::string& key, const std::string& value) {
-  const fs::path dir = fs::temp_directory_path() / "crossplan_setting_bounds";
+  // One directory per test process (ctest -j runs this file's tests side by side).
+  const fs::path dir =
+      fs::temp_directory_path() / ("crossplan_setting_bounds_" + std::to_string(getpid()));
   fs::create_directories(dir);
   std::ofstream(dir / "x.net.xml") << "<net/>";
   std::ofstream(dir / "x.sumocfg") << "<configuration><net-file value=\"x.net.xml\"/>"
