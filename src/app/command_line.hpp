@@ -42,4 +42,11 @@ po::variables_map parse_command_line(const std::vector<std::string>& args,
                                      const po::options_description& options,
                                      std::string* positional);
 
+// parse_command_line with exactly one optional positional argument, stored in `positional`.
+inline po::variables_map parse_with_positional(const std::vector<std::string>& args,
+                                               const po::options_description& options,
+                                               std::string& positional) {
+  return parse_command_line(args, options, &positional);
+}
+
 }  // namespace crossplan::app
