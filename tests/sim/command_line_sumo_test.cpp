@@ -68,6 +68,8 @@ TEST(CommandLine, ExtraPositionalArgumentsAreRefusedByEveryCommand) {
   expect_usage_error({"run", roundabout(), "extra"}, "'extra'");
   expect_usage_error({"paths", roundabout(), "extra"}, "'extra'");
   expect_usage_error({"bench-world", roundabout(), "extra"}, "'extra'");
+  expect_usage_error({"sweep", roundabout(), "extra"}, "'extra'");
+  expect_usage_error({"report", roundabout(), "extra"}, "'extra'");
 }
 
 TEST(CommandLine, HelpStillWorksWithRequiredOptions) {
