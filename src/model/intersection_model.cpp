@@ -162,6 +162,9 @@ IntersectionModel::IntersectionModel(const road::PathSet& paths, int ego_path, M
     ego_goal_m_ = std::min(ego_goal_m_, ego.area_exit_m + 0.5 * config_.ego_length_m);
   }
   ego_half_diagonal_m_ = 0.5 * std::hypot(config_.ego_length_m, config_.ego_width_m);
+  strongest_brake_action_ = static_cast<int>(
+      std::min_element(config_.actions_mps2.begin(), config_.actions_mps2.end()) -
+      config_.actions_mps2.begin());
 
   // Conflicts as per-(own, other) relation lists.
   std::vector<std::vector<Relation>> buckets(static_cast<std::size_t>(m * m));
@@ -219,8 +222,8 @@ const IntersectionModel::Relation* IntersectionModel::relations_end(int own, int
          relation_spans_[static_cast<std::size_t>(own * num_paths() + other)].end;
 }
 
-IntersectionModel::Lead IntersectionModel::find_lead(const Body* bodies, int count,
-                                                     int self) const {
+IntersectionModel::Lead IntersectionModel::find_lead(const Body* bodies, int count, int self,
+                                                     bool following_only) const {
   const Body& me = bodies[self];
   const double front_m = me.p_m + me.half_length_m;
   Lead best;
@@ -269,7 +272,7 @@ IntersectionModel::Lead IntersectionModel::find_lead(const Body* bodies, int cou
           }
           // A priority vehicle at (or within the margin before) the merge, not ahead of i: i
           // waits at the zone start.
-          if (r->other_margin_m > 0.0 && !ahead && front_m < r->own_from_m &&
+          if (!following_only && r->other_margin_m > 0.0 && !ahead && front_m < r->own_from_m &&
               o.p_m + o.half_length_m >= r->other_from_m - r->other_margin_m &&
               o.p_m - o.half_length_m <= r->other_to_m) {
             consider(r->own_from_m - front_m, 0.0, who, true);
@@ -277,7 +280,7 @@ IntersectionModel::Lead IntersectionModel::find_lead(const Body* bodies, int cou
           break;
         }
         case road::ConflictKind::kCross: {
-          if (who == kEgo && r->own_priority && ignore_ego_in_crossings) {
+          if (following_only || (who == kEgo && r->own_priority && ignore_ego_in_crossings)) {
             break;  // right of way: it does not yield to the ego
           }
           if (front_m < r->own_from_m &&
@@ -314,6 +317,40 @@ IntersectionModel::Lead IntersectionModel::find_lead(const State& s, int other) 
   Body bodies[kMaxOthers + 1];
   const int count = fill_bodies(s, ego_path_, config_.ego_length_m, bodies);
   return find_lead(bodies, count, other);
+}
+
+IntersectionModel::Lead IntersectionModel::ego_leader(const State& s) const {
+  Body bodies[kMaxOthers + 1];
+  const int count = fill_bodies(s, ego_path_, config_.ego_length_m, bodies);
+  return find_lead(bodies, count, count - 1, true);
+}
+
+bool IntersectionModel::can_stop_behind(double gap_m, double leader_v_mps, double ego_v_mps,
+                                        double accel_mps2) const {
+  double ego_p = 0.0;
+  double ego_v = ego_v_mps;
+  integrate(ego_p, ego_v, accel_mps2);
+  const double leader_brake = std::abs(config_.others_a_min_mps2);
+  double leader_p = 0.0;
+  double leader_v = leader_v_mps;
+  integrate(leader_p, leader_v, -leader_brake);
+  const double ego_brake = -config_.actions_mps2[static_cast<std::size_t>(strongest_brake_action_)];
+  if (!(ego_brake > 0.0)) {
+    return false;  // an action set without braking cannot stop behind anything
+  }
+  const double gap_after = gap_m + leader_p - ego_p;
+  return gap_after - ego_v * ego_v / (2.0 * ego_brake) +
+             leader_v * leader_v / (2.0 * leader_brake) >=
+         config_.leader_min_gap_m;
+}
+
+bool IntersectionModel::is_legal(const State& s, pomdp::Action a) const {
+  if (config_.leader_safety == 0 || a == strongest_brake_action_ || s.num_others == 0) {
+    return true;
+  }
+  const Lead lead = ego_leader(s);
+  return lead.vehicle == kNone ||
+         can_stop_behind(lead.gap_m, lead.v_mps, s.ego_v_mps, action_accel_mps2(a));
 }
 
 double IntersectionModel::other_mean_accel_mps2(const State& s, int other) const {

@@ -76,6 +76,7 @@ constexpr DoubleField kDoubleFields[] = {
     {"others_a_min_mps2", &ModelConfig::others_a_min_mps2},
     {"others_emergency_decel_mps2", &ModelConfig::others_emergency_decel_mps2},
     {"priority_margin_m", &ModelConfig::priority_margin_m},
+    {"leader_min_gap_m", &ModelConfig::leader_min_gap_m},
     {"others_desired_speed_mps", &ModelConfig::others_desired_speed_mps},
     {"r_acc", &ModelConfig::r_acc},
     {"r_vel", &ModelConfig::r_vel},
@@ -109,6 +110,7 @@ constexpr IntField kIntFields[] = {
     {"association_by_lane", &ModelConfig::association_by_lane},
     {"track_by_relevance", &ModelConfig::track_by_relevance},
     {"priority_ignores_ego", &ModelConfig::priority_ignores_ego},
+    {"leader_safety", &ModelConfig::leader_safety},
 };
 
 [[noreturn]] void bad(const char* key, double value, const char* why) {
@@ -159,6 +161,7 @@ void validate(const ModelConfig& c) {
   }
   require_positive("others_emergency_decel_mps2", c.others_emergency_decel_mps2);
   require_non_negative("priority_margin_m", c.priority_margin_m);
+  require_non_negative("leader_min_gap_m", c.leader_min_gap_m);
   require_non_negative("others_desired_speed_mps", c.others_desired_speed_mps);
   require_non_negative("r_acc", c.r_acc);
   require_non_negative("r_vel", c.r_vel);
@@ -176,7 +179,8 @@ void validate(const ModelConfig& c) {
     bad("crash_checks_per_step", c.crash_checks_per_step, "must be in 1..16");
   }
   for (const auto& [name, value] : {std::pair{"goal_at_area_exit", c.goal_at_area_exit},
-                                    std::pair{"others_v_des_per_lane", c.others_v_des_per_lane}}) {
+                                    std::pair{"others_v_des_per_lane", c.others_v_des_per_lane},
+                                    std::pair{"leader_safety", c.leader_safety}}) {
     if (value != 0 && value != 1) {
       bad(name, value, "must be 0 or 1");
     }

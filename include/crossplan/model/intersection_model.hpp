@@ -37,6 +37,15 @@
 // particle's path, so particles with different (hidden) paths that are at the same place give
 // the same key (on roundabout rings such paths have different arc lengths for the same point).
 //
+// Leader safety (is_legal; ModelConfig::leader_safety): the ego's leader is the vehicle it
+// follows (ego_leader: ahead on its path, or on a shared or merged lane, projected as in the lead
+// search; not a vehicle it would yield to in a crossing). An action is legal only if, after one
+// step with it, the ego can still stop behind the leader braking at the strongest braking of the
+// action set while the leader brakes at its comfortable |others_a_min| from the start of the step
+// (Gipps' / Krauss' safe-speed condition), keeping leader_min_gap_m: the tree never plans to accelerate
+// into a leader it cannot stop behind, whatever it predicts the leader to do. The strongest
+// braking action is always legal.
+//
 // Leaf heuristic: lookahead_steps (3) more steps with the ego at lookahead_accel_mps2 (0: hold
 // the current speed), summing the rewards undiscounted, stopping at a terminal state.
 
@@ -75,6 +84,8 @@ class IntersectionModel {
   State sample_initial_state(core::Rng& rng) const;
   // The 3-step lookahead (see above).
   double heuristic_value(const State& s, core::Rng& rng) const;
+  // Leader safety (see above); every action is legal with ModelConfig::leader_safety = 0.
+  bool is_legal(const State& s, pomdp::Action a) const;
 
   // --- pieces, for the belief, tests and logging ---
   double action_accel_mps2(pomdp::Action a) const;
@@ -92,6 +103,12 @@ class IntersectionModel {
   static constexpr int kEgo = -1;
   static constexpr int kNone = -2;
   Lead find_lead(const State& s, int other) const;
+  // The vehicle the ego follows in s (see Leader safety); vehicle kNone when there is none.
+  Lead ego_leader(const State& s) const;
+  // The leader-safety condition for a leader gap_m ahead (bumper to bumper) at leader_v_mps, the
+  // ego at ego_v_mps applying accel_mps2 for one step (see Leader safety).
+  bool can_stop_behind(double gap_m, double leader_v_mps, double ego_v_mps,
+                       double accel_mps2) const;
   // a_max ρ_IDM for others[other] in s, floored at -emergency decel (no noise).
   double other_mean_accel_mps2(const State& s, int other) const;
 
@@ -206,7 +223,8 @@ class IntersectionModel {
     int path;
   };
 
-  Lead find_lead(const Body* bodies, int count, int self) const;
+  // following_only: only vehicles ahead on the own, shared or merged lanes (no yielding leads).
+  Lead find_lead(const Body* bodies, int count, int self, bool following_only = false) const;
   void integrate(double& p_m, double& v_mps, double accel_mps2) const;
   bool crashed_at(const State& s, double fraction, const State& next) const;
   bool boxes_overlap(const PathPose& a, double a_len, double a_wid, const PathPose& b, double b_len,
@@ -239,6 +257,7 @@ class IntersectionModel {
   std::vector<std::vector<SharePartner>> share_partners_;  // per path
   double ego_goal_m_ = 0.0;
   double ego_half_diagonal_m_ = 0.0;
+  int strongest_brake_action_ = 0;  // the action with the lowest acceleration
   double grid_x0_m_ = 0.0;
   double grid_y0_m_ = 0.0;
   double inv_position_bin_ = 1.0;

@@ -49,6 +49,15 @@ struct ModelConfig {
   // predicted deceleration exceeds its comfortable |others_a_min_mps2| costs r_courtesy per
   // (m/s²)² of the excess per step (0 = off, the paper's reward).
   double r_courtesy = 100.0;
+  // Leader safety (intersection_model.hpp § Leader safety): 1 = an action is legal only if the
+  // ego can still stop behind its leader after it (at its strongest braking action, the leader
+  // braking at |others_a_min_mps2|, leader_min_gap_m kept); 0 = every action is legal (the
+  // paper's action set: the ego rear-ended leaders the model predicted to drive on).
+  int leader_safety = 1;
+  // The bumper gap the ego keeps to its leader when both stand (m; SUMO's minGap is 2.5). More
+  // than d_min_m: the belief's estimate of a standing car can run up to ~1.4 m ahead of it
+  // before the filter rebuilds it (its particles only move forward).
+  double leader_min_gap_m = 2.0;
   // IDM desired speed of the others; 0 = from the path set (see others_v_des_per_lane).
   double others_desired_speed_mps = 0.0;
   // 1 = the speed limit of the lane at the vehicle's position (RoadPath::lane_speed_mps), lowered
