@@ -111,6 +111,7 @@ constexpr IntField kIntFields[] = {
     {"track_by_relevance", &ModelConfig::track_by_relevance},
     {"priority_ignores_ego", &ModelConfig::priority_ignores_ego},
     {"leader_safety", &ModelConfig::leader_safety},
+    {"mix_shared_intentions", &ModelConfig::mix_shared_intentions},
 };
 
 [[noreturn]] void bad(const char* key, double value, const char* why) {
@@ -180,7 +181,8 @@ void validate(const ModelConfig& c) {
   }
   for (const auto& [name, value] : {std::pair{"goal_at_area_exit", c.goal_at_area_exit},
                                     std::pair{"others_v_des_per_lane", c.others_v_des_per_lane},
-                                    std::pair{"leader_safety", c.leader_safety}}) {
+                                    std::pair{"leader_safety", c.leader_safety},
+                                    std::pair{"mix_shared_intentions", c.mix_shared_intentions}}) {
     if (value != 0 && value != 1) {
       bad(name, value, "must be 0 or 1");
     }
