@@ -8,6 +8,8 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -84,12 +86,15 @@ TEST(Gui, AttachedSumoGuiGetsTheDrawingsAndLosesThemAtTheEnd) {
       " -- " + quoted(scenario.string()) + " --quiet --out " + quoted((dir / "run").string()));
   ASSERT_EQ(r.status, 0) << r.output;
   const nlohmann::json report = read_json(dir / "report.json");
-  EXPECT_EQ(report["crossplan_status"], 0);
+  std::ifstream err(dir / "log" / "err");
+  const std::string why = "report " + report.dump() +
+                          "\ncrossplan: " + std::string(std::istreambuf_iterator<char>(err), {});
+  EXPECT_EQ(report["crossplan_status"], 0) << why;
   EXPECT_EQ(read_json(dir / "run" / "summary.json")["outcome"], "goal");
   // The plan (a polyline and one disc per step of the horizon, N = 5) and the other vehicles'
   // paths were drawn; nothing is left once crossplan has gone.
-  EXPECT_GE(report["most_drawings"].get<int>(), 7);
-  EXPECT_EQ(report["drawings_left"], 0);
+  EXPECT_GE(report["most_drawings"].get<int>(), 7) << why;
+  EXPECT_EQ(report["drawings_left"], 0) << why;
 }
 
 }  // namespace
