@@ -25,19 +25,24 @@ struct CoSimulation {
   std::string crossplan_log;  // its stdout and stderr
 };
 
-// Runs the script on a bundled scenario; crossplan_args after the scenario dir.
+// Runs the script on a bundled scenario; crossplan_args after the scenario dir (or, with
+// `sumocfg_and_ego`, after --sumocfg FILE --ego ego instead of the dir).
 CoSimulation cosimulate(const std::string& name, const std::string& scenario,
-                        const std::string& script_args, const std::string& crossplan_args = "") {
+                        const std::string& script_args, const std::string& crossplan_args = "",
+                        bool sumocfg_and_ego = false) {
   const auto dir = fresh_dir("attach_" + name);
   const auto scenario_dir = source_dir() / "sumo_scenarios" / scenario;
+  const auto sumocfg = scenario_dir / (scenario + ".sumocfg");
+  const std::string target = sumocfg_and_ego
+                                 ? "--sumocfg " + quoted(sumocfg.string()) + " --ego ego"
+                                 : quoted(scenario_dir.string());
   CoSimulation c;
   c.run_dir = dir / "run";
-  c.script = run_command(
-      "/usr/bin/python3 tests/app/data/cosim_client.py --crossplan " + quoted(crossplan_binary()) +
-      " --sumocfg " + quoted((scenario_dir / (scenario + ".sumocfg")).string()) + " --report " +
-      quoted((dir / "report.json").string()) + " --log-dir " + quoted((dir / "log").string()) +
-      " " + script_args + " -- " + quoted(scenario_dir.string()) + " --quiet --out " +
-      quoted(c.run_dir.string()) + " " + crossplan_args);
+  c.script = run_command("/usr/bin/python3 tests/app/data/cosim_client.py --crossplan " +
+                         quoted(crossplan_binary()) + " --sumocfg " + quoted(sumocfg.string()) +
+                         " --report " + quoted((dir / "report.json").string()) + " --log-dir " +
+                         quoted((dir / "log").string()) + " " + script_args + " -- " + target +
+                         " --quiet --out " + quoted(c.run_dir.string()) + " " + crossplan_args);
   if (std::filesystem::exists(dir / "report.json")) {
     c.report = read_json(dir / "report.json");
   }
@@ -91,6 +96,16 @@ TEST(Attach, TwoClientsCoSimulateAndBothFinish) {
   EXPECT_GT(c.report["last_time_s"].get<double>(), last_row_s + 1.0);
   // A headless SUMO gets no drawings.
   EXPECT_EQ(c.report["most_drawings"], 0);
+}
+
+TEST(Attach, AnySumocfgWithItsEgo) {
+  const CoSimulation c =
+      cosimulate("sumocfg", "roundabout", "--hold foe2 --hold-speed 5", "", true);
+  ASSERT_EQ(c.script.status, 0) << c.script.output;
+  ASSERT_EQ(c.report["crossplan_status"], 0) << c.crossplan_log;
+  EXPECT_EQ(read_json(c.run_dir / "summary.json")["outcome"], "goal");
+  EXPECT_GT(c.report["last_time_s"].get<double>(),
+            std::stod(valid_rows(c.run_dir, c.report["last_time_s"]).back().at("time_s")));
 }
 
 // SUMO killed mid-run (in each phase): outcome sumo_closed, exit 0, the files of the steps done.
