@@ -97,5 +97,45 @@ TEST(Gui, AttachedSumoGuiGetsTheDrawingsAndLosesThemAtTheEnd) {
   EXPECT_EQ(report["drawings_left"], 0) << why;
 }
 
+// Without --quit-on-end the window stays open: sumo-gui runs with --delay and without
+// --quit-on-end (its command line), crossplan waits after writing its files, and returns 0 once
+// the window is gone (here: sumo-gui killed, as closing it would end it).
+TEST(Gui, WindowStaysOpenUntilClosedWithoutQuitOnEnd) {
+  if (!have_xvfb()) {
+    GTEST_SKIP() << "xvfb-run is not installed (tools/setup installs xvfb)";
+  }
+  const auto dir = fresh_dir("gui_open");
+  const auto scenario = dir / "scen";
+  std::filesystem::copy(source_dir() / "sumo_scenarios" / "roundabout", scenario);
+  const std::string d = dir.string();
+  // Waits (polling, bounded at 300 s) for status.json to say done, then inspects and kills the
+  // sumo-gui of this scenario copy.
+  const std::string script =
+      quoted(crossplan_binary()) + " run " + quoted(scenario.string()) +
+      " --gui --delay 1 --quiet --out " + quoted(d + "/run") + " 2>" + quoted(d + "/err") +
+      " & c=$!; i=0; while [ $i -lt 3000 ] && ! grep -q '\"done\"' " +
+      quoted(d + "/run/status.json") + " 2>/dev/null; do sleep 0.1; i=$((i+1)); done; " +
+      "g=$(pgrep -f " + quoted("^sumo-gui -c " + (scenario / "roundabout.sumocfg").string()) +
+      " | head -n 1); tr '\\0' ' ' < /proc/$g/cmdline > " + quoted(d + "/gui_cmdline") +
+      "; kill -0 $c && echo yes > " + quoted(d + "/waiting") + "; kill $g; wait $c; echo $? > " +
+      quoted(d + "/status");
+  const CommandResult r = run_command(xvfb() + "sh -c " + quoted(script));
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream cmdline_in(dir / "gui_cmdline");
+  const std::string cmdline(std::istreambuf_iterator<char>(cmdline_in), {});
+  EXPECT_NE(cmdline.find(" --delay 1"), std::string::npos) << cmdline;
+  EXPECT_NE(cmdline.find(" --start"), std::string::npos) << cmdline;
+  EXPECT_EQ(cmdline.find("--quit-on-end"), std::string::npos) << cmdline;
+  EXPECT_TRUE(std::filesystem::exists(dir / "waiting")) << "crossplan returned before the window";
+  std::ifstream status_in(dir / "status");
+  int status = -1;
+  status_in >> status;
+  EXPECT_EQ(status, 0);
+  EXPECT_EQ(read_json(dir / "run" / "summary.json")["outcome"], "goal");
+  std::ifstream err_in(dir / "err");
+  const std::string err(std::istreambuf_iterator<char>(err_in), {});
+  EXPECT_NE(err.find("close the window to return"), std::string::npos) << err;
+}
+
 }  // namespace
 }  // namespace crossplan::app::testing
