@@ -57,6 +57,10 @@ sumo::WorldOptions world_options(const ScenarioSpec& spec, const RunConfig& conf
 
 // The shortest default handover distance (m; issue 9: derived from the tracking range, >= 60 m).
 constexpr double kMinHandoverM = 60.0;
+// The longest SUMO's driver may take from the ego's departure to the handover (simulated s; then
+// the outcome is timeout). end_s counts from the handover: in Bologna, Pepoli_3_351 needs more
+// than the default 60 s in the queues before its junction.
+constexpr double kMaxApproachS = 600.0;
 
 // With --continue: SUMO's driver drives the ego on until it leaves or the scenario ends.
 void drive_on(sumo::World& world, const std::string& ego) {
@@ -121,14 +125,18 @@ Approached approach_area(sumo::World& world, const ScenarioSpec& spec, const Run
   // Phase 1: the scenario runs until the ego departs; its route comes from SUMO.
   const sumo::VehicleSnapshot departed = wait_for_departure(world, spec.ego, context);
   Approached a;
-  a.end_time_s = world.time_s() + spec.end_s;
+  // SUMO's driver gets kMaxApproachS (or until the scenario's end) to reach the handover.
+  const std::optional<double> scenario_end_s = world.end_time_s();
+  const double approach_limit_s =
+      std::min(world.time_s() + kMaxApproachS, scenario_end_s.value_or(1e300));
   a.area = build_area(net, spec.junctions, spec.ego, world.route_edges(spec.ego), config, context,
                       departed.lane_id);
   world.set_view(a.area.centre_m, a.area.radius_m + a.area.tracking_range_m);
   // Phase 2: SUMO's driver brings the ego to the handover distance.
   const double handover_m =
       config.handover_m.value_or(std::max(kMinHandoverM, a.area.tracking_range_m));
-  a.approach = drive_to_handover(world, a.area, spec.ego, handover_m, a.end_time_s);
+  a.approach = drive_to_handover(world, a.area, spec.ego, handover_m, approach_limit_s);
+  a.end_time_s = world.time_s() + spec.end_s;  // end_s counts from the handover
   return a;
 }
 

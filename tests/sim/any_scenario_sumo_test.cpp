@@ -1,5 +1,5 @@
 // `crossplan run --sumocfg FILE --ego ID` on scenarios without a scenario.ini (issue 9): egos from
-// <flow> and <trip>, gzipped nets, end_s counted from the ego's departure, and the errors when
+// <flow> and <trip>, gzipped nets, end_s counted from the handover, and the errors when
 // the ego or its area cannot be found. The scenarios are the bundled threeway and roundabout
 // nets with route files written here.
 #include <gtest/gtest.h>
@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "sim/support/run_binary.hpp"
@@ -77,8 +78,8 @@ std::pair<std::string, std::string> ego_path_edges(const fs::path& out) {
   return {};
 }
 
-TEST(AnyScenario, FlowVehicleIsTheEgoAndEndCountsFromItsDeparture) {
-  // f.0 departs at 100 s, f.1 at 130 s; the sumocfg has no end, end_s (60 s) counts from 130 s.
+TEST(AnyScenario, FlowVehicleIsTheEgo) {
+  // f.0 departs at 100 s, f.1 at 130 s; the sumocfg has no end.
   const auto cfg = write_scenario(
       "flow", threeway_net(),
       R"(<flow id="f" type="ego_car" begin="100" end="160" period="30" from="S_in" to="E_out"
@@ -265,6 +266,113 @@ TEST(Replay, UnknownTrafficModeIsNamed) {
   const auto cfg = write_scenario("replay_bad_mode", threeway_net(), replay_routes(false));
   expect_error(run_sumocfg(cfg, "e", {"--traffic", "recorded"}).process,
                "--traffic 'recorded': expected interactive or replay");
+}
+
+// The bundled signal_approach scenario copied to a temporary directory, its scenario.ini's
+// end_s replaced.
+fs::path signal_approach_copy(const std::string& name, const std::string& end_s) {
+  const fs::path dir = fresh_dir(name) / "signal_approach";
+  fs::copy(scenario_dir("signal_approach"), dir, fs::copy_options::recursive);
+  std::ofstream(dir / "scenario.ini")
+      << "[scenario]\nsumocfg = signal_approach.sumocfg\nego = ego\nend_s = " << end_s << "\n";
+  return dir;
+}
+
+SumocfgRun run_scenario(const fs::path& dir, std::vector<std::string> extra = {}) {
+  SumocfgRun run;
+  run.out = dir.parent_path() / "out";
+  std::vector<std::string> args = {
+      "run", dir.string(), "--out", run.out.string(), "--quiet", "--set", "planner.episodes=200"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  run.process = run_crossplan(args);
+  if (run.process.exit_status == 0) {
+    run.summary = read_json(run.out / "summary.json");
+  }
+  return run;
+}
+
+TEST(Handover, BehindATrafficLightSumoDrivesAndCrossplanTakesOverWithinHandoverM) {
+  // The ego departs 420 m before C at 13.89 m/s; free, SUMO's driver would be 70 m before C at
+  // about 25 s, but the light 220 m before C is red until 40 s.
+  const SumocfgRun run =
+      run_scenario(signal_approach_copy("handover_light", "60"), {"--set", "run.handover_m=70"});
+  ASSERT_EQ(run.process.exit_status, 0) << run.process.err;
+  EXPECT_EQ(run.summary["outcome"], "goal") << run.summary.dump();
+  EXPECT_GT(run.summary["handover_time_s"].get<double>(), 40.0);  // it waited for green
+  // The first planning step: the ego's front within 70 m of the entry (C's stop line, where the
+  // ego path's entry lane ends), at most one SUMO step (13.89 m/s * 0.1 s) closer (and 1 m for
+  // the spacing of paths.json's points).
+  const auto paths = read_json(run.out / "paths.json");
+  double entry_y = 0.0;
+  for (const auto& path : paths["paths"]) {
+    if (path["id"] == paths["ego_path"]) {
+      const auto& points = path["points"];
+      const auto index = static_cast<std::size_t>(std::lround(path["area_entry_m"].get<double>()));
+      entry_y = points.at(std::min(index, points.size() - 1))[1].get<double>();
+    }
+  }
+  const auto rows = read_csv(run.out / "trajectory.csv");
+  ASSERT_FALSE(rows.empty());
+  ASSERT_EQ(rows.front().at("id"), "ego");
+  const double front_y = std::stod(rows.front().at("y_m")) + 2.5;  // centre + half its length
+  EXPECT_LE(entry_y - front_y, 70.0 + 1e-6);
+  EXPECT_GE(entry_y - front_y, 70.0 - 1.39 - 1.0);
+}
+
+TEST(Handover, EndCountsFromTheHandover) {
+  // The handover comes about 48 s after the ego's departure; 40 s from there are enough for the
+  // goal (about 25 s); counted from the departure, the run would time out before the handover.
+  const SumocfgRun run = run_scenario(signal_approach_copy("end_from_handover", "40"));
+  ASSERT_EQ(run.process.exit_status, 0) << run.process.err;
+  EXPECT_EQ(run.summary["outcome"], "goal") << run.summary.dump();
+  EXPECT_GT(run.summary["handover_time_s"].get<double>(), 40.0);
+}
+
+TEST(Outputs, TrajectoryHoldsOnlyTheEgoAndTheVehiclesInTrackingRange) {
+  // "parked" stands 410 m before C all the time; the paths reach out as far as the tracking
+  // range, so no other vehicle's row may lie farther from C than their farthest point.
+  const SumocfgRun run = run_scenario(signal_approach_copy("trajectory_view", "60"));
+  ASSERT_EQ(run.process.exit_status, 0) << run.process.err;
+  double reach_m = 0.0;
+  const auto paths = read_json(run.out / "paths.json");
+  for (const auto& path : paths["paths"]) {
+    for (const auto& point : path["points"]) {
+      reach_m = std::max(reach_m, std::hypot(point[0].get<double>(), point[1].get<double>()));
+    }
+  }
+  ASSERT_LT(reach_m + 5.0, 410.0);
+  std::set<std::string> others;
+  for (const auto& row : read_csv(run.out / "trajectory.csv")) {
+    if (row.at("role") == "ego") {
+      continue;
+    }
+    others.insert(row.at("id"));
+    EXPECT_LE(std::hypot(std::stod(row.at("x_m")), std::stod(row.at("y_m"))), reach_m + 5.0)
+        << row.at("id") << " at " << row.at("time_s");
+  }
+  EXPECT_EQ(others.count("parked"), 0u);
+  EXPECT_GE(others.size(), 2u);  // the cars from the west are there
+}
+
+TEST(Outcomes, EgoStuckAfterStandingForStuckS) {
+  // An ego that can only brake stops about 3 s after the handover (8 m/s at -3 m/s²) with nothing
+  // ahead: ego_stuck run.stuck_s = 5 s later, long before end_s (60 s).
+  const auto cfg = write_scenario(
+      "stuck", threeway_net(),
+      R"(<vehicle id="e" type="ego_car" depart="0" departPos="20" departSpeed="8"><route edges="S_in E_out"/></vehicle>)");
+  const SumocfgRun run =
+      run_sumocfg(cfg, "e", {"--set", "model.actions_mps2=-3", "--set", "run.stuck_s=5"});
+  ASSERT_EQ(run.process.exit_status, 0) << run.process.err;
+  EXPECT_EQ(run.summary["outcome"], "ego_stuck") << run.summary.dump();
+  const auto rows = read_csv(run.out / "trajectory.csv");
+  const double controlled_s =
+      std::stod(rows.back().at("time_s")) - std::stod(rows.front().at("time_s"));
+  EXPECT_NEAR(controlled_s, 8.0 / 3.0 + 5.0, 1.0);
+  // With a longer run.stuck_s the same ego times out instead.
+  const SumocfgRun patient = run_sumocfg(
+      cfg, "e", {"--set", "model.actions_mps2=-3", "--set", "run.stuck_s=100", "--overwrite"});
+  ASSERT_EQ(patient.process.exit_status, 0) << patient.process.err;
+  EXPECT_EQ(patient.summary["outcome"], "timeout") << patient.summary.dump();
 }
 
 }  // namespace

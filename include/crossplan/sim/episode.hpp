@@ -3,13 +3,20 @@
 //   1. SUMO loads the scenario and runs it until the ego departs (any <vehicle>, <flow> vehicle
 //      "f.N" or <trip>); the ego's route is read from SUMO then, and the area is the named
 //      junctions or the first junction/roundabout on that route where it must yield to vehicles.
-//   2. SUMO's own driver drives the ego until it is within run.handover_m of the area's entry.
+//   2. SUMO's own driver drives the ego until it is within run.handover_m of the area's entry
+//      (at most 600 s after its departure, and not past the scenario's end: else timeout).
 //   3. crossplan takes over its longitudinal control (control_phase.hpp: planning period, crash
-//      checks, outcomes goal, crash, ego_lost, ego_stuck, timeout; end_s counts from the ego's
-//      departure; interrupted: SIGINT/SIGTERM under an InterruptScope, see interrupt.hpp).
+//      checks, outcomes goal, crash, ego_lost, ego_stuck, timeout; end_s counts from the
+//      handover; interrupted: SIGINT/SIGTERM under an InterruptScope, see interrupt.hpp).
 //   4. After the goal SUMO's driver takes it back; the run ends (RunOptions::continue_after_goal:
 //      SUMO drives on to the end of the scenario first).
 // Time to goal counts from the handover. Outputs in options.out_dir: see run_output.hpp.
+// Traffic replay (ScenarioSpec::traffic, issue 9 § Traffic modes): phases 1-2 run first with
+// SUMO driving the ego on to the run's end time, recording the others near the area (replay.hpp);
+// the recording is cached in RunOptions::replay_cache_dir (default: <out_dir>/../replay_cache) as
+// <ego>-seed<S>-<key>.csv, the key a digest of the sumocfg, net and route files, the ego, the seed,
+// SUMO's extra options and the scenario/run/model settings (and planner.dt_s, planner.horizon).
+// Then the run proper, the others replayed exactly (moveToXY, speed mode 32): they ignore the ego.
 // SUMO closing the connection (sumo::ConnectionLost, libtraci) in any phase ends the run with
 // outcome sumo_closed and the results so far (reached_goal stays true if the goal came first).
 

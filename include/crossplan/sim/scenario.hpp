@@ -6,7 +6,7 @@
 //   junctions      comma-separated area junction ids; empty/absent = road::default_area on the
 //                  ego route
 //   ego_speed_mps  the ego's start speed for bench-world (a run takes the ego at its speed)
-//   end_s          simulated time limit after the ego's departure (default 60)
+//   end_s          simulated time limit after the handover to crossplan (default 60)
 //   traffic        interactive (default: SUMO's drivers react to the ego) or replay (the others
 //                  replay the unmodified scenario's trajectories and ignore the ego; episode.hpp)
 // Any other section ([planner], [model], ...): keys kept verbatim as "section.key" = value.
