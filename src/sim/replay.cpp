@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <unordered_map>
 #include <unordered_set>
 #include <utility>
 
@@ -16,8 +17,8 @@
 namespace crossplan::sim {
 namespace {
 
-constexpr const char* kMagic = "# crossplan replay recording v1";
-constexpr const char* kHeader = "time_s,id,x_m,y_m,heading_rad,speed_mps,event";
+constexpr const char* kMagic = "# crossplan replay recording v2";
+constexpr const char* kHeader = "time_s,id,x_m,y_m,heading_rad,speed_mps,lane,event";
 
 // Splits a CSV row (no quoting: SUMO ids hold no commas in our scenarios; checked on write).
 std::vector<std::string> fields_of(const std::string& line) {
@@ -39,7 +40,7 @@ RecordedStep record_step(const sumo::World& world, const std::string& ego,
   step.time_s = world.time_s();
   for (const auto& v : world.vehicles()) {
     if (v.id != ego) {
-      step.vehicles.push_back({v.id, v.centre_m, v.heading_rad, v.speed_mps});
+      step.vehicles.push_back({v.id, v.centre_m, v.heading_rad, v.speed_mps, v.lane_id});
     }
   }
   for (const auto& id : world.arrived()) {
@@ -98,6 +99,7 @@ std::string recording_key(const std::vector<std::string>& parts) {
       hash = (hash ^ c) * 0x100000001b3ULL;
     }
   };
+  mix(kMagic);  // another format version is another key
   for (const auto& part : parts) {
     mix(std::to_string(part.size()) + ":");
     mix(part);
@@ -117,16 +119,18 @@ void write_recording(const std::filesystem::path& path, const Recording& recordi
   for (const auto& step : recording.steps) {
     const std::string t = format_double(step.time_s);
     for (const auto& v : step.vehicles) {
-      CROSSPLAN_ASSERT(v.id.find(',') == std::string::npos, "vehicle id with a comma");
+      CROSSPLAN_ASSERT(
+          v.id.find(',') == std::string::npos && v.lane_id.find(',') == std::string::npos,
+          "vehicle or lane id with a comma");
       out << t << ',' << v.id << ',' << format_double(v.centre_m.x()) << ','
           << format_double(v.centre_m.y()) << ',' << format_double(v.heading_rad) << ','
-          << format_double(v.speed_mps) << ",\n";
+          << format_double(v.speed_mps) << ',' << v.lane_id << ",\n";
     }
     for (const auto& id : step.arrived) {
-      out << t << ',' << id << ",,,,,arrived\n";
+      out << t << ',' << id << ",,,,,,arrived\n";
     }
     if (step.vehicles.empty() && step.arrived.empty()) {
-      out << t << ",,,,,,empty\n";  // keeps one step per SUMO step
+      out << t << ",,,,,,,empty\n";  // keeps one step per SUMO step
     }
   }
   std::filesystem::create_directories(path.parent_path());
@@ -167,20 +171,20 @@ Recording read_recording(const std::filesystem::path& path) {
       continue;
     }
     const auto f = fields_of(line);
-    if (f.size() != 7) {
-      fail("expected 7 fields");
+    if (f.size() != 8) {
+      fail("expected 8 fields");
     }
     const double t = number(f[0]);
     if (recording.steps.empty() || std::abs(recording.steps.back().time_s - t) > 1e-9) {
       recording.steps.push_back(RecordedStep{t, {}, {}});
     }
-    if (f[6] == "arrived") {
+    if (f[7] == "arrived") {
       recording.steps.back().arrived.push_back(f[1]);
-    } else if (f[6].empty()) {
+    } else if (f[7].empty()) {
       recording.steps.back().vehicles.push_back(RecordedVehicle{
-          f[1], core::Vec2(number(f[2]), number(f[3])), number(f[4]), number(f[5])});
-    } else if (f[6] != "empty") {
-      fail("unknown event '" + f[6] + "'");
+          f[1], core::Vec2(number(f[2]), number(f[3])), number(f[4]), number(f[5]), f[6]});
+    } else if (f[7] != "empty") {
+      fail("unknown event '" + f[7] + "'");
     }
   }
   return recording;
@@ -204,19 +208,40 @@ void ReplayWorld::step() {
 }
 
 void ReplayWorld::apply(const RecordedStep& next) {
-  std::set<std::string> now;
+  // The recorded poses now (before the step); none at the handover, where both runs are the same.
+  std::unordered_map<std::string, const RecordedVehicle*> before;
+  const RecordedStep* now = recording_.at(inner_.time_s(), inner_.step_length_s());
+  if (now) {
+    for (const auto& v : now->vehicles) {
+      before.emplace(v.id, &v);
+    }
+  }
+  std::set<std::string> replaying;
   for (const auto& v : next.vehicles) {
     // Only vehicles in the net: one the recording has first after this step is inserted by SUMO
     // itself in it (a <flow>'s vehicle does not even exist before); measure() counts it missing
     // if it is not there after the step.
-    if (v.id != ego_ && inner_.vehicle(v.id)) {
-      inner_.place(v.id, v.centre_m, v.heading_rad, v.speed_mps);
-      now.insert(v.id);
-      replayed_.insert(v.id);
+    const auto actual = v.id == ego_ ? std::nullopt : inner_.vehicle(v.id);
+    if (!actual) {
+      continue;
     }
+    const auto it = before.find(v.id);
+    const RecordedVehicle* was = it == before.end() ? nullptr : it->second;
+    // Not recorded now but in the net (SUMO inserted it earlier than in the recording): off track.
+    const bool inserted_early = now && !was;
+    if (!inserted_early && on_track(*actual, was, v)) {
+      // SUMO's own move at the recorded speed (speed mode 32, ballistic) is the recorded move.
+      inner_.take_control(v.id, sumo::World::LaneChanges::kNone);
+      inner_.set_speed(v.id, v.speed_mps);
+    } else {
+      inner_.place(v.id, v.centre_m, v.heading_rad, v.speed_mps, v.lane_id);
+      ++placements_;
+    }
+    replaying.insert(v.id);
+    replayed_.insert(v.id);
   }
   for (const auto& id : placed_) {
-    if (now.count(id) > 0 || !inner_.vehicle(id)) {
+    if (replaying.count(id) > 0 || !inner_.vehicle(id)) {
       continue;
     }
     if (std::find(next.arrived.begin(), next.arrived.end(), id) != next.arrived.end()) {
@@ -225,7 +250,25 @@ void ReplayWorld::apply(const RecordedStep& next) {
       inner_.release_control(id);  // it left the view: SUMO's driver again
     }
   }
-  placed_ = std::move(now);
+  placed_ = std::move(replaying);
+}
+
+bool ReplayWorld::on_track(const sumo::VehicleSnapshot& actual, const RecordedVehicle* was,
+                           const RecordedVehicle& next) {
+  constexpr double kOnTrackM = 1e-4;
+  if (was &&
+      ((actual.centre_m - was->centre_m).norm() > kOnTrackM || actual.lane_id != was->lane_id)) {
+    return false;  // the vehicle is off its recorded pose (or lane)
+  }
+  // The recording changes its lane within an edge (internal edges too), or moves it onto another
+  // normal lane (the next edge, whose lane SUMO might choose otherwise): placed. Into a
+  // junction, SUMO follows the link of the lane it is on, as in the recording.
+  auto edge = [](const std::string& lane) { return lane.substr(0, lane.rfind('_')); };
+  if (actual.lane_id == next.lane_id) {
+    return true;
+  }
+  const bool internal = !next.lane_id.empty() && next.lane_id[0] == ':';
+  return internal && edge(actual.lane_id) != edge(next.lane_id);
 }
 
 void ReplayWorld::measure(const RecordedStep& expected) {
@@ -237,6 +280,9 @@ void ReplayWorld::measure(const RecordedStep& expected) {
     if (!actual) {
       ++missing_;
       continue;
+    }
+    if (placed_.count(v.id) == 0) {
+      continue;  // inserted by SUMO in this step (its insertion may react to the ego)
     }
     max_error_m_ = std::max(max_error_m_, (actual->centre_m - v.centre_m).norm());
   }

@@ -3,13 +3,18 @@
 //   1. record_traffic: in the unmodified scenario (SUMO's own driver drives the ego), from the
 //      handover on, every SUMO step records the other vehicles in the World's view (the area and
 //      its tracking range): centre, heading, speed; and which of them arrived (left the net).
-//   2. ReplayWorld: the rerun with the ego planned. Before each step it puts every vehicle the
-//      recording has after that step exactly there (World::place: moveToXY keepRoute 2, speed
-//      mode 32), so the others ignore the ego; a recorded vehicle that arrived is removed, one
-//      that left the view is given back to SUMO's driver. Only vehicles in the net are placed: in
-//      the step where the recording first has a vehicle, SUMO inserts it itself, as it did then.
-//      Before the handover it only steps: both runs are the same SUMO run (same seed, same calls)
-//      up to there.
+//   2. ReplayWorld: the rerun with the ego planned. Before each step it makes every vehicle the
+//      recording has after that step end the step exactly there, so the others ignore the ego:
+//      a vehicle on its recorded pose and lane drives the step at its recorded speed (speed mode
+//      32: SUMO's ballistic move along its route is then the recorded move); one off it, or one
+//      the recording moves to another lane of its edge or onto the next normal edge, is put there
+//      (World::place: moveToXY keepRoute 2, the recorded lane as hint). moveToXY on every vehicle
+//      every step aborts SUMO 1.15 in Bologna (an assertion in MSVehicle::getBackPositionOnLane
+//      when a vehicle placed on a junction's internal lane is a leader). A recorded vehicle that
+//      arrived is removed, one that left the view is given back to SUMO's driver. Only vehicles in
+//      the net are placed: in the step where the recording first has a vehicle, SUMO inserts it
+//      itself, as it did then. Before the handover it only steps: both runs are the same SUMO run
+//      (same seed, same calls) up to there.
 // A recording is a CSV file (write_recording/read_recording), cached under a key of everything
 // it depends on (recording_key).
 
@@ -32,6 +37,7 @@ struct RecordedVehicle {
   core::Vec2 centre_m = core::Vec2::Zero();  // world frame, box centre
   double heading_rad = 0.0;                  // math: CCW from +x
   double speed_mps = 0.0;
+  std::string lane_id;  // SUMO's lane (may be internal)
 };
 
 // The others after one SUMO step.
@@ -62,7 +68,7 @@ Recording record_traffic(sumo::World& world, const std::string& ego, double end_
 std::string recording_key(const std::vector<std::string>& parts);
 
 // Text form: '#' header lines (key, handover_s, sumo_goal_s), then one row per vehicle and step:
-// time_s,id,x_m,y_m,heading_rad,speed_mps,event (event "arrived": no pose). Numbers round-trip
+// time_s,id,x_m,y_m,heading_rad,speed_mps,lane,event (event "arrived": no pose). Numbers round-trip
 // exactly. write_recording writes atomically; read_recording throws core::Error naming the file
 // and line when it is malformed.
 void write_recording(const std::filesystem::path& path, const Recording& recording);
@@ -76,12 +82,15 @@ class ReplayWorld final : public sumo::World {
 
   void step() override;
 
-  // Fidelity: the largest distance (m) between a recorded vehicle's centre after a step and its
-  // recorded one; how many (vehicle, step) pairs were recorded but not in the net (e.g. a flow
-  // vehicle whose insertion the ego delayed); how many vehicles were placed.
+  // Fidelity: the largest distance (m) between a replayed vehicle's centre after a step and its
+  // recorded one (not counting the step of its insertion: SUMO inserts it, possibly reacting to
+  // the ego, e.g. slower behind it; the next step puts it on its recorded pose); how many
+  // (vehicle, step) pairs were recorded but not in the net (e.g. a flow vehicle whose insertion
+  // the ego delayed); how many vehicles were replayed.
   double max_error_m() const { return max_error_m_; }
   int missing() const { return missing_; }
   int replayed_vehicles() const { return static_cast<int>(replayed_.size()); }
+  int placements() const { return placements_; }  // moveToXY calls
 
   void start(const sumo::WorldOptions& options) override { inner_.start(options); }
   double time_s() const override { return inner_.time_s(); }
@@ -116,9 +125,9 @@ class ReplayWorld final : public sumo::World {
   double acceleration_mps2(const std::string& id) const override {
     return inner_.acceleration_mps2(id);
   }
-  void place(const std::string& id, core::Vec2 centre_m, double heading_rad,
-             double speed_mps) override {
-    inner_.place(id, centre_m, heading_rad, speed_mps);
+  void place(const std::string& id, core::Vec2 centre_m, double heading_rad, double speed_mps,
+             const std::string& lane_id) override {
+    inner_.place(id, centre_m, heading_rad, speed_mps, lane_id);
   }
   void remove(const std::string& id) override { inner_.remove(id); }
   bool can_draw() const override { return inner_.can_draw(); }
@@ -137,15 +146,22 @@ class ReplayWorld final : public sumo::World {
  private:
   // Puts the vehicles of `next` in place; hands back or removes those it no longer has.
   void apply(const RecordedStep& next);
+  // Whether SUMO's own move of the vehicle (at the recorded speed) gives the recorded pose `next`:
+  // it is on its recorded pose `was` (nullptr: not recorded before, as inserted) and lane, and
+  // the recording keeps it on its lane or moves it into a junction (onto an internal lane of
+  // another edge).
+  static bool on_track(const sumo::VehicleSnapshot& actual, const RecordedVehicle* was,
+                       const RecordedVehicle& next);
   void measure(const RecordedStep& expected);
 
   sumo::World& inner_;
   const Recording& recording_;
   std::string ego_;
-  std::set<std::string> placed_;    // placed for the coming step
+  std::set<std::string> placed_;    // replayed in the coming step
   std::set<std::string> replayed_;  // ever placed
   double max_error_m_ = 0.0;
   int missing_ = 0;
+  int placements_ = 0;
 };
 
 }  // namespace crossplan::sim

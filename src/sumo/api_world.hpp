@@ -331,8 +331,8 @@ class ApiWorld final : public World {
     });
   }
 
-  void place(const std::string& id, core::Vec2 centre_m, double heading_rad,
-             double speed_mps) override {
+  void place(const std::string& id, core::Vec2 centre_m, double heading_rad, double speed_mps,
+             const std::string& lane_id) override {
     require_vehicle("place", id);
     if (!centre_m.allFinite() || !std::isfinite(heading_rad) || !std::isfinite(speed_mps) ||
         speed_mps < 0.0) {
@@ -348,7 +348,13 @@ class ApiWorld final : public World {
       const double length = Vehicle::getLength(id);
       const core::Vec2 front = front_from_centre(centre_m, heading_rad, length);
       Vehicle::setSpeed(id, speed_mps);
-      Vehicle::moveToXY(id, "", -1, front.x(), front.y(), sumo_angle_from_heading(heading_rad), 2);
+      // The recorded lane as the hint ("edge_index"; internal lanes ":J_k_i" too), so that SUMO
+      // does not match the pose onto a crossing lane of a junction.
+      const std::size_t sep = lane_id.rfind('_');
+      const bool hint = sep != std::string::npos && sep + 1 < lane_id.size();
+      Vehicle::moveToXY(id, hint ? lane_id.substr(0, sep) : "",
+                        hint ? std::stoi(lane_id.substr(sep + 1)) : -1, front.x(), front.y(),
+                        sumo_angle_from_heading(heading_rad), 2);  // exact
     });
   }
 

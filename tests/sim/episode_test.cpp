@@ -109,7 +109,7 @@ class ScriptedWorld : public sumo::World {
     commanded.push_back(speed_mps);
   }
   double acceleration_mps2(const std::string&) const override { return 0.0; }
-  void place(const std::string&, core::Vec2, double, double) override {}
+  void place(const std::string&, core::Vec2, double, double, const std::string&) override {}
   void remove(const std::string&) override {}
   void close() override { closed = true; }
 

@@ -140,12 +140,14 @@ class World {
   virtual double acceleration_mps2(const std::string& id) const = 0;
 
   // Replay (issue 9 § Traffic modes; SUMO notes §1f). Puts the vehicle exactly at the pose at
-  // the end of the next step (moveToXY with keepRoute 2, applied after SUMO's own movement), its
-  // speed set to speed_mps. The first call takes its control like take_control (speed mode 32,
-  // lane-change mode 0; release_control hands it back). Throws core::Error naming the id when the
-  // vehicle is not in the net.
+  // the end of the next step (moveToXY with keepRoute 2: exact; applied after SUMO's own
+  // movement), its
+  // speed set to speed_mps, on lane_id (SUMO's lane id the pose is on, as VehicleSnapshot has
+  // it; "" = let SUMO match it). The first call takes its control like take_control (speed mode
+  // 32, lane-change mode 0; release_control hands it back). Throws core::Error naming the id when
+  // the vehicle is not in the net.
   virtual void place(const std::string& id, core::Vec2 centre_m, double heading_rad,
-                     double speed_mps) = 0;
+                     double speed_mps, const std::string& lane_id) = 0;
   // Removes the vehicle from the simulation (it is listed in arrived() after the next step).
   virtual void remove(const std::string& id) = 0;
 
