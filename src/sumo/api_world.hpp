@@ -5,7 +5,7 @@
 // that includes its SUMO header and then this one, with an Api struct naming the namespace's
 // classes:
 //   struct Api { using Simulation = ...; using Vehicle = ...; using Junction = ...;
-//                using Polygon = ...; using POI = ...;
+//                using Polygon = ...; using POI = ...; using GUI = ...;
 //                static constexpr bool kRemote = ...; static constexpr const char* kName; };
 // Embedded (kRemote = false): Simulation::load in this process, plain getters (function calls).
 // Remote (kRemote = true): starts a SUMO binary and connects to it under its own label; every
@@ -17,6 +17,7 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <thread>
@@ -174,7 +175,14 @@ class ApiWorld final : public World {
                             ", or --set run.sumo_step_s=" + format_number(step_length_s_) + ")");
         }
         if constexpr (kRemote) {
-          has_gui_ = Simulation::hasGUI();
+          // A SUMO we start is sumo-gui by its name. Asking a headless SUMO (hasGUI: a GUI
+          // command) makes it print "Error: ... GUI is not running" on its stderr, so only an
+          // attached SUMO is asked.
+          has_gui_ = attached_ ? Simulation::hasGUI()
+                               : std::filesystem::path(options.sumo_binary)
+                                         .filename()
+                                         .string()
+                                         .find("sumo-gui") != std::string::npos;
           const std::vector<std::string> junctions = Junction::getIDList();
           if (junctions.empty()) {
             throw core::Error("the net has no junction");
@@ -442,6 +450,24 @@ class ApiWorld final : public World {
     drawings_.clear();
   }
 
+  void show_area(core::Vec2 min_m, core::Vec2 max_m) override {
+    if (can_draw()) {
+      call("show_area", [&] {
+        activate();
+        Api::GUI::setBoundary(kView, min_m.x(), min_m.y(), max_m.x(), max_m.y());
+      });
+    }
+  }
+
+  void screenshot(const std::filesystem::path& png) override {
+    if (can_draw()) {
+      call("screenshot '" + png.string() + "'", [&] {
+        activate();
+        Api::GUI::screenshot(kView, png.string());
+      });
+    }
+  }
+
   void close() override {
     erase_drawings();  // a sumo-gui window may stay open after the run; leave it clean
     const bool was_running = running_ && !lost_;
@@ -571,6 +597,8 @@ class ApiWorld final : public World {
     VehicleSnapshot snapshot;
     double acceleration_mps2 = 0.0;
   };
+
+  static constexpr const char* kView = "View #0";  // sumo-gui's first (main) view
 
   inline static const std::vector<int> kSnapshotVariables = {
       libsumo::VAR_POSITION,     libsumo::VAR_ANGLE, libsumo::VAR_SPEED,

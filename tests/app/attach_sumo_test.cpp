@@ -89,6 +89,8 @@ TEST(Attach, TwoClientsCoSimulateAndBothFinish) {
   // The script stepped on alone after crossplan left (SUMO was not closed under it), to the
   // scenario's end (60 s) or its last vehicle.
   EXPECT_GT(c.report["last_time_s"].get<double>(), last_row_s + 1.0);
+  // A headless SUMO gets no drawings.
+  EXPECT_EQ(c.report["most_drawings"], 0);
 }
 
 // SUMO killed mid-run (in each phase): outcome sumo_closed, exit 0, the files of the steps done.
@@ -131,6 +133,23 @@ TEST(Attach, SumoKilledAfterTheGoal) {
   const nlohmann::json s = killed_run("killed_after", "roundabout", 40.0, "--continue");
   EXPECT_EQ(s["reached_goal"], true);
   EXPECT_FALSE(s["time_to_goal_s"].is_null());
+}
+
+TEST(Attach, BenchWorldTimesTheSecondClient) {
+  const auto dir = fresh_dir("attach_bench");
+  const auto scenario = source_dir() / "sumo_scenarios" / "roundabout";
+  const CommandResult r = run_command(
+      "/usr/bin/python3 tests/app/data/cosim_client.py --idle --command bench-world --crossplan " +
+      quoted(crossplan_binary()) + " --sumocfg " +
+      quoted((scenario / "roundabout.sumocfg").string()) + " --end 5 --report " +
+      quoted((dir / "report.json").string()) + " --log-dir " + quoted((dir / "log").string()) +
+      " -- " + quoted(scenario.string()) + " --seconds 5");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(read_json(dir / "report.json")["crossplan_status"], 0);
+  std::ifstream in(dir / "log" / "out");
+  const std::string out(std::istreambuf_iterator<char>(in), {});
+  EXPECT_NE(out.find("\nattached "), std::string::npos) << out;
+  EXPECT_EQ(out.find("libsumo"), std::string::npos) << out;
 }
 
 int unused_port() {
