@@ -8,7 +8,7 @@
 //                  ego route
 //   ego_speed_mps  the ego's start speed for bench-world (a run takes the ego at its speed),
 //                  in [0, kMaxEgoSpeedMps]
-//   end_s          simulated time limit after the ego's departure (default 60), in
+//   end_s          simulated time limit after the handover to crossplan (default 60), in
 //                  [kMinEndS, kMaxEndS]
 //   traffic        interactive (default: SUMO's drivers react to the ego) or replay (the others
 //                  replay the unmodified scenario's trajectories and ignore the ego; episode.hpp)
