@@ -34,6 +34,9 @@ constexpr int kSeedsPerNet = 2;    // CROSSPLAN_GENERATED_SEEDS overrides
 // braking. Used only while summary.json has no foe_emergency_brakes (issue 8 item 7).
 constexpr double kGeneratedDecelMps2 = 4.5;
 constexpr double kMaxTimeRatio = 2.0;
+// Every run compares at the lateral comfort of netconvert's turn speeds (which SUMO's own driver
+// follows), not Table 1's 0.5 m/s² (the default stays Table 1's).
+constexpr const char* kComparisonSetting = "model.a_lat_max_mps2=5.5";
 
 const std::vector<JunctionLayout>& layouts() {
   static const std::vector<JunctionLayout> all = {
@@ -95,8 +98,9 @@ std::vector<std::string> settings_from_env() {
 JunctionRun run_one(const JunctionLayout& layout, int net, int seed, const fs::path& scenario,
                     const fs::path& out) {
   JunctionRun run{layout, net, seed, {}, {}, {}};
-  std::vector<std::string> args = {"run",   scenario.string(), "--seed", std::to_string(seed),
-                                   "--out", out.string(),      "--quiet"};
+  std::vector<std::string> args = {
+      "run",        scenario.string(), "--seed", std::to_string(seed), "--out",
+      out.string(), "--quiet",         "--set",  kComparisonSetting};
   const auto extra = settings_from_env();
   args.insert(args.end(), extra.begin(), extra.end());
   run.process = run_crossplan(args);
@@ -251,11 +255,12 @@ void check(const std::vector<JunctionRun>& runs, const Property& property) {
   }
 }
 
-// Which properties fail the test: on main as of 2026-12-15 22:15 UTC each of them fails in some
-// runs (see /work/notes/findings.md, issue 8), so none is enforced yet; each is checked and its
-// failures are listed and counted in the output. Set a flag to true as soon as the property
-// holds on main.
-constexpr bool kEnforceNoCrash = false;
+// Which properties are enforced: those that hold over CI's 20 runs on main. As of 2026-12-17
+// 19:05 UTC (leader safety landed) no run crashes; 2 of 20 make a foe brake harder than its decel
+// (roundabout3 net 2 seed 2, roundabout5 net 1 seed 1), and 3 of 20 miss the goal (ego_stuck /
+// timeout on the ring: roundabout4 net 1 seed 2, roundabout5 net 1 seeds 1 and 2, where SUMO's
+// own driver takes 22-31 s), so those and the time ratio are checked and listed, not enforced.
+constexpr bool kEnforceNoCrash = true;
 constexpr bool kEnforceNoFoeEmergencyBrake = false;
 constexpr bool kEnforceGoal = false;
 constexpr bool kEnforceTimeRatio = false;
