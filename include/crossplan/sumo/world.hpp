@@ -41,6 +41,9 @@ struct CollisionReport {
   double time_s = 0.0;  // simulation time after the step in which it was registered
 };
 
+// SUMO's --seed is an int: the largest seed it takes.
+inline constexpr std::uint64_t kMaxSeed = 2147483647;
+
 // libtraci World only: attach to a SUMO that another program started with --remote-port PORT
 // --num-clients n (n >= 2 when that program steps it too) instead of starting one. That SUMO runs
 // with its own options: WorldOptions' sumocfg, seed, extra_args and sumo_binary are not used, and
@@ -55,7 +58,7 @@ struct TraciAttach {
 struct WorldOptions {
   std::filesystem::path sumocfg;  // the .sumocfg to load
   double step_length_s = 0.1;     // SUMO --step-length
-  std::uint64_t seed = 0;         // SUMO --seed, at most 2^31 - 1
+  std::uint64_t seed = 0;         // SUMO --seed, at most kMaxSeed
   // Appended after crossplan's own SUMO options (which they must not repeat: SUMO rejects an
   // option given twice).
   std::vector<std::string> extra_args;
@@ -140,12 +143,14 @@ class World {
   virtual double acceleration_mps2(const std::string& id) const = 0;
 
   // Replay (issue 9 § Traffic modes; SUMO notes §1f). Puts the vehicle exactly at the pose at
-  // the end of the next step (moveToXY with keepRoute 2, applied after SUMO's own movement), its
-  // speed set to speed_mps. The first call takes its control like take_control (speed mode 32,
-  // lane-change mode 0; release_control hands it back). Throws core::Error naming the id when the
-  // vehicle is not in the net.
+  // the end of the next step (moveToXY with keepRoute 2: exact; applied after SUMO's own
+  // movement), its
+  // speed set to speed_mps, on lane_id (SUMO's lane id the pose is on, as VehicleSnapshot has
+  // it; "" = let SUMO match it). The first call takes its control like take_control (speed mode
+  // 32, lane-change mode 0; release_control hands it back). Throws core::Error naming the id when
+  // the vehicle is not in the net.
   virtual void place(const std::string& id, core::Vec2 centre_m, double heading_rad,
-                     double speed_mps) = 0;
+                     double speed_mps, const std::string& lane_id) = 0;
   // Removes the vehicle from the simulation (it is listed in arrived() after the next step).
   virtual void remove(const std::string& id) = 0;
 
