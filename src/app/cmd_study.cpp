@@ -40,13 +40,13 @@ constexpr const char* kPaperTimesteps = "planner.dt_s=1,0.5,0.25";
 
 int run_study(const std::vector<std::string>& args) {
   po::options_description options("crossplan study paper SCENARIO_DIR --out DIR [options]");
-  std::string seeds = "50";
-  std::string jobs;
+  int seeds = 50;
+  int jobs = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   std::string out;
   std::vector<std::string> sets;
-  options.add_options()("help,h", "this help")("seeds", po::value(&seeds),
-                                               "seeds 1..N per configuration (default 50)")(
-      "jobs,j", po::value(&jobs), "runs at once (default: the number of cores)")(
+  options.add_options()("help,h", "this help")("seeds", number("seeds", seeds, 1, 1000000),
+                                               "seeds 1..N per configuration")(
+      "jobs,j", number("jobs", jobs, 1, 1024), "runs at once (default: the number of cores)")(
       "out", po::value(&out), "the study's directory: one sweep per parameter below it")(
       "set", po::value(&sets)->composing(), "a setting for every run, key=value; repeatable");
   po::options_description hidden;
@@ -55,10 +55,12 @@ int run_study(const std::vector<std::string>& args) {
   po::options_description all;
   all.add(options).add(hidden);
   po::positional_options_description order;
-  order.add("positional", 2);
+  order.add("positional", -1);
   po::variables_map vm;
   po::store(po::command_line_parser(args).options(all).positional(order).run(), vm);
-  po::notify(vm);
+  if (vm.count("help") == 0) {
+    po::notify(vm);
+  }
   if (vm.count("help")) {
     std::cout << options
               << "\nThe paper's study: N in {1,2,3,5,8}, c in {100,...,50000}, n_par in "
@@ -67,6 +69,9 @@ int run_study(const std::vector<std::string>& args) {
                  "summary.csv (crossplan "
                  "report); tools/plot_sweep DIR/<parameter> draws them.\n";
     return 0;
+  }
+  if (positional.size() > 2) {
+    throw core::Error("unexpected argument '" + positional[2] + "'");
   }
   if (positional.size() != 2 || positional[0] != "paper") {
     throw core::Error(
@@ -81,12 +86,10 @@ int run_study(const std::vector<std::string>& args) {
   if (!fs::is_directory(positional[1])) {
     throw core::Error("scenario " + positional[1] + ": not a directory");
   }
-  const int n = core::parse_int(seeds, "--seeds", 1, 1000000);
-  for (int s = 1; s <= n; ++s) {
+  for (int s = 1; s <= seeds; ++s) {
     base.seeds.push_back(static_cast<std::uint64_t>(s));
   }
-  base.jobs = jobs.empty() ? std::max(1, static_cast<int>(std::thread::hardware_concurrency()))
-                           : core::parse_int(jobs, "-j/--jobs", 1, 1024);
+  base.jobs = jobs;
   // One SUMO step for every Δt (0.25 s needs a step dividing it), so that the time steps are
   // compared in the same simulated traffic; a --set run.sumo_step_s=... replaces it.
   base.fixed_sets = {"run.sumo_step_s=0.05"};

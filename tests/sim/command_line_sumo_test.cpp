@@ -70,6 +70,8 @@ TEST(CommandLine, ExtraPositionalArgumentsAreRefusedByEveryCommand) {
   expect_usage_error({"bench-world", roundabout(), "extra"}, "'extra'");
   expect_usage_error({"sweep", roundabout(), "extra"}, "'extra'");
   expect_usage_error({"report", roundabout(), "extra"}, "'extra'");
+  expect_usage_error({"study", "paper", roundabout(), "extra"}, "'extra'");
+  expect_usage_error({"study", "paper", roundabout(), "--out", "x", "--seeds", "0"}, "--seeds");
 }
 
 TEST(CommandLine, HelpStillWorksWithRequiredOptions) {
