@@ -22,6 +22,30 @@ std::vector<std::string> split_words(const std::string& text) {
   return words;
 }
 
+// Net coordinates beyond this (m) are corrupt (even unshifted UTM stays below 1e7 m).
+constexpr double kMaxCoordinateM = 1e8;
+
+// Every junction's <request> rows cover its links: SUMO refuses a net where they do not, and a
+// missing bit would silently read as "no conflict". Throws core::Error naming junction and file.
+void check_requests(const Net& net) {
+  for (const Junction& junction : net.junctions) {
+    if (junction.requests.empty()) {
+      continue;
+    }
+    const std::size_t links = junction.links.size();
+    bool short_row = junction.requests.size() < links;
+    for (const Request& request : junction.requests) {
+      short_row = short_row || request.response.size() < links || request.foes.size() < links;
+    }
+    if (short_row) {
+      throw core::Error(net.file.string() + ": <junction " + junction.id + ">: its " +
+                        std::to_string(junction.requests.size()) +
+                        " <request> rows do not all have a response and foes bit for each of its " +
+                        std::to_string(links) + " links (SUMO rejects this net too)");
+    }
+  }
+}
+
 class Reader {
  public:
   explicit Reader(const std::filesystem::path& file) : file_(file) {}
@@ -85,6 +109,9 @@ class Reader {
                                                            : second - comma - 1));
       if (!x || !y) {
         fail(node, "malformed shape point '" + pair + "'");
+      }
+      if (std::abs(*x) > kMaxCoordinateM || std::abs(*y) > kMaxCoordinateM) {
+        fail(node, "shape point '" + pair + "' is beyond +-1e8 m");
       }
       points.emplace_back(*x, *y);
     }
@@ -309,6 +336,7 @@ Net read_net(const std::filesystem::path& file) {
       }
     }
   }
+  check_requests(net);
   return net;
 }
 

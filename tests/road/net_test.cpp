@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "crossplan/core/error.hpp"
+#include "crossplan/core/file.hpp"
 #include "support/nets.hpp"
 
 namespace crossplan::road {
@@ -121,6 +122,29 @@ TEST(ReadNet, ErrorsNameTheFileAndElement) {
   } catch (const core::Error& error) {
     EXPECT_NE(std::string(error.what()).find("'Q9'"), std::string::npos);
   }
+}
+
+// Issue 13 item 7: a <request> with fewer bits than the junction's links is refused naming the
+// junction (it used to turn conflict priorities into "none"); absurd coordinates are refused.
+TEST(ReadNet, InconsistentRequestsAndHugeCoordinatesAreRefused) {
+  const std::string good =
+      core::read_file(source_dir() / "sumo_scenarios/threeway/threeway.net.xml");
+  const std::size_t at = good.find("<request index=\"0\" response=\"");
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t bits = at + std::string("<request index=\"0\" response=\"").size();
+  TempDir dir("read_net_requests");
+  dir.write("short.net.xml", good.substr(0, bits) + good.substr(bits + 1));  // one bit less
+  const std::string message = error_of(dir.path() / "short.net.xml");
+  EXPECT_NE(message.find("<junction C>"), std::string::npos) << message;
+  EXPECT_NE(message.find("short.net.xml"), std::string::npos) << message;
+  EXPECT_EQ(error_of(source_dir() / "sumo_scenarios/threeway/threeway.net.xml"), "");
+
+  dir.write("huge.net.xml",
+            "<net><edge id=\"e\" from=\"a\" to=\"b\"><lane id=\"e_0\" index=\"0\" speed=\"10\" "
+            "length=\"5\" shape=\"0,0 1e300,0\"/></edge></net>");
+  const std::string huge = error_of(dir.path() / "huge.net.xml");
+  EXPECT_NE(huge.find("e_0"), std::string::npos) << huge;
+  EXPECT_NE(huge.find("1e300"), std::string::npos) << huge;
 }
 
 }  // namespace
