@@ -186,10 +186,7 @@ const Roundabout* Net::roundabout_of(const std::string& junction_id) const {
 }
 
 Net read_net(const std::filesystem::path& file) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) {
-    throw core::Error("net file '" + file.string() + "' does not exist");
-  }
+  core::require_readable_file(file, "net file");  // says what the path is instead
   pugi::xml_document doc;
   const std::string text = core::read_file(file);  // plain or gzipped
   const pugi::xml_parse_result parsed = doc.load_buffer(text.data(), text.size());

@@ -139,6 +139,7 @@ TEST(ReadNet, InconsistentRequestsAndHugeCoordinatesAreRefused) {
   EXPECT_NE(message.find("short.net.xml"), std::string::npos) << message;
   EXPECT_EQ(error_of(source_dir() / "sumo_scenarios/threeway/threeway.net.xml"), "");
 
+  EXPECT_NE(error_of(dir.path()).find("is a directory"), std::string::npos) << error_of(dir.path());
   dir.write("huge.net.xml",
             "<net><edge id=\"e\" from=\"a\" to=\"b\"><lane id=\"e_0\" index=\"0\" speed=\"10\" "
             "length=\"5\" shape=\"0,0 1e300,0\"/></edge></net>");

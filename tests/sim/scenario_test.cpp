@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <fstream>
 
 #include "crossplan/core/error.hpp"
@@ -128,6 +130,27 @@ TEST_F(ScenarioTest, ErrorsNameTheCulprit) {
         "<configuration><input><net-file value=\"x.net.xml\"/>"
         "<route-files value=\"gone.rou.xml\"/></input></configuration>");
   EXPECT_NE(error_of(dir_).find("gone.rou.xml"), std::string::npos);
+}
+
+// Issue 13 "Misleading": a BOM, ';' inside a value, and paths that are not readable files.
+TEST_F(ScenarioTest, BomSemicolonsAndNonFilesAreHandled) {
+  write("scenario.ini", "\xEF\xBB\xBF[scenario]\nsumocfg = sumo/x.sumocfg\nego = e;go ; comment\n");
+  EXPECT_EQ(read_scenario(dir_).ego, "e;go");
+
+  fs::create_directories(dir_ / "sumo" / "dir.sumocfg");
+  write("scenario.ini", "[scenario]\nsumocfg = sumo/dir.sumocfg\nego = ego\n");
+  EXPECT_NE(error_of(dir_).find("is a directory"), std::string::npos) << error_of(dir_);
+
+  ASSERT_EQ(mkfifo((dir_ / "sumo" / "fifo.sumocfg").c_str(), 0600), 0);
+  write("scenario.ini", "[scenario]\nsumocfg = sumo/fifo.sumocfg\nego = ego\n");
+  EXPECT_NE(error_of(dir_).find("FIFO"), std::string::npos) << error_of(dir_);
+
+  fs::create_symlink("loop.sumocfg", dir_ / "sumo" / "loop.sumocfg");
+  write("scenario.ini", "[scenario]\nsumocfg = sumo/loop.sumocfg\nego = ego\n");
+  EXPECT_NE(error_of(dir_).find("symlink loop"), std::string::npos) << error_of(dir_);
+
+  write("scenario.ini", "[scenario]\nsumocfg = /dev/zero\nego = ego\n");
+  EXPECT_NE(error_of(dir_).find("character device"), std::string::npos) << error_of(dir_);
 }
 
 TEST_F(ScenarioTest, EgoRouteErrors) {
