@@ -9,6 +9,7 @@
 
 #include "crossplan/core/error.hpp"
 #include "crossplan/core/text.hpp"
+#include "crossplan/sim/csv.hpp"
 #include "crossplan/sim/sweep_results.hpp"
 
 namespace crossplan::sim {
@@ -98,31 +99,6 @@ std::string cell(double v) {
 
 }  // namespace
 
-std::vector<std::string> parse_csv_line(std::string_view line) {
-  std::vector<std::string> cells(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        cells.back() += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        cells.back() += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      cells.emplace_back();
-    } else if (c != '\r') {
-      cells.back() += c;
-    }
-  }
-  return cells;
-}
-
 Interval wilson_interval(int successes, int n) {
   if (n <= 0) {
     return {kNaN, kNaN};
@@ -208,17 +184,7 @@ std::string summary_csv(const SweepReport& report) {
         "foe_emergency_brakes", "planning_ms_median", "realtime_factor"}) {
     header.emplace_back(name);
   }
-  const auto line = [](const std::vector<std::string>& fields) {
-    std::string out;
-    for (std::size_t i = 0; i < fields.size(); ++i) {
-      if (i > 0) {
-        out += ',';
-      }
-      out += csv_field(fields[i]);
-    }
-    return out + "\n";
-  };
-  std::string text = line(header);
+  std::string text = csv_row(header);
   for (const auto& f : report.configurations) {
     std::vector<std::string> row = f.key;
     for (const std::string& v :
@@ -229,7 +195,7 @@ std::string summary_csv(const SweepReport& report) {
           cell(f.mean_planning_ms_median), cell(f.mean_realtime_factor)}) {
       row.push_back(v);
     }
-    text += line(row);
+    text += csv_row(row);
   }
   return text;
 }

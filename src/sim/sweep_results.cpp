@@ -9,17 +9,6 @@
 namespace crossplan::sim {
 namespace {
 
-std::string join_row(const std::vector<std::string>& fields) {
-  std::string line;
-  for (std::size_t i = 0; i < fields.size(); ++i) {
-    if (i > 0) {
-      line += ',';
-    }
-    line += csv_field(fields[i]);
-  }
-  return line + "\n";
-}
-
 std::string one_line(std::string_view text) {
   std::string out(text);
   for (char& c : out) {
@@ -80,20 +69,6 @@ std::vector<std::string> summary_columns() {
   return keys;
 }
 
-std::string csv_field(std::string_view text) {
-  if (text.find_first_of(",\"\r\n") == std::string_view::npos) {
-    return std::string(text);
-  }
-  std::string out = "\"";
-  for (const char c : text) {
-    out += c;
-    if (c == '"') {
-      out += '"';
-    }
-  }
-  return out + "\"";
-}
-
 SweepResults::SweepResults(std::filesystem::path path, const std::vector<std::string>& grid_keys)
     : path_(std::move(path)) {
   header_ = {"id", "scenario"};
@@ -103,7 +78,7 @@ SweepResults::SweepResults(std::filesystem::path path, const std::vector<std::st
   }
   const auto summary = summary_columns();
   header_.insert(header_.end(), summary.begin(), summary.end());
-  const std::string header_line = join_row(header_);
+  const std::string header_line = csv_row(header_);
   const bool exists = std::filesystem::exists(path_);
   if (exists) {
     const std::vector<std::string> lines = complete_lines(path_);
@@ -139,7 +114,7 @@ void SweepResults::append(const SweepRun& run, int exit_code, std::string_view e
   for (const auto& key : summary_columns()) {
     row.push_back(summary.is_object() && summary.contains(key) ? cell(summary[key]) : "");
   }
-  out_ << join_row(row) << std::flush;
+  out_ << csv_row(row) << std::flush;
   if (!out_) {
     throw core::Error("sweep: cannot append to " + path_.string());
   }

@@ -10,9 +10,6 @@
 
 namespace crossplan::sim {
 
-// One RFC 4180 CSV line (no line break inside a field) into its fields.
-std::vector<std::string> parse_csv_line(std::string_view line);
-
 // The 95 % Wilson score interval (z = 1.959964) of a binomial proportion, successes of n; both
 // bounds NaN for n = 0.
 struct Interval {

@@ -19,15 +19,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "crossplan/sim/csv.hpp"
 #include "crossplan/sim/sweep.hpp"
 
 namespace crossplan::sim {
 
 // The summary.json keys that become columns, in to_json's order.
 std::vector<std::string> summary_columns();
-
-// One CSV field (RFC 4180): quoted when it holds a comma, quote, CR or LF; quotes doubled.
-std::string csv_field(std::string_view text);
 
 class SweepResults {
  public:

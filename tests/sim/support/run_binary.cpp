@@ -1,5 +1,7 @@
 #include "sim/support/run_binary.hpp"
 
+#include "crossplan/sim/csv.hpp"
+
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -137,36 +139,11 @@ std::vector<std::map<std::string, std::string>> read_csv(const std::filesystem::
   std::string line;
   std::vector<std::string> header;
   std::vector<std::map<std::string, std::string>> rows;
-  // One line of RFC 4180 CSV (quoted fields with doubled quotes; no line breaks inside).
-  auto split = [](const std::string& text) {
-    std::vector<std::string> cells(1);
-    bool quoted = false;
-    for (std::size_t i = 0; i < text.size(); ++i) {
-      const char c = text[i];
-      if (quoted) {
-        if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
-          cells.back() += '"';
-          ++i;
-        } else if (c == '"') {
-          quoted = false;
-        } else {
-          cells.back() += c;
-        }
-      } else if (c == '"') {
-        quoted = true;
-      } else if (c == ',') {
-        cells.emplace_back();
-      } else {
-        cells.back() += c;
-      }
-    }
-    return cells;
-  };
   if (std::getline(in, line)) {
-    header = split(line);
+    header = parse_csv_line(line);
   }
   while (std::getline(in, line)) {
-    const auto cells = split(line);
+    const auto cells = parse_csv_line(line);
     std::map<std::string, std::string> row;
     for (size_t i = 0; i < header.size(); ++i) {
       row[header[i]] = i < cells.size() ? cells[i] : "";
