@@ -6,10 +6,6 @@
 namespace crossplan::road {
 namespace {
 
-bool signalized(const std::string& type) {
-  return type.rfind("traffic_light", 0) == 0 || type == "rail_signal" || type == "rail_crossing";
-}
-
 // Must a vehicle taking this connection yield to other vehicles there? Only the junction's
 // vehicle links count (indices below junction.links.size()); a pedestrian crossing's links come
 // after them in the <request> rows, and a turn that only yields to pedestrians is no area.
@@ -31,6 +27,11 @@ bool yields_to_vehicles(const Junction& junction, const Connection& connection) 
 }
 
 }  // namespace
+
+bool signalized(const Junction& junction) {
+  const std::string& type = junction.type;
+  return type.rfind("traffic_light", 0) == 0 || type == "rail_signal" || type == "rail_crossing";
+}
 
 std::vector<std::string> route_junctions(const Net& net,
                                          const std::vector<std::string>& route_edges) {
@@ -65,7 +66,7 @@ std::vector<std::string> default_area(const Net& net, const std::vector<std::str
           continue;
         }
         connected = true;
-        yields = yields || (!signalized(junction.type) && yields_to_vehicles(junction, connection));
+        yields = yields || (!signalized(junction) && yields_to_vehicles(junction, connection));
       }
     }
     if (!connected) {

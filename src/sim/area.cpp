@@ -116,6 +116,12 @@ std::vector<std::string> area_junctions(const road::Net& net, const std::vector<
     if (!net.has_junction(j)) {
       throw core::Error(context + ": junction '" + j + "' is not in " + net.file.string());
     }
+    if (road::signalized(net.junction(j))) {
+      throw core::Error(context + ": junction '" + j + "' is signal-controlled (type " +
+                        net.junction(j).type +
+                        "): crossplan plans where the ego must yield without a signal, and the "
+                        "default area skips such junctions too; name unsignalized ones");
+    }
   }
   require_on_route(net, named, ego, route_edges, context);
   return named;

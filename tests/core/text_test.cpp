@@ -94,5 +94,19 @@ TEST(Text, TrimRemovesBlanksOnly) {
   EXPECT_EQ(trim(" \t "), "");
 }
 
+TEST(Text, ValidUtf8) {
+  EXPECT_TRUE(is_valid_utf8(""));
+  EXPECT_TRUE(is_valid_utf8("plain/ascii.sumocfg"));
+  EXPECT_TRUE(is_valid_utf8("Δt \xe2\x82\xac \xf0\x9f\x9a\x97"));  // 2-, 3- and 4-byte forms
+  EXPECT_FALSE(is_valid_utf8("bad\xffname"));
+  EXPECT_FALSE(is_valid_utf8("\xfe"));
+  EXPECT_FALSE(is_valid_utf8("\x80"));              // stray continuation byte
+  EXPECT_FALSE(is_valid_utf8("\xc3"));              // truncated
+  EXPECT_FALSE(is_valid_utf8("\xe2\x82"));          // truncated
+  EXPECT_FALSE(is_valid_utf8("\xc0\xaf"));          // overlong '/'
+  EXPECT_FALSE(is_valid_utf8("\xed\xa0\x80"));      // surrogate U+D800
+  EXPECT_FALSE(is_valid_utf8("\xf4\x90\x80\x80"));  // above U+10FFFF
+}
+
 }  // namespace
 }  // namespace crossplan::core

@@ -148,6 +148,16 @@ TEST(AnyScenario, NamedJunctionNotOnTheRoute) {
   expect_error(r, "it crosses rS, rE, rN");
 }
 
+// Issue 13: a signal-controlled junction named as the area is refused, as the default area
+// skips it (signal_approach: the ego passes the light L, then must yield at C).
+TEST(AnyScenario, NamedSignalControlledJunctionIsRefused) {
+  const fs::path dir = fresh_dir("signalized_area");
+  fs::copy(scenario_dir("signal_approach"), dir, fs::copy_options::recursive);
+  const fs::path cfg = dir / "signal_approach.sumocfg";
+  const ProcessResult r = run_sumocfg(cfg, "ego", {"--junctions", "L"}).process;
+  expect_error(r, "junction 'L' is signal-controlled (type traffic_light)");
+}
+
 TEST(AnyScenario, CommandLineErrors) {
   expect_error(
       run_crossplan({"run", "--sumocfg", (scenario_dir("threeway") / "threeway.sumocfg").string()}),

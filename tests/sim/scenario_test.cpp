@@ -171,5 +171,22 @@ TEST_F(ScenarioTest, EgoRouteErrors) {
   }
 }
 
+// Issue 13 item 1: SUMO 1.15 aborts with an exception of no known type on a path that is not
+// UTF-8; the scenario reader refuses it first, naming the file.
+TEST_F(ScenarioTest, ANonUtf8PathIsRefusedNamingIt) {
+  fs::create_directories(dir_ / "bad\xffname");
+  fs::copy(dir_ / "sumo", dir_ / "bad\xffname", fs::copy_options::recursive);
+  write("scenario.ini", "[scenario]\nsumocfg = bad\xffname/x.sumocfg\nego = ego\n");
+  const std::string error = error_of(dir_);
+  EXPECT_NE(error.find("not valid UTF-8"), std::string::npos) << error;
+  EXPECT_NE(error.find("bad\xffname"), std::string::npos) << error;
+  try {
+    scenario_from_sumocfg(dir_ / "bad\xffname" / "x.sumocfg", "ego", {});
+    FAIL() << "accepted";
+  } catch (const core::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("not valid UTF-8"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace crossplan::sim

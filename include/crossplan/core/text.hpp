@@ -34,6 +34,10 @@ void check_range(double value, const std::string& what, double min, double max);
 // Shortest text that parses back to exactly the same double.
 std::string format_double(double value);
 
+// Whether text is well-formed UTF-8 (no stray continuation bytes, no overlong forms, no
+// surrogates, nothing above U+10FFFF).
+bool is_valid_utf8(std::string_view text);
+
 // The text without leading and trailing blanks (spaces, tabs, CR, LF).
 std::string trim(std::string_view text);
 

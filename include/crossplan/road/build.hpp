@@ -28,6 +28,10 @@ struct BuildOptions {
 PathSet build_path_set(const Net& net, const std::vector<std::string>& junctions,
                        const BuildOptions& options = {});
 
+// Whether a signal controls the junction (type traffic_light*, rail_signal, rail_crossing): the
+// ego has no right-of-way question to plan there, so it is never (part of) an area.
+bool signalized(const Junction& junction);
+
 // The default area for a route: the first junction on the route that is not traffic-light
 // controlled and where the route's connection must yield to other vehicles (a response bit of a
 // vehicle link, or a stop sign s / all-way stop w with vehicle foes; pedestrian crossings do
