@@ -9,6 +9,7 @@
 #include "command.hpp"
 #include "crossplan/core/error.hpp"
 #include "crossplan/sim/interrupt.hpp"
+#include "sumo_convention.hpp"
 
 namespace crossplan::app {
 namespace {
@@ -24,7 +25,9 @@ void print_usage(std::ostream& out) {
     out << "  " << command.name << std::string(16 - std::min<size_t>(15, command.name.size()), ' ')
         << command.summary << "\n";
   }
-  out << "\n`crossplan COMMAND --help` describes a command's options.\n";
+  out << "\n`crossplan COMMAND --help` describes a command's options.\n"
+         "`crossplan -c SCENARIO --seed N --output-prefix P` is `crossplan run SCENARIO --seed N "
+         "--out <P>crossplan` (SUMO's batch form, as tools/runSeeds.py calls it).\n";
 }
 
 }  // namespace
@@ -49,10 +52,20 @@ int main(int argc, char** argv) {
     print_usage(std::cerr);
     return 2;
   }
-  const std::string name = argv[1];
+  std::string name = argv[1];
   if (name == "--help" || name == "-h" || name == "help") {
     print_usage(std::cout);
     return 0;
+  }
+  std::vector<std::string> args(argv + 2, argv + argc);
+  if (is_sumo_convention(name)) {  // `crossplan -c CFG --seed N --output-prefix P`, as sumo
+    try {
+      args = run_arguments_from_sumo_convention(std::vector<std::string>(argv + 1, argv + argc));
+    } catch (const crossplan::core::Error& e) {
+      std::cerr << "crossplan: error: " << e.what() << "\n";
+      return 2;
+    }
+    name = "run";
   }
   const auto& all = commands();
   const auto it =
@@ -63,7 +76,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    return it->run(std::vector<std::string>(argv + 2, argv + argc));
+    return it->run(args);
   } catch (const crossplan::sim::Interrupted& e) {
     std::cerr << "crossplan " << name << ": " << e.what() << "\n";
     return 128 + e.signal();
