@@ -162,9 +162,9 @@ IntersectionModel::IntersectionModel(const road::PathSet& paths, int ego_path, M
     ego_goal_m_ = std::min(ego_goal_m_, ego.area_exit_m + 0.5 * config_.ego_length_m);
   }
   ego_half_diagonal_m_ = 0.5 * std::hypot(config_.ego_length_m, config_.ego_width_m);
-  strongest_brake_action_ = static_cast<int>(
-      std::min_element(config_.actions_mps2.begin(), config_.actions_mps2.end()) -
-      config_.actions_mps2.begin());
+  strongest_brake_action_ =
+      static_cast<int>(std::min_element(config_.actions_mps2.begin(), config_.actions_mps2.end()) -
+                       config_.actions_mps2.begin());
 
   // Conflicts as per-(own, other) relation lists.
   std::vector<std::vector<Relation>> buckets(static_cast<std::size_t>(m * m));

@@ -42,9 +42,9 @@
 // search; not a vehicle it would yield to in a crossing). An action is legal only if, after one
 // step with it, the ego can still stop behind the leader braking at the strongest braking of the
 // action set while the leader brakes at its comfortable |others_a_min| from the start of the step
-// (Gipps' / Krauss' safe-speed condition), keeping leader_min_gap_m: the tree never plans to accelerate
-// into a leader it cannot stop behind, whatever it predicts the leader to do. The strongest
-// braking action is always legal.
+// (Gipps' / Krauss' safe-speed condition), keeping leader_min_gap_m: the tree never plans to
+// accelerate into a leader it cannot stop behind, whatever it predicts the leader to do. The
+// strongest braking action is always legal.
 //
 // Leaf heuristic: lookahead_steps (3) more steps with the ego at lookahead_accel_mps2 (0: hold
 // the current speed), summing the rewards undiscounted, stopping at a terminal state.
