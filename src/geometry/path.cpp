@@ -92,6 +92,10 @@ double point_segment_distance_sq(const Vec2& q, const Vec2& a, const Vec2& b, do
 
 }  // namespace
 
+bool is_degenerate(const std::vector<Vec2>& polyline) {
+  return drop_duplicates(polyline).size() < 2;
+}
+
 Path::Path(const std::vector<Vec2>& polyline) : polyline_(drop_duplicates(polyline)) {
   if (polyline_.size() < 2) {
     throw core::Error("Path: polyline needs >= 2 distinct points (got " +

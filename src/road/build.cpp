@@ -153,6 +153,14 @@ struct Builder {
     }
     const Lane& first = net.lanes[static_cast<size_t>(lanes.front())];
     const Lane& last = net.lanes[static_cast<size_t>(lanes.back())];
+    if (geometry::is_degenerate(polyline)) {
+      std::string names;
+      for (const int lane : lanes) {
+        names += (names.empty() ? "" : ", ") + net.lanes[static_cast<size_t>(lane)].id;
+      }
+      throw core::Error(net.file.string() + ": the path over lanes " + names +
+                        " has no length (their shapes are all one point)");
+    }
     BuiltPath built{RoadPath{.id = first.id + ">" + last.id,
                              .from_edge = first.edge,
                              .to_edge = last.edge,

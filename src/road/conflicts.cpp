@@ -44,7 +44,9 @@ class LaneShapes {
   explicit LaneShapes(const Net& net) : net_(net) {}
 
   struct Entry {
-    geometry::Path path;
+    // The lane's centreline; none for a zero-length shape (all points equal), which SUMO accepts:
+    // such a lane covers no length of any path, so it overlaps nothing.
+    std::optional<geometry::Path> path;
     double shape_length_m = 0.0;  // polyline length (pieces use it)
     Vec2 lo;
     Vec2 hi;
@@ -63,7 +65,11 @@ class LaneShapes {
         lo = lo.cwiseMin(l.shape[i]);
         hi = hi.cwiseMax(l.shape[i]);
       }
-      it = cache_.emplace(lane, Entry{geometry::Path(l.shape), length, lo, hi, l.width_m}).first;
+      std::optional<geometry::Path> path;
+      if (!geometry::is_degenerate(l.shape)) {
+        path.emplace(l.shape);
+      }
+      it = cache_.emplace(lane, Entry{std::move(path), length, lo, hi, l.width_m}).first;
     }
     return it->second;
   }
@@ -79,25 +85,27 @@ class LaneShapes {
     const Entry& ea = get(a);
     const Entry& eb = get(b);
     const double reach = 0.5 * (ea.width_m + eb.width_m);
-    const bool apart = (ea.lo.array() - reach > eb.hi.array()).any() ||
+    const bool apart = !ea.path || !eb.path || (ea.lo.array() - reach > eb.hi.array()).any() ||
                        (eb.lo.array() - reach > ea.hi.array()).any();
     if (!apart) {
-      const double length = ea.path.length();
+      const geometry::Path& pa = *ea.path;
+      const geometry::Path& pb = *eb.path;
+      const double length = pa.length();
       const int steps = std::max(1, static_cast<int>(std::ceil(length / kSampleStep_m)));
       const double half_a = std::max(0.0, 0.5 * ea.width_m - kMargin_m);
       const double half_b = 0.5 * eb.width_m - kMargin_m;
       std::optional<Interval> run;
       for (int k = 0; k <= steps; ++k) {
         const double s = length * k / steps;
-        const Vec2 c = ea.path.position(s);
-        const Vec2 t = ea.path.heading(s);
+        const Vec2 c = pa.position(s);
+        const Vec2 t = pa.heading(s);
         const Vec2 n(-t.y(), t.x());
         bool hit = false;
         double b_lo = 1e300;
         double b_hi = -1e300;
         for (int j = -2; j <= 2; ++j) {
-          const auto projection = eb.path.project(c + n * (0.5 * j * half_a));
-          if (projection.p_m > kEnd_m && projection.p_m < eb.path.length() - kEnd_m &&
+          const auto projection = pb.project(c + n * (0.5 * j * half_a));
+          if (projection.p_m > kEnd_m && projection.p_m < pb.length() - kEnd_m &&
               projection.distance_m < half_b) {
             hit = true;
             b_lo = std::min(b_lo, projection.p_m);
@@ -120,8 +128,8 @@ class LaneShapes {
         runs.push_back(*run);
       }
       // From the splines' arc length to the shapes' polyline arc length.
-      const double scale_a = ea.shape_length_m / ea.path.length();
-      const double scale_b = eb.shape_length_m / eb.path.length();
+      const double scale_a = ea.shape_length_m / pa.length();
+      const double scale_b = eb.shape_length_m / pb.length();
       for (Interval& r : runs) {
         r.a_from *= scale_a;
         r.a_to *= scale_a;

@@ -19,6 +19,10 @@ struct Projection {
   core::Vec2 point = core::Vec2::Zero();
 };
 
+// Whether a polyline has fewer than 2 distinct points (a zero-length lane shape, say), so that no
+// Path can be made of it. Throws core::Error for a non-finite point, as Path does.
+bool is_degenerate(const std::vector<core::Vec2>& polyline);
+
 class Path {
  public:
   // polyline: >= 2 distinct points (consecutive duplicates are dropped); else core::Error.
