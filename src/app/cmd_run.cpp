@@ -36,6 +36,25 @@ std::pair<std::string, std::string> split_assignment(const std::string& text) {
   return {core::trim(text.substr(0, eq)), core::trim(text.substr(eq + 1))};
 }
 
+// SUMO's warnings and errors about the ego (crossplan runs SUMO with --no-warnings; all of them
+// are in the run directory's sumo.log), on stderr.
+void print_sumo_said_about_ego(const sim::RunSummary& summary, const std::string& ego,
+                               const std::filesystem::path& out_dir) {
+  constexpr std::size_t kMaxLines = 10;
+  const std::vector<std::string>& lines = summary.sumo_said_about_ego;
+  if (lines.empty()) {
+    return;
+  }
+  std::fprintf(stderr, "crossplan run: SUMO said about the ego '%s' (all its messages: %s):\n",
+               ego.c_str(), (out_dir / "sumo.log").string().c_str());
+  for (std::size_t i = 0; i < lines.size() && i < kMaxLines; ++i) {
+    std::fprintf(stderr, "  %s\n", lines[i].c_str());
+  }
+  if (lines.size() > kMaxLines) {
+    std::fprintf(stderr, "  ... and %zu more\n", lines.size() - kMaxLines);
+  }
+}
+
 int run_run(const std::vector<std::string>& args) {
   po::options_description options(
       "crossplan run SCENARIO_DIR [options]\n"
@@ -133,14 +152,18 @@ int run_run(const std::vector<std::string>& args) {
   const sim::InterruptScope interrupts;  // SIGINT/SIGTERM end the run after the current step
   const sim::RunSummary summary = sim::run_episode(spec, config, run_options, world);
   if (!quiet) {
+    char min_gap[32] = "-";
+    if (summary.min_gap_m) {
+      std::snprintf(min_gap, sizeof min_gap, "%.2f", *summary.min_gap_m);
+    }
     std::printf(
         "%s seed %llu: %s after %d planning steps, normalized reward %.1f, min gap %s m; "
         "wrote %s\n",
         summary.scenario.c_str(), static_cast<unsigned long long>(summary.seed),
         sim::to_string(summary.outcome).c_str(), summary.planning_steps, summary.normalized_reward,
-        summary.min_gap_m ? core::format_double(*summary.min_gap_m).c_str() : "-",
-        run_options.out_dir.string().c_str());
+        min_gap, run_options.out_dir.string().c_str());
   }
+  print_sumo_said_about_ego(summary, spec.ego, run_options.out_dir);
   if (summary.outcome == sim::Outcome::kSumoClosed) {
     std::fprintf(stderr,
                  "crossplan run: SUMO closed the connection after %d planning steps; wrote %s\n",

@@ -21,9 +21,23 @@
 #include "ego_progress.hpp"
 #include "handover.hpp"
 #include "replay.hpp"
+#include "sumo_log.hpp"
 
 namespace crossplan::sim {
 namespace {
+
+// The ego never departed: closes the world, so that SUMO writes its log, and rethrows with what
+// SUMO said about the ego there.
+[[noreturn]] void rethrow_with_sumo_log(sumo::World& world, const EgoNeverDeparted& e,
+                                        const std::filesystem::path& log, const std::string& ego) {
+  try {
+    world.close();
+  } catch (const core::Error&) {  // NOLINT(bugprone-empty-catch): the original error stands
+  }
+  const std::string sumo_said = sumo_said_about(log, ego);
+  const bool hint = sumo_said.empty() && !e.in_insertion_queue();
+  throw core::Error(e.what() + sumo_said + (hint ? kEgoIdHint : ""));
+}
 
 // Closes the world however the episode ends (errors included; a connection SUMO has closed
 // meanwhile is no error then).
@@ -43,9 +57,18 @@ class CloseOnExit {
   sumo::World& world_;
 };
 
+// SUMO's log file (--error-log) of the run's load, and of the recording's in replay.
+constexpr const char* kSumoLog = "sumo.log";
+constexpr const char* kRecordingSumoLog = "sumo-recording.log";
+
+// error_log: where SUMO writes its warnings and errors (none when attached to another's SUMO).
 sumo::WorldOptions world_options(const ScenarioSpec& spec, const RunConfig& config,
-                                 const RunOptions& options) {
+                                 const RunOptions& options,
+                                 const std::filesystem::path& error_log) {
   sumo::WorldOptions w;
+  if (!options.attach) {
+    w.error_log = error_log;
+  }
   w.sumocfg = spec.sumocfg;
   w.step_length_s = config.sumo_step_s;
   w.seed = options.seed;
@@ -206,7 +229,7 @@ std::filesystem::path replay_cache_file(const ScenarioSpec& spec, const RunOptio
 // The recording of the unmodified scenario: from the cache, or recorded now (and cached).
 Recording recorded_traffic(sumo::World& world, const ScenarioSpec& spec, const RunConfig& config,
                            const RunOptions& options, const road::Net& net,
-                           const std::string& context) {
+                           const std::string& context, const std::filesystem::path& sumo_log) {
   const std::string key = replay_key(spec, config, options);
   const std::filesystem::path file = replay_cache_file(spec, options, key);
   if (std::filesystem::exists(file)) {
@@ -215,9 +238,14 @@ Recording recorded_traffic(sumo::World& world, const ScenarioSpec& spec, const R
       return cached;
     }
   }
-  world.start(world_options(spec, config, options));
+  world.start(world_options(spec, config, options, sumo_log));
   const CloseOnExit close_world(world);
-  const Approached a = approach_area(world, spec, config, net, context);
+  Approached a;
+  try {
+    a = approach_area(world, spec, config, net, context);
+  } catch (const EgoNeverDeparted& e) {
+    rethrow_with_sumo_log(world, e, sumo_log, spec.ego);
+  }
   Recording recording;
   if (a.approach == Approach::kHandover) {
     recording =
@@ -296,17 +324,20 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
                         ": traffic replay runs the scenario twice in a SUMO of its own; it cannot "
                         "attach to another's (--traci-port)");
     }
-    recording = recorded_traffic(world, spec, config, options, net, context);
+    recording = recorded_traffic(world, spec, config, options, net, context,
+                                 out.path() / kRecordingSumoLog);
     replay_world.emplace(world, *recording, spec.ego);
   }
   sumo::World& w = replay_world ? static_cast<sumo::World&>(*replay_world) : world;
-  w.start(world_options(spec, config, options));
+  w.start(world_options(spec, config, options, out.path() / kSumoLog));
   const CloseOnExit close_world(world);
   EpisodeProgress progress;
   try {
     run_phases(spec, config, options, w, {context, net, run_start, trajectory, out}, progress);
   } catch (const sumo::ConnectionLost&) {
     progress.result.outcome = Outcome::kSumoClosed;  // the results so far stand
+  } catch (const EgoNeverDeparted& e) {
+    rethrow_with_sumo_log(world, e, out.path() / kSumoLog, spec.ego);
   }
   const double handover_s = progress.handover_s.value_or(w.time_s());
   const ControlResult& result = progress.result;
@@ -326,6 +357,8 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
   write_status(out.path() / "status.json",
                summary.outcome == Outcome::kInterrupted ? "interrupted" : "done", t_end,
                summary.planning_steps);
+  world.close();  // SUMO writes its log now (with sumo-gui: once its window is closed)
+  summary.sumo_said_about_ego = sumo_log_lines_about(out.path() / kSumoLog, spec.ego);
   return summary;
 }
 

@@ -21,10 +21,19 @@ sumo::VehicleSnapshot wait_for_departure(sumo::World& world, const std::string& 
     }
     const bool past_end = end_s && world.time_s() >= *end_s - 1e-9;
     if (past_end || world.expected_vehicles() == 0) {
-      throw core::Error(context + ": ego '" + ego + "' never departed: the scenario ends at " +
-                        core::format_double(world.time_s()) + " s (" +
-                        (past_end ? "its end time" : "no vehicle left to depart") +
-                        "); is the id right? (vehicles of a <flow id=\"f\"> are f.0, f.1, ...)");
+      // SUMO's insertion queue holds vehicles whose departure time has come but which it could
+      // not place.
+      const std::vector<std::string> waiting = world.waiting_to_depart();
+      const bool queued = std::find(waiting.begin(), waiting.end(), ego) != waiting.end();
+      throw EgoNeverDeparted(
+          context + ": ego '" + ego + "' never departed: the scenario ends at " +
+              core::format_double(world.time_s()) + " s (" +
+              (past_end ? "its end time" : "no vehicle left to depart") + ")" +
+              (queued ? "; its departure time had come but SUMO could not insert it (it is still "
+                        "in SUMO's insertion queue): check its departPos, departLane and "
+                        "departSpeed against its first lane's length, speed limit and traffic"
+                      : ""),
+          queued);
     }
     world.step();
   }

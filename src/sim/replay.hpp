@@ -108,6 +108,7 @@ class ReplayWorld final : public sumo::World {
   std::vector<std::string> departed() const override { return inner_.departed(); }
   std::optional<double> end_time_s() const override { return inner_.end_time_s(); }
   int expected_vehicles() const override { return inner_.expected_vehicles(); }
+  std::vector<std::string> waiting_to_depart() const override { return inner_.waiting_to_depart(); }
   std::vector<std::string> route_edges(const std::string& id) const override {
     return inner_.route_edges(id);
   }

@@ -63,6 +63,9 @@ inline std::vector<std::string> crossplan_sumo_args(const WorldOptions& options)
                                    "true",
                                    "--no-warnings",
                                    "true"};
+  if (!options.error_log.empty()) {
+    args.insert(args.end(), {"--error-log", options.error_log.string()});
+  }
   args.insert(args.end(), options.extra_args.begin(), options.extra_args.end());
   return args;
 }
@@ -278,6 +281,14 @@ class ApiWorld final : public World {
     return call("expected_vehicles", [&] {
       activate();
       return Simulation::getMinExpectedNumber();
+    });
+  }
+
+  std::vector<std::string> waiting_to_depart() const override {
+    require_running("waiting_to_depart");
+    return call("waiting_to_depart", [&] {
+      activate();
+      return Simulation::getPendingVehicles();
     });
   }
 

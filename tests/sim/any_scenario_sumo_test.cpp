@@ -115,6 +115,53 @@ TEST(AnyScenario, GzippedNetIsReadLikeAPlainOne) {
   EXPECT_EQ(run.summary["outcome"], "goal") << run.summary.dump();
 }
 
+// A car standing on the ego's departure position for longer than the scenario: SUMO keeps the
+// ego in its insertion queue, and the error says so (not "is the id right?").
+TEST(AnyScenario, EgoSumoCannotInsertIsNamedAsSuch) {
+  const auto cfg =
+      write_scenario("blocked", threeway_net(),
+                     R"(<vehicle id="b" type="car" depart="0" departPos="50" departSpeed="0">
+    <route edges="S_in E_out"/><stop lane="S_in_0" endPos="55" duration="100"/></vehicle>
+  <vehicle id="e" type="ego_car" depart="1" departPos="50" departSpeed="8"><route edges="S_in E_out"/></vehicle>)",
+                     "20");
+  const SumocfgRun run = run_sumocfg(cfg, "e");
+  expect_error(run.process, "ego 'e' never departed");
+  expect_error(run.process, "SUMO could not insert it");
+  EXPECT_EQ(run.process.err.find("is the id right"), std::string::npos) << run.process.err;
+}
+
+// crossplan runs SUMO with --no-warnings; SUMO's warnings and errors about the ego reach the user
+// all the same: in the error of an ego SUMO dropped, and after a run (all of them in sumo.log).
+TEST(AnyScenario, SumosWarningsAboutTheEgoArePassedOn) {
+  const auto dropped =
+      write_scenario("dropped", threeway_net(),
+                     R"(<vehicle id="e" type="ego_car" depart="0" departPos="1000" departSpeed="8">
+    <route edges="S_in E_out"/></vehicle>)",
+                     "20");
+  const SumocfgRun no_run = run_sumocfg(dropped, "e");
+  expect_error(no_run.process, "SUMO said about 'e': Warning: Invalid departPos 1000.00");
+  expect_error(no_run.process, "will not be able to depart");
+  EXPECT_EQ(no_run.process.err.find("is the id right"), std::string::npos) << no_run.process.err;
+
+  // Inserted at its lane's end (SUMO warns), 100 m before the junction: the run goes on.
+  const auto warned =
+      write_scenario("warned", threeway_net(),
+                     R"(<vehicle id="e" type="ego_car" depart="0" departPos="1000" departSpeed="0">
+    <route edges="S_in E_out"/></vehicle>)",
+                     "60");
+  const SumocfgRun run = run_sumocfg(warned, "e");
+  ASSERT_EQ(run.process.exit_status, 0) << run.process.err;
+  EXPECT_NE(run.process.err.find("SUMO said about the ego 'e'"), std::string::npos)
+      << run.process.err;
+  EXPECT_NE(run.process.err.find("Invalid departPos 1000.00 given for vehicle 'e'"),
+            std::string::npos)
+      << run.process.err;
+  std::ifstream log(run.out / "sumo.log");
+  std::stringstream text;
+  text << log.rdbuf();
+  EXPECT_NE(text.str().find("Invalid departPos"), std::string::npos) << text.str();
+}
+
 TEST(AnyScenario, EgoThatNeverDepartsSaysWhenTheScenarioEnds) {
   const auto cfg = write_scenario(
       "never", threeway_net(),

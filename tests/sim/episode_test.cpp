@@ -78,6 +78,7 @@ class ScriptedWorld : public sumo::World {
   void set_view(core::Vec2, double) override {}
   std::optional<double> end_time_s() const override { return std::nullopt; }
   int expected_vehicles() const override { return 1; }
+  std::vector<std::string> waiting_to_depart() const override { return {}; }
   std::vector<std::string> route_edges(const std::string&) const override {
     return {"S_in", "ring_SE", "ring_EN", "N_out"};  // the bundled roundabout's ego route
   }

@@ -74,6 +74,9 @@ struct RunSummary {
   std::optional<double> replay_max_error_m;
   std::optional<int> replay_missing;
   std::optional<int> replayed_vehicles;
+  // SUMO's warnings and errors naming the ego, from its log (sumo.log in the run directory),
+  // which SUMO writes when it closes: known only after summary.json is written, so not in it.
+  std::vector<std::string> sumo_said_about_ego;
 };
 
 // Exactly the keys of issue 5, in its order, then those of issue 9 (handover_time_s, startup_s,

@@ -66,6 +66,9 @@ struct WorldOptions {
   // "--quit-on-end" to extra_args to run without clicking).
   std::string sumo_binary = "sumo";
   std::optional<TraciAttach> attach = std::nullopt;  // libtraci World only; see TraciAttach
+  // When set, SUMO writes its warnings and errors to this file (--error-log) instead of none
+  // (crossplan starts SUMO with --no-warnings). Not used when attaching (SUMO is someone else's).
+  std::filesystem::path error_log = {};
 };
 
 // SUMO ended the connection (it quit, was killed, or another client closed it) while a libtraci
@@ -116,6 +119,9 @@ class World {
   // Vehicles running or still to depart (SUMO's minimum expected number): 0 when no vehicle is
   // left in the scenario.
   virtual int expected_vehicles() const = 0;
+  // Vehicles whose departure time has come but that SUMO could not insert yet (its insertion
+  // queue: Simulation::getPendingVehicles).
+  virtual std::vector<std::string> waiting_to_depart() const = 0;
 
   // The edges of the vehicle's route. The per-vehicle calls below throw core::Error naming
   // the id when that vehicle is not in the net (not departed yet, or gone).
