@@ -12,6 +12,7 @@
 #include "control_phase.hpp"
 #include "crossplan/core/error.hpp"
 #include "crossplan/core/file.hpp"
+#include "crossplan/core/text.hpp"
 #include "crossplan/model/intersection_model.hpp"
 #include "crossplan/road/net.hpp"
 #include "crossplan/sim/area.hpp"
@@ -163,6 +164,36 @@ Approached approach_area(sumo::World& world, const ScenarioSpec& spec, const Run
   return a;
 }
 
+// The configuration for the ego's size in SUMO (the model plans for the vehicle SUMO simulates).
+// A size set in the configuration must agree with it (to 1 cm): else core::Error naming the key.
+RunConfig for_ego_size(const RunConfig& config, const sumo::VehicleSnapshot& ego,
+                       const std::string& ego_id, const std::string& context) {
+  const auto check = [&](bool given, double set_m, double sumo_m, const char* key,
+                         const char* what) {
+    if (given && std::abs(set_m - sumo_m) > 0.01) {
+      throw core::Error(context + ": " + key + " = " + core::format_double(set_m) +
+                        " but the ego '" + ego_id + "' is " + core::format_double(sumo_m) + " m " +
+                        what +
+                        " in SUMO; crossplan plans for the vehicle SUMO simulates: drop the "
+                        "setting or change the ego's vType");
+    }
+  };
+  check(config.ego_length_given, config.model.ego_length_m, ego.length_m, "model.ego_length_m",
+        "long");
+  check(config.ego_width_given, config.model.ego_width_m, ego.width_m, "model.ego_width_m", "wide");
+  RunConfig out = config;
+  out.model.ego_length_m = ego.length_m;
+  out.model.ego_width_m = ego.width_m;
+  try {
+    validate(out);
+  } catch (const core::Error& e) {
+    throw core::Error(context + ": the ego '" + ego_id + "' (" + core::format_double(ego.length_m) +
+                      " m x " + core::format_double(ego.width_m) +
+                      " m in SUMO) is beyond the model's vehicle sizes: " + e.what());
+  }
+  return out;
+}
+
 // The goal test of the ego as the control phase applies it (the model's, on the path of the
 // lane the ego is on until it enters the area), for SUMO's own driver of the ego.
 class SumoDriverGoal {
@@ -248,8 +279,9 @@ Recording recorded_traffic(sumo::World& world, const ScenarioSpec& spec, const R
   }
   Recording recording;
   if (a.approach == Approach::kHandover) {
-    recording =
-        record_traffic(world, spec.ego, a.end_time_s, SumoDriverGoal(world, a.area, config));
+    const RunConfig sized =
+        for_ego_size(config, world.vehicle(spec.ego).value(), spec.ego, context);
+    recording = record_traffic(world, spec.ego, a.end_time_s, SumoDriverGoal(world, a.area, sized));
   } else {
     recording.handover_s = world.time_s();
   }
@@ -286,10 +318,13 @@ void run_phases(const ScenarioSpec& spec, const RunConfig& config, const RunOpti
   if (a.approach != Approach::kHandover) {
     return;
   }
-  // Phase 3: crossplan drives through the area.
+  // Phase 3: crossplan drives through the area, planning for the ego's size in SUMO.
+  const RunConfig sized =
+      for_ego_size(config, world.vehicle(spec.ego).value(), spec.ego, c.context);
+  write_config_ini(c.out.path() / "config.ini", effective_settings(spec, sized, options.seed));
   world.take_control(spec.ego, sumo::World::LaneChanges::kStrategic);
   progress.result = run_control_phase(
-      world, {area, config, options, spec.ego, end_time_s, c.run_start, c.trajectory, c.out});
+      world, {area, sized, options, spec.ego, end_time_s, c.run_start, c.trajectory, c.out});
   // Phase 4: SUMO's driver takes the ego back.
   if (progress.result.outcome == Outcome::kGoal && world.vehicle(spec.ego)) {
     world.release_control(spec.ego);

@@ -68,6 +68,8 @@ void apply_setting(RunConfig& target, const std::string& raw_key, const std::str
     }
     model::apply_setting(config.model, key.substr(6), trim(value));
     validate_model(config.model, config.planner);
+    config.ego_length_given |= key == "model.ego_length_m";
+    config.ego_width_given |= key == "model.ego_width_m";
   } else if (key == "run.handover_m" && trim(value) == "auto") {
     config.handover_m.reset();
   } else if (const RunKey* run_key = find_run_key(key)) {

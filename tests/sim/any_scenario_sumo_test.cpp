@@ -115,6 +115,28 @@ TEST(AnyScenario, GzippedNetIsReadLikeAPlainOne) {
   EXPECT_EQ(run.summary["outcome"], "goal") << run.summary.dump();
 }
 
+// The model plans for the ego's size in SUMO (a 7.5 m x 2.3 m van here), not the default 5 m car:
+// config.ini shows the size used; a size set that disagrees with SUMO's is refused naming the key.
+TEST(AnyScenario, TheModelPlansForTheEgosSizeInSumo) {
+  const auto cfg =
+      write_scenario("van", threeway_net(),
+                     R"(<vType id="van" length="7.5" width="2.3" accel="2.6" decel="4.5" sigma="0"/>
+  <vehicle id="e" type="van" depart="0" departPos="50" departSpeed="8"><route edges="S_in E_out"/></vehicle>)",
+                     "60");
+  const SumocfgRun run = run_sumocfg(cfg, "e");
+  ASSERT_EQ(run.process.exit_status, 0) << run.process.err;
+  EXPECT_EQ(run.summary["outcome"], "goal") << run.summary.dump();
+  const std::string ini = read_text(run.out / "config.ini");
+  EXPECT_NE(ini.find("ego_length_m = 7.5\n"), std::string::npos) << ini;
+  EXPECT_NE(ini.find("ego_width_m = 2.3\n"), std::string::npos) << ini;
+
+  const SumocfgRun wrong = run_sumocfg(cfg, "e", {"--set", "model.ego_length_m=12", "--overwrite"});
+  expect_error(wrong.process, "model.ego_length_m = 12 but the ego 'e' is 7.5 m long in SUMO");
+  const SumocfgRun agreeing =
+      run_sumocfg(cfg, "e", {"--set", "model.ego_width_m=2.3", "--overwrite"});
+  EXPECT_EQ(agreeing.process.exit_status, 0) << agreeing.process.err;
+}
+
 // A car standing on the ego's departure position for longer than the scenario: SUMO keeps the
 // ego in its insertion queue, and the error says so (not "is the id right?").
 TEST(AnyScenario, EgoSumoCannotInsertIsNamedAsSuch) {

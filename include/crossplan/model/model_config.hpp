@@ -91,7 +91,8 @@ struct ModelConfig {
   // nothing there rewards driving on (the ego stopped on a roundabout ring at Δt = 1 s).
   int goal_at_area_exit = 1;
 
-  // Vehicle boxes (m). The ego's; others' when a measurement does not give them.
+  // Vehicle boxes (m). The ego's (a run takes them from the ego's vehicle in SUMO); others'
+  // when a measurement does not give them.
   double ego_length_m = 5.0;
   double ego_width_m = 1.8;
   double default_length_m = 5.0;

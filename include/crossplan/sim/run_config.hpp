@@ -27,6 +27,10 @@ struct RunConfig {
   // to the area's entry; unset ("auto"): the area's tracking range (sim::tracking_range_m).
   std::optional<double> handover_m;
   double stuck_s = 60.0;  // run.stuck_s (> 0): outcome ego_stuck after standing this long
+  // Whether model.ego_length_m / model.ego_width_m were set (scenario.ini or --set). A run plans
+  // for the ego's size in SUMO; a size set here must agree with it (sim::run_episode).
+  bool ego_length_given = false;
+  bool ego_width_given = false;
 };
 
 // Sets one "planner.<key>", "model.<key>" or "run.sumo_step_s". Throws core::Error naming the
