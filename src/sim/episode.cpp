@@ -227,8 +227,10 @@ class SumoDriverGoal {
 std::string replay_key(const ScenarioSpec& spec, const RunConfig& config,
                        const RunOptions& options) {
   std::vector<std::string> parts = {core::read_file(spec.sumocfg), core::read_file(spec.net_file)};
-  for (const auto& file : spec.route_files) {
-    parts.push_back(core::read_file(file));
+  for (const auto* files : {&spec.route_files, &spec.additional_files}) {
+    for (const auto& file : *files) {
+      parts.push_back(core::read_file(file));
+    }
   }
   for (const auto& [key, value] : effective_settings(spec, config, options.seed)) {
     const bool relevant = key.rfind("scenario.", 0) == 0 || key.rfind("run.", 0) == 0 ||

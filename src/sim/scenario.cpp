@@ -113,9 +113,14 @@ void read_sumocfg(ScenarioSpec& spec) {
     spec.route_files.push_back(
         existing_file(base / route, "route-file of " + spec.sumocfg.string()));
   }
+  for (const std::string& file : split_list(option("additional-files"), ", ")) {
+    spec.additional_files.push_back(
+        existing_file(base / file, "additional-file of " + spec.sumocfg.string()));
+  }
   // SUMO 1.15's XML reader aborts on such names with an exception of no known type.
   std::vector<fs::path> for_sumo = {spec.sumocfg, spec.net_file};
   for_sumo.insert(for_sumo.end(), spec.route_files.begin(), spec.route_files.end());
+  for_sumo.insert(for_sumo.end(), spec.additional_files.begin(), spec.additional_files.end());
   for (const auto& path : for_sumo) {
     if (!core::is_valid_utf8(path.string())) {
       throw core::Error(path.string() +

@@ -325,6 +325,31 @@ TEST(Replay, OthersFollowTheRecordingToOneCentimetre) {
   EXPECT_EQ(fs::last_write_time(file), written);
 }
 
+// The recording depends on the sumocfg's additional files too (here a vType the others use):
+// changing one records anew instead of replaying the old recording.
+TEST(Replay, TheCacheKeyCoversTheAdditionalFiles) {
+  const auto cfg = write_scenario("replay_additional", threeway_net(), replay_routes(false));
+  const auto write_additional = [&](const std::string& accel) {
+    std::ofstream(cfg.parent_path() / "types.add.xml")
+        << "<additional><vType id=\"slow\" accel=\"" << accel << "\"/></additional>\n";
+  };
+  write_additional("1.0");
+  std::string text = read_text(cfg);
+  text.replace(text.find("</input>"), 8, "<additional-files value=\"types.add.xml\"/></input>");
+  std::ofstream(cfg) << text;
+  const fs::path cache = cfg.parent_path() / "replay_cache";
+  const auto recordings = [&] {
+    return std::distance(fs::directory_iterator(cache), fs::directory_iterator());
+  };
+  ASSERT_EQ(run_sumocfg(cfg, "e", {"--traffic", "replay"}).process.exit_status, 0);
+  EXPECT_EQ(recordings(), 1);
+  ASSERT_EQ(run_sumocfg(cfg, "e", {"--traffic", "replay", "--overwrite"}).process.exit_status, 0);
+  EXPECT_EQ(recordings(), 1);  // unchanged input: the cached recording
+  write_additional("2.0");
+  ASSERT_EQ(run_sumocfg(cfg, "e", {"--traffic", "replay", "--overwrite"}).process.exit_status, 0);
+  EXPECT_EQ(recordings(), 2);
+}
+
 TEST(Replay, AReplayedFollowerIgnoresTheEgo) {
   // Interactive: the follower reacts to crossplan's ego (which drives unlike SUMO's driver), so
   // it leaves its recorded trajectory; replayed, it stays on it.

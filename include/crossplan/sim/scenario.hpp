@@ -46,8 +46,9 @@ struct ScenarioSpec {
   std::filesystem::path ini_file;  // the scenario.ini itself (absolute)
   std::filesystem::path sumocfg;   // absolute
   std::filesystem::path net_file;  // from the sumocfg's <net-file>, absolute
-  std::vector<std::filesystem::path> route_files;  // from <route-files>, absolute, in order
-  std::string ego;                                 // vehicle id of the ego
+  std::vector<std::filesystem::path> route_files;       // from <route-files>, absolute, in order
+  std::vector<std::filesystem::path> additional_files;  // from <additional-files>, likewise
+  std::string ego;                                      // vehicle id of the ego
   std::vector<std::string> junctions;  // area junction ids; empty = default area on the ego route
   double ego_speed_mps = 8.0;
   double end_s = 60.0;
