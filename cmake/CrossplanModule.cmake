@@ -14,7 +14,7 @@ endfunction()
 # crossplan_tests(module DEPS ...): one GoogleTest executable per label from tests/<module>/.
 #   *_test.cpp        -> <module>_tests        label unit
 #   *_sumo_test.cpp   -> <module>_sumo_tests   label sumo (runs SUMO or its tools)
-#   *_slow_test.cpp   -> <module>_slow_tests   label slow
+#   *_slow_test.cpp   -> <module>_slow_tests   labels slow and sumo
 # Test helpers shared by a module's tests: tests/<module>/support/*.cpp (linked into each).
 function(crossplan_tests module)
   cmake_parse_arguments(T "" "" "DEPS" ${ARGN})
@@ -44,8 +44,13 @@ function(crossplan_tests module)
       CROSSPLAN_SHARED_DIR="${CROSSPLAN_SHARED_DIR}"
       CROSSPLAN_BINARY_DIR="${PROJECT_BINARY_DIR}")
     crossplan_warnings(${exe})
+    # Slow tests are closed-loop runs: they run SUMO too (ctest -L sumo selects them).
+    set(labels ${kind})
+    if(kind STREQUAL "slow")
+      set(labels "slow\\;sumo")
+    endif()
     gtest_discover_tests(${exe} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-                         PROPERTIES LABELS ${kind} ENVIRONMENT "SUMO_HOME=/usr/share/sumo")
+                         PROPERTIES LABELS ${labels} ENVIRONMENT "SUMO_HOME=/usr/share/sumo")
   endforeach()
 endfunction()
 
