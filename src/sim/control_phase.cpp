@@ -145,7 +145,9 @@ class ControlLoop {
     }
     if (planner_.progress().entered(*ego_)) {
       entered_ = true;
-      world_.take_control(in_.ego, sumo::World::LaneChanges::kNone);
+      if (controlled_) {
+        world_.take_control(in_.ego, sumo::World::LaneChanges::kNone);
+      }
       return;
     }
     planner_.use_path(path_for_lane(in_.area, ego_->lane_id, planner_.progress().path()));
@@ -161,7 +163,7 @@ class ControlLoop {
     for (const auto& v : others_k) {
       measurements.push_back(measure(v, planner_.model_config(), noise_rng_));
     }
-    const Decision decision = planner_.controller().decide(ego_p_, ego_k.speed_mps, measurements);
+    Decision decision = planner_.controller().decide(ego_p_, ego_k.speed_mps, measurements);
     drawing_.update(planner_.model(), planner_.controller(), ego_p_, ego_k.speed_mps, others_k);
     if (result_.plan_ms.empty()) {
       result_.startup_s =
@@ -176,7 +178,16 @@ class ControlLoop {
     }
     // The rows describe the period with the belief and path it was decided with.
     const road::PathSet& paths = in_.area.paths;
-    const bool step_crash = act(decision.accel_mps2);
+    control(!decision.sumo_drives, ego_k.speed_mps);
+    const bool step_crash = act(decision);
+    if (decision.sumo_drives) {
+      // What SUMO's driver applied (m/s², mean over the period): for the reward, the log and the
+      // belief's next prediction of the ego.
+      const double elapsed_s = world_.time_s() - t_k;
+      decision.accel_mps2 =
+          ego_ && elapsed_s > 0.0 ? (ego_->speed_mps - ego_k.speed_mps) / elapsed_s : 0.0;
+      planner_.controller().applied_accel(decision.accel_mps2);
+    }
 
     model::State end_state;
     end_state.ego_p_m = ego_p_;
@@ -198,16 +209,34 @@ class ControlLoop {
     }
   }
 
-  // Applies the acceleration over one planning period, checking every SUMO step; returns whether
-  // the ego crashed.
-  bool act(double accel_mps2) {
+  // Takes the ego from SUMO's driver (from its current speed) or gives it back, as the policy
+  // wants: lane changes strategic before the area's entry, off inside.
+  void control(bool wanted, double speed_mps) {
+    if (wanted && !controlled_) {
+      world_.take_control(in_.ego, entered_ ? sumo::World::LaneChanges::kNone
+                                            : sumo::World::LaneChanges::kStrategic);
+      v_cmd_ = speed_mps;
+    } else if (!wanted && controlled_) {
+      world_.release_control(in_.ego);
+    }
+    controlled_ = wanted;
+    result_.ego_controlled = controlled_;
+  }
+
+  // Applies the decision over one planning period (the acceleration through set_speed, or SUMO's
+  // driver drives), checking every SUMO step; returns whether the ego crashed.
+  bool act(const Decision& decision) {
     const double dt_sumo = world_.step_length_s();
     const int substeps = static_cast<int>(std::lround(in_.config.planner.dt_s / dt_sumo));
     CROSSPLAN_ASSERT(substeps >= 1, "planning period shorter than a SUMO step");
     bool crash = false;
     for (int i = 0; i < substeps && !outcome_; ++i) {
-      v_cmd_ = std::max(0.0, v_cmd_ + accel_mps2 * dt_sumo);
-      world_.set_speed(in_.ego, v_cmd_);
+      if (decision.sumo_drives) {
+        v_cmd_ = ego_->speed_mps;  // for the arrival test of follow_ego
+      } else {
+        v_cmd_ = std::max(0.0, v_cmd_ + decision.accel_mps2 * dt_sumo);
+        world_.set_speed(in_.ego, v_cmd_);
+      }
       world_.step();
       crash = sumo_collision() || crash;
       if (!follow_ego(dt_sumo, crash)) {
@@ -302,6 +331,7 @@ class ControlLoop {
   double last_moving_s_ = 0.0;
   double t_start_ = 0.0;  // the handover
   bool entered_ = false;
+  bool controlled_ = false;  // crossplan sets the ego's speed (World::take_control)
 };
 
 }  // namespace

@@ -2,7 +2,7 @@
 // Phase 3 of a run (see handover.hpp): crossplan drives the ego through the area, one planning
 // period Δt at a time (private to src/sim):
 //   - observe: the ego's progress on its path, noisy measurements of the vehicles in view
-//     (R of the model, seeded) -> Controller (filter, ABT) -> an acceleration;
+//     (R of the model, seeded) -> Controller (filter, policy) -> an acceleration, or SUMO drives;
 //   - act: v += a dt_sumo (clamped at 0) commanded with set_speed every SUMO step, from the ego's
 //     speed at the handover; after every step: our box-overlap crash check, SUMO's collisions
 //     involving the ego, the safety metrics, and the outcome;
@@ -52,13 +52,16 @@ struct ControlResult {
   int sumo_collisions = 0;  // distinct SUMO collision pairs involving the ego
   bool crashed = false;     // our box check
   double reward_sum = 0.0;
-  double startup_s = 0.0;    // wall time from run_start to the first decision
-  int ego_path = -1;         // the path the ego drove last
-  double v_start_mps = 0.0;  // the ego's speed at the handover
+  double startup_s = 0.0;       // wall time from run_start to the first decision
+  int ego_path = -1;            // the path the ego drove last
+  double v_start_mps = 0.0;     // the ego's speed at the handover
+  bool ego_controlled = false;  // crossplan had the ego at the end (release it after the goal)
 };
 
-// Runs from the handover (the ego in the net, world stepped to that moment) to an outcome. The
-// ego must already be under control (World::take_control with strategic lane changes).
+// Runs from the handover (the ego in the net, world stepped to that moment, SUMO's driver driving
+// it) to an outcome. The ego is taken from SUMO's driver (World::take_control, strategic lane
+// changes before the area's entry) when the policy first returns an acceleration; while the
+// policy says "SUMO drives" (planner.kind = sumo: always) crossplan only measures.
 ControlResult run_control_phase(sumo::World& world, const ControlInputs& in);
 
 }  // namespace crossplan::sim

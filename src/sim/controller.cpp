@@ -4,81 +4,42 @@
 
 namespace crossplan::sim {
 
-pomdp::SolverConfig solver_config(const PlannerConfig& planner, std::uint64_t seed) {
-  pomdp::SolverConfig config;
-  config.episodes_per_step = planner.episodes;
-  config.deadline_ms = planner.deadline_ms;
-  config.horizon = planner.horizon;
-  config.ucb_c = planner.ucb_c;
-  config.discount = planner.discount;
-  config.particles = planner.particles;
-  config.seed = seed;
-  return config;
-}
-
 Controller::Controller(const model::IntersectionModel& model, const PlannerConfig& planner,
                        std::uint64_t solver_seed, std::uint64_t filter_seed)
-    : model_(model),
-      planner_(planner),
+    : planner_(planner),
       belief_(model, planner.particles),
-      filter_rng_(filter_seed) {
-  if (planner.kind == PlannerKind::kAbt) {
-    solver_.emplace(model_, solver_config(planner, solver_seed));
-  }
-}
+      policy_(make_policy(planner.kind, {model, planner_, solver_seed})),
+      filter_rng_(filter_seed) {}
 
 Decision Controller::decide(double ego_p_m, double ego_v_mps,
                             const std::vector<model::VehicleMeasurement>& measurements) {
   const auto start = std::chrono::steady_clock::now();
-  const double applied = last_ ? last_->accel_mps2 : 0.0;
-  belief_.update(ego_p_m, ego_v_mps, applied, measurements, filter_rng_);
-
+  belief_.update(ego_p_m, ego_v_mps, applied_mps2_.value_or(0.0), measurements, filter_rng_);
+  const PolicyDecision chosen = policy_->decide({ego_p_m, ego_v_mps, belief_});
   Decision decision;
-  if (!solver_) {
-    decision.accel_mps2 = 0.0;  // the constant baseline holds its speed
-    for (int a = 0; a < model_.num_actions(); ++a) {
-      if (model_.action_accel_mps2(a) == 0.0) {
-        decision.action = a;
-      }
-    }
-  } else {
-    const bool same_vehicles =
-        last_ && last_->action >= 0 && belief_.tracked_ids() == last_tracked_;
-    if (same_vehicles) {
-      // Tree reuse with the filter's posterior as the new root belief (no replenishment by
-      // rejection, whose particles the posterior would replace anyway).
-      solver_->advance(last_->action, belief_.observation(), belief_.particles());
-    } else {
-      solver_->reset(belief_.particles());
-      decision.tree_reset = true;
-    }
-    const pomdp::PlanResult plan = solver_->plan();
-    decision.action = plan.action;
-    decision.accel_mps2 = model_.action_accel_mps2(plan.action);
-    decision.episodes = plan.episodes;
-    decision.value = plan.value;
-  }
+  decision.sumo_drives = !chosen.accel_mps2.has_value();
+  decision.accel_mps2 = chosen.accel_mps2.value_or(0.0);
+  decision.action = chosen.action;
+  decision.episodes = chosen.episodes;
+  decision.value = chosen.value;
+  decision.tree_reset = chosen.tree_reset;
   decision.plan_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   decision.tracked = static_cast<int>(belief_.tracked_ids().size());
-  last_tracked_ = belief_.tracked_ids();
-  last_ = decision;
+  applied_mps2_ = decision.accel_mps2;
   ++decisions_;
   return decision;
 }
 
+void Controller::applied_accel(double accel_mps2) {
+  applied_mps2_ = accel_mps2;
+}
+
 std::vector<double> Controller::planned_accelerations_mps2() const {
-  if (!last_) {
+  if (decisions_ == 0) {
     return {};
   }
-  if (!solver_) {
-    return std::vector<double>(static_cast<std::size_t>(planner_.horizon), last_->accel_mps2);
-  }
-  std::vector<double> accelerations;
-  for (const pomdp::Action a : solver_->best_action_sequence(planner_.horizon)) {
-    accelerations.push_back(model_.action_accel_mps2(a));
-  }
-  return accelerations;
+  return policy_->planned_accelerations_mps2(planner_.horizon);
 }
 
 }  // namespace crossplan::sim

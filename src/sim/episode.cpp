@@ -258,13 +258,14 @@ void run_phases(const ScenarioSpec& spec, const RunConfig& config, const RunOpti
   if (a.approach != Approach::kHandover) {
     return;
   }
-  // Phase 3: crossplan drives through the area.
-  world.take_control(spec.ego, sumo::World::LaneChanges::kStrategic);
+  // Phase 3: crossplan drives through the area (or only measures: planner.kind = sumo).
   progress.result = run_control_phase(
       world, {area, config, options, spec.ego, end_time_s, c.run_start, c.trajectory, c.out});
   // Phase 4: SUMO's driver takes the ego back.
   if (progress.result.outcome == Outcome::kGoal && world.vehicle(spec.ego)) {
-    world.release_control(spec.ego);
+    if (progress.result.ego_controlled) {
+      world.release_control(spec.ego);
+    }
     if (options.continue_after_goal) {
       drive_on(world, spec.ego);
     }

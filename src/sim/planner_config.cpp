@@ -4,6 +4,7 @@
 
 #include "crossplan/core/error.hpp"
 #include "crossplan/core/text.hpp"
+#include "crossplan/sim/policy.hpp"
 
 namespace crossplan::sim {
 
@@ -26,10 +27,6 @@ void require(bool ok, const std::string& key, const std::string& what) {
 }
 
 }  // namespace
-
-std::string to_string(PlannerKind kind) {
-  return kind == PlannerKind::kAbt ? "abt" : "constant";
-}
 
 namespace {
 
@@ -57,6 +54,7 @@ constexpr DoubleKey kDoubleKeys[] = {
     {"ucb_c", &PlannerConfig::ucb_c, 0.0, kMaxUcbC},
     {"discount", &PlannerConfig::discount, kMinDiscount, 1.0},
     {"deadline_ms", &PlannerConfig::deadline_ms, 0.0, kMaxDeadlineMs},
+    {"critical_gap_s", &PlannerConfig::critical_gap_s, 0.0, kMaxCriticalGapS},
 };
 constexpr IntKey kIntKeys[] = {
     {"horizon", &PlannerConfig::horizon, 1, kMaxHorizon},
@@ -92,24 +90,18 @@ void apply_planner_setting(PlannerConfig& target, const std::string& key,
   } else if (key == "seed") {
     config.seed = parse_uint64(value, what);
   } else if (key == "kind") {
-    const std::string kind = trim(value);
-    if (kind == "abt") {
-      config.kind = PlannerKind::kAbt;
-    } else if (kind == "constant") {
-      config.kind = PlannerKind::kConstant;
-    } else {
-      throw core::Error(what + ": '" + value + "' is not a planner kind (abt | constant)");
-    }
+    config.kind = trim(value);
   } else {
     throw core::Error("unknown setting '" + what +
                       "' (planner keys: dt_s, horizon, episodes, particles, ucb_c, discount, "
-                      "seed, kind, deadline_ms)");
+                      "seed, kind, deadline_ms, critical_gap_s)");
   }
   validate(config, 0.0);
   target = config;
 }
 
 void validate(const PlannerConfig& config, double sumo_step_s) {
+  check_policy_kind(config.kind);
   for (const auto& k : kDoubleKeys) {
     core::check_range(config.*k.field, name_of(k.name), k.min, k.max);
   }
@@ -138,7 +130,7 @@ std::vector<core::SettingBounds> planner_setting_bounds() {
 
 std::vector<std::pair<std::string, std::string>> settings_of(const PlannerConfig& config) {
   std::vector<std::pair<std::string, std::string>> out = {
-      {"planner.kind", to_string(config.kind)},
+      {"planner.kind", config.kind},
       {"planner.dt_s", format_double(config.dt_s)},
       {"planner.horizon", std::to_string(config.horizon)},
       {"planner.episodes", std::to_string(config.episodes)},
@@ -146,6 +138,7 @@ std::vector<std::pair<std::string, std::string>> settings_of(const PlannerConfig
       {"planner.ucb_c", format_double(config.ucb_c)},
       {"planner.discount", format_double(config.discount)},
       {"planner.deadline_ms", format_double(config.deadline_ms)},
+      {"planner.critical_gap_s", format_double(config.critical_gap_s)},
   };
   if (config.seed) {
     out.emplace_back("planner.seed", std::to_string(*config.seed));

@@ -38,7 +38,7 @@ size_t other_path(const Area& area) {
   return area.ego_path == 0 ? 1u : 0u;
 }
 
-PlannerConfig small_planner(PlannerKind kind = PlannerKind::kAbt) {
+PlannerConfig small_planner(const std::string& kind = "abt") {
   PlannerConfig planner;
   planner.episodes = 200;
   planner.particles = 50;
@@ -82,7 +82,7 @@ TEST(Controller, IsDeterministicForFixedSeeds) {
 
 TEST(Controller, ConstantBaselineHoldsItsSpeedAndStillTracks) {
   const Fixture f = Fixture::make();
-  Controller controller(f.model, small_planner(PlannerKind::kConstant), 1, 2);
+  Controller controller(f.model, small_planner("constant"), 1, 2);
   const size_t k = other_path(f.area);
   for (int step = 0; step < 3; ++step) {
     const Decision d = controller.decide(10.0 + 4.0 * step, 8.0,

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -27,6 +28,8 @@ class ScriptedWorld : public sumo::World {
   std::optional<double> sumo_collision_at_s;
   std::optional<double> teleport_at_s;
   std::vector<double> commanded;  // every set_speed value
+  int take_control_calls = 0;
+  double driver_accel_mps2 = 0.0;  // SUMO's driver of the ego while crossplan does not control it
 
   void start(const sumo::WorldOptions& options) override {
     EXPECT_DOUBLE_EQ(options.step_length_s, kStep);
@@ -37,6 +40,9 @@ class ScriptedWorld : public sumo::World {
     ++steps_;
     t_ = steps_ * kStep;
     if (present_) {
+      if (!controlled_) {
+        v_cmd_ = std::max(0.0, v_cmd_ + driver_accel_mps2 * kStep);  // SUMO's own driver
+      }
       p_ += 0.5 * (v_ + v_cmd_) * kStep;
       v_ = v_cmd_;
     } else if (t_ >= depart_s_ - 1e-9) {
@@ -93,6 +99,7 @@ class ScriptedWorld : public sumo::World {
     EXPECT_EQ(id, "ego");
     EXPECT_TRUE(present_);
     controlled_ = true;
+    ++take_control_calls;
   }
   void release_control(const std::string& id) override {
     EXPECT_EQ(id, "ego");
@@ -165,6 +172,7 @@ TEST(Episode, ConstantEgoReachesTheGoalWhenExpected) {
   ScriptedWorld world(s.ego_path(), 10.0, 0.3);
   const RunSummary summary = run_episode(s.spec, s.config, s.options, world);
   EXPECT_TRUE(world.closed);
+  EXPECT_GE(world.take_control_calls, 1);
   EXPECT_TRUE(world.released);  // SUMO's driver takes the ego back after the goal
   EXPECT_EQ(summary.outcome, Outcome::kGoal);
   EXPECT_TRUE(summary.reached_goal);
@@ -182,6 +190,40 @@ TEST(Episode, ConstantEgoReachesTheGoalWhenExpected) {
   const auto j = testing::read_json(s.options.out_dir / "summary.json");
   EXPECT_EQ(j["outcome"], "goal");
   EXPECT_EQ(testing::read_json(s.options.out_dir / "status.json")["status"], "done");
+}
+
+// planner.kind = sumo: the ego is never taken from SUMO's driver (no take_control, no set_speed,
+// no release); the run measures it: its goal time, and in trajectory.csv the acceleration SUMO's
+// driver applied (here a constant 0.5 m/s²).
+TEST(Episode, SumoKindLeavesTheEgoToSumosDriver) {
+  EpisodeSetup s("sumo_kind", {{"planner.kind", "sumo"}});
+  ScriptedWorld world(s.ego_path(), 10.0, 0.3);
+  world.driver_accel_mps2 = 0.5;
+  const RunSummary summary = run_episode(s.spec, s.config, s.options, world);
+  EXPECT_EQ(world.take_control_calls, 0);
+  EXPECT_TRUE(world.commanded.empty());
+  EXPECT_FALSE(world.released);
+  EXPECT_EQ(summary.outcome, Outcome::kGoal);
+  // Steps after the departure at 0.3 s: v = 8 + 0.05 k, p = 10 + sum of (v_k + v_k+1) / 2 * 0.1.
+  double p = 10.0;
+  double v = 8.0;
+  int k = 0;
+  while (p - 2.5 < s.ego_path().area_exit_m) {
+    p += 0.5 * (v + (v + 0.05)) * kStep;
+    v += 0.05;
+    ++k;
+  }
+  ASSERT_TRUE(summary.time_to_goal_s.has_value());
+  EXPECT_NEAR(*summary.time_to_goal_s, k * kStep, 1e-9);
+  int periods = 0;
+  for (const auto& row : testing::read_csv(s.options.out_dir / "trajectory.csv")) {
+    if (row.at("role") == "ego" && !row.at("action_mps2").empty()) {
+      EXPECT_NEAR(std::stod(row.at("action_mps2")), 0.5, 1e-9) << row.at("time_s");
+      ++periods;
+    }
+  }
+  EXPECT_EQ(periods, summary.planning_steps);
+  EXPECT_GT(periods, 3);
 }
 
 TEST(Episode, PlannerAccelerationIsIntegratedEverySumoStep) {

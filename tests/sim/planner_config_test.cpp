@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "crossplan/core/error.hpp"
+#include "crossplan/sim/policy.hpp"
 
 namespace crossplan::sim {
 namespace {
@@ -26,7 +27,8 @@ TEST(PlannerConfig, DefaultsAreTable1) {
   EXPECT_DOUBLE_EQ(config.ucb_c, 20000.0);
   EXPECT_DOUBLE_EQ(config.discount, 1.0);
   EXPECT_DOUBLE_EQ(config.dt_s, 0.5);
-  EXPECT_EQ(config.kind, PlannerKind::kAbt);
+  EXPECT_EQ(config.kind, "abt");
+  EXPECT_DOUBLE_EQ(config.critical_gap_s, 4.0);
   EXPECT_NO_THROW(validate(config, 0.1));
 }
 
@@ -41,6 +43,7 @@ TEST(PlannerConfig, AppliesEveryKey) {
   apply_planner_setting(config, "seed", "42");
   apply_planner_setting(config, "kind", "constant");
   apply_planner_setting(config, "deadline_ms", "50");
+  apply_planner_setting(config, "critical_gap_s", "3.5");
   EXPECT_DOUBLE_EQ(config.dt_s, 0.25);
   EXPECT_EQ(config.horizon, 7);
   EXPECT_EQ(config.episodes, 10000);
@@ -49,8 +52,9 @@ TEST(PlannerConfig, AppliesEveryKey) {
   EXPECT_DOUBLE_EQ(config.discount, 0.95);
   ASSERT_TRUE(config.seed.has_value());
   EXPECT_EQ(*config.seed, 42u);
-  EXPECT_EQ(config.kind, PlannerKind::kConstant);
+  EXPECT_EQ(config.kind, "constant");
   EXPECT_DOUBLE_EQ(config.deadline_ms, 50.0);
+  EXPECT_DOUBLE_EQ(config.critical_gap_s, 3.5);
 }
 
 TEST(PlannerConfig, SettingsRoundTrip) {
@@ -65,6 +69,22 @@ TEST(PlannerConfig, SettingsRoundTrip) {
   }
   EXPECT_EQ(settings_of(copy), settings_of(config));
   EXPECT_DOUBLE_EQ(copy.dt_s, 0.3);
+}
+
+// Every kind of the policy table (policy.hpp) is accepted; others are refused listing them.
+TEST(PlannerConfig, KindsAreThePolicyTable) {
+  EXPECT_EQ(policy_kinds(), (std::vector<std::string>{"abt", "constant", "sumo", "gap"}));
+  for (const auto& kind : policy_kinds()) {
+    PlannerConfig config;
+    apply_planner_setting(config, "kind", kind);
+    EXPECT_EQ(config.kind, kind);
+  }
+  PlannerConfig config;
+  const std::string message = error_of([&] { apply_planner_setting(config, "kind", "greedy"); });
+  EXPECT_NE(message.find("'greedy' is not a planner kind (abt | constant | sumo | gap)"),
+            std::string::npos)
+      << message;
+  EXPECT_EQ(config.kind, "abt");
 }
 
 TEST(PlannerConfig, UnknownKeyIsNamed) {
@@ -88,7 +108,8 @@ TEST(PlannerConfig, MalformedAndImpossibleValuesAreNamed) {
                                                         {"ucb_c", "-1"},
                                                         {"kind", "greedy"},
                                                         {"seed", "-3"},
-                                                        {"deadline_ms", "nan"}}) {
+                                                        {"deadline_ms", "nan"},
+                                                        {"critical_gap_s", "-1"}}) {
     const std::string message = error_of([&] { apply_planner_setting(config, key, value); });
     EXPECT_NE(message.find("planner." + key), std::string::npos) << key << "=" << value;
   }
@@ -106,7 +127,8 @@ TEST(PlannerConfig, ValuesAreBounded) {
                                                         {"particles", "2147483647"},
                                                         {"horizon", "1000"},
                                                         {"ucb_c", "1e300"},
-                                                        {"deadline_ms", "1e300"}}) {
+                                                        {"deadline_ms", "1e300"},
+                                                        {"critical_gap_s", "61"}}) {
     const std::string message = error_of([&] { apply_planner_setting(config, key, value); });
     EXPECT_NE(message.find("planner." + key + ": must be in ["), std::string::npos)
         << key << "=" << value << ": " << message;

@@ -175,6 +175,19 @@ class IntersectionModel {
   Relevance relevance(int path, double p_m, double half_length_m, double v_mps, double ego_p_m,
                       double ego_v_mps) const;
 
+  // Right of way as a rule-based driver reads it (yielding.cpp; the gap-acceptance baseline,
+  // sim/policy_gap.cpp). A yield zone is a kCross or kMerge zone between the ego's path and
+  // another whose path has priority over the ego's there (road::Conflict::priority).
+  // ego_yield_line_m: arc length on the ego path where its first yield zone begins (the ego's
+  // front stops before it); +inf when the ego never yields.
+  double ego_yield_line_m() const;
+  // For a vehicle at arc length p_m (box centre) on `path`, half_length_m, moving at v_mps: the
+  // time (s) until its front reaches the nearest yield zone of the ego's that it has not cleared,
+  // at its current speed floored at 1 m/s (as relevance()); 0 while its box is in a kCross yield
+  // zone; +inf when there is none (no priority over the ego, zones cleared, or in a kMerge zone
+  // already: it is ahead of the merging ego then, a leader, not a gap).
+  double priority_arrival_s(int path, double p_m, double half_length_m, double v_mps) const;
+
   // The paths a vehicle at arc length p_m on `path` cannot be told apart from yet: `path` itself
   // and every path it shares its lanes with at p_m (kShare zones, which start at the paths'
   // beginnings), each with the arc length of the same point on it. Writes at most `capacity`

@@ -13,11 +13,6 @@
 
 namespace crossplan::sim {
 
-enum class PlannerKind {
-  kAbt,       // the POMDP planner (default)
-  kConstant,  // baseline: acceleration 0, i.e. the ego holds its start speed
-};
-
 // Bounds of the planner.* settings (validate()); the bench commands use the same ones.
 inline constexpr double kMinDtS = 0.001;             // SUMO's time resolution
 inline constexpr double kMaxDtS = 10.0;              // one decision per 10 s is no control
@@ -27,6 +22,7 @@ inline constexpr int kMaxParticles = 100000;         // 333x Table 1
 inline constexpr double kMaxUcbC = 1e9;              // 50000x Table 1
 inline constexpr double kMinDiscount = 0.01;         // γ; (0, 1] in the theory
 inline constexpr double kMaxDeadlineMs = 3600000.0;  // one hour per decision
+inline constexpr double kMaxCriticalGapS = 60.0;     // a gap of a minute is no gap acceptance
 
 struct PlannerConfig {
   double dt_s = 0.5;                  // planning period Δt (s); a multiple of the SUMO step
@@ -36,8 +32,11 @@ struct PlannerConfig {
   double ucb_c = 20000.0;             // c
   double discount = 1.0;              // γ
   std::optional<std::uint64_t> seed;  // solver seed; unset = the run's seed
-  PlannerKind kind = PlannerKind::kAbt;
+  // The decision maker (policy.hpp): abt (default), constant, sumo or gap.
+  std::string kind = "abt";
   double deadline_ms = 0.0;  // wall-time budget per planning step; 0 = episodes only
+  // gap: a priority vehicle closer than this (s at its speed) to the ego's yield zones blocks it
+  double critical_gap_s = 4.0;
 };
 
 // Sets one key given without its "planner." prefix (e.g. "episodes", "1000"). Throws core::Error
@@ -52,8 +51,6 @@ void validate(const PlannerConfig& config, double sumo_step_s);
 // The effective settings as ("planner.<key>", text) pairs in a fixed order; the seed is written
 // only when set. Re-applying them reproduces the configuration.
 std::vector<std::pair<std::string, std::string>> settings_of(const PlannerConfig& config);
-
-std::string to_string(PlannerKind kind);
 
 // The bounds table of the numeric planner.* keys (the one definition apply_planner_setting and
 // validate use); planner.seed is any unsigned 64-bit integer.

@@ -1,0 +1,78 @@
+// planner.kind = abt (the default): the POMDP planner. ABT searches from the belief's particles;
+// its tree is reused between periods (advanced with the applied action and the belief's
+// observation, then the root particles are replaced by the filter's posterior) and rebuilt when
+// the set of tracked vehicles (or their slot order) changes, since the tree's observations then no
+// longer describe the same vehicles.
+#include <optional>
+
+#include "crossplan/pomdp/abt_solver.hpp"
+#include "crossplan/sim/policy.hpp"
+
+namespace crossplan::sim {
+
+pomdp::SolverConfig solver_config(const PlannerConfig& planner, std::uint64_t seed) {
+  pomdp::SolverConfig config;
+  config.episodes_per_step = planner.episodes;
+  config.deadline_ms = planner.deadline_ms;
+  config.horizon = planner.horizon;
+  config.ucb_c = planner.ucb_c;
+  config.discount = planner.discount;
+  config.particles = planner.particles;
+  config.seed = seed;
+  return config;
+}
+
+namespace {
+
+class AbtPolicy final : public Policy {
+ public:
+  explicit AbtPolicy(const PolicyContext& c)
+      : model_(c.model), solver_(c.model, solver_config(c.planner, c.solver_seed)) {}
+
+  PolicyDecision decide(const PolicyInputs& in) override {
+    PolicyDecision decision;
+    const model::Belief& belief = in.belief;
+    if (last_action_ && belief.tracked_ids() == last_tracked_) {
+      // Tree reuse with the filter's posterior as the new root belief (no replenishment by
+      // rejection, whose particles the posterior would replace anyway).
+      solver_.advance(*last_action_, belief.observation(), belief.particles());
+    } else {
+      solver_.reset(belief.particles());
+      decision.tree_reset = true;
+    }
+    const pomdp::PlanResult plan = solver_.plan();
+    decision.action = plan.action;
+    decision.accel_mps2 = model_.action_accel_mps2(plan.action);
+    decision.episodes = plan.episodes;
+    decision.value = plan.value;
+    last_action_ = plan.action;
+    last_tracked_ = belief.tracked_ids();
+    return decision;
+  }
+
+  std::vector<double> planned_accelerations_mps2(int horizon) const override {
+    std::vector<double> accelerations;
+    if (!last_action_) {
+      return accelerations;
+    }
+    for (const pomdp::Action a : solver_.best_action_sequence(horizon)) {
+      accelerations.push_back(model_.action_accel_mps2(a));
+    }
+    return accelerations;
+  }
+
+ private:
+  using Solver = pomdp::AbtSolver<model::IntersectionModel>;
+  const model::IntersectionModel& model_;
+  Solver solver_;
+  std::optional<pomdp::Action> last_action_;
+  std::vector<std::string> last_tracked_;
+};
+
+}  // namespace
+
+std::unique_ptr<Policy> make_abt_policy(const PolicyContext& context) {
+  return std::make_unique<AbtPolicy>(context);
+}
+
+}  // namespace crossplan::sim
