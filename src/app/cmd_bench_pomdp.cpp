@@ -192,6 +192,7 @@ int run_bench_pomdp(const std::vector<std::string>& args) {
   std::optional<int> max_steps_option;
   std::string format = "text";
   std::string mode_text;
+  std::string backup_text = "mean";
   std::optional<int> horizon;
   std::optional<double> ucb_c;
   std::optional<int> particles;
@@ -211,6 +212,8 @@ int run_bench_pomdp(const std::vector<std::string>& args) {
       "steps per run (default: tiger 50, rocksample 100, tag 100)")(
       "format", po::value(&format)->default_value(format), "text | json")(
       "mode", po::value(&mode_text), "full-depth | node-expansion (default: per problem)")(
+      "backup", po::value(&backup_text)->default_value(backup_text),
+      "value backup: mean (the paper's Q̂) | max (TAPIR's max())")(
       "horizon", optional_number("horizon", horizon, 1, kMaxHorizon),
       "depth limit N (default: per problem)")("ucb-c",
                                               optional_number("ucb-c", ucb_c, 0.0, kMaxUcbC),
@@ -254,6 +257,11 @@ int run_bench_pomdp(const std::vector<std::string>& args) {
   config.episodes_per_step = deadline_ms && vm["episodes"].defaulted() ? 0 : episodes;
   config.deadline_ms = deadline_ms.value_or(0.0);
   config.mode = mode_text.empty() ? defaults.mode : parse_mode(mode_text);
+  const std::optional<pomdp::ValueBackup> backup = pomdp::parse_value_backup(backup_text);
+  if (!backup) {
+    throw core::Error("--backup '" + backup_text + "': expected mean or max");
+  }
+  config.backup = *backup;
   config.horizon = horizon.value_or(defaults.horizon);
   config.ucb_c = ucb_c.value_or(defaults.ucb_c);
   config.particles = particles.value_or(defaults.particles);
@@ -323,6 +331,7 @@ int run_bench_pomdp(const std::vector<std::string>& args) {
     out["terminal_runs"] = summary.terminal_runs;
     out["empty_belief_runs"] = summary.empty_belief_runs;
     out["solver"] = {{"mode", pomdp::to_string(config.mode)},
+                     {"backup", pomdp::to_string(config.backup)},
                      {"horizon", config.horizon},
                      {"ucb_c", config.ucb_c},
                      {"particles", config.particles},
@@ -341,12 +350,13 @@ int run_bench_pomdp(const std::vector<std::string>& args) {
                       ? std::string("none")
                       : changes.path + " (" + to_string(changes.handling) + ", " +
                             std::to_string(summary.episodes_revised) + " episodes revised)")
-              << "\nsolver                  " << pomdp::to_string(config.mode) << ", N "
-              << config.horizon << ", c " << config.ucb_c << ", n_par " << config.particles
-              << ", gamma " << discount << "\nmean discounted return  " << mean << " +- "
-              << stderr_value << " (stderr)\nmean steps per run      "
-              << static_cast<double>(summary.steps) / runs << " (max " << max_steps << ", "
-              << summary.terminal_runs << " runs terminal, " << summary.empty_belief_runs
+              << "\nsolver                  " << pomdp::to_string(config.mode) << ", "
+              << pomdp::to_string(config.backup) << " backup, N " << config.horizon << ", c "
+              << config.ucb_c << ", n_par " << config.particles << ", gamma " << discount
+              << "\nmean discounted return  " << mean << " +- " << stderr_value
+              << " (stderr)\nmean steps per run      " << static_cast<double>(summary.steps) / runs
+              << " (max " << max_steps << ", " << summary.terminal_runs << " runs terminal, "
+              << summary.empty_belief_runs
               << " stopped on an empty belief)\nms per step             " << ms_per_step
               << " mean, " << median_ms << " median (wall clock)\ncpu ms per step         "
               << mean_of(summary.step_cpu_ms) << " mean, " << median_of(summary.step_cpu_ms)

@@ -12,6 +12,7 @@ pomdp::SolverConfig solver_config(const PlannerConfig& planner, std::uint64_t se
   config.ucb_c = planner.ucb_c;
   config.discount = planner.discount;
   config.particles = planner.particles;
+  config.backup = planner.backup;
   config.seed = seed;
   return config;
 }

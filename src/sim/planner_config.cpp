@@ -100,10 +100,16 @@ void apply_planner_setting(PlannerConfig& target, const std::string& key,
     } else {
       throw core::Error(what + ": '" + value + "' is not a planner kind (abt | constant)");
     }
+  } else if (key == "backup") {
+    const std::optional<pomdp::ValueBackup> backup = pomdp::parse_value_backup(trim(value));
+    if (!backup) {
+      throw core::Error(what + ": '" + value + "' is not a value backup (mean | max)");
+    }
+    config.backup = *backup;
   } else {
     throw core::Error("unknown setting '" + what +
                       "' (planner keys: dt_s, horizon, episodes, particles, ucb_c, discount, "
-                      "seed, kind, deadline_ms)");
+                      "seed, kind, deadline_ms, backup)");
   }
   validate(config, 0.0);
   target = config;
@@ -146,6 +152,7 @@ std::vector<std::pair<std::string, std::string>> settings_of(const PlannerConfig
       {"planner.ucb_c", format_double(config.ucb_c)},
       {"planner.discount", format_double(config.discount)},
       {"planner.deadline_ms", format_double(config.deadline_ms)},
+      {"planner.backup", pomdp::to_string(config.backup)},
   };
   if (config.seed) {
     out.emplace_back("planner.seed", std::to_string(*config.seed));

@@ -44,6 +44,7 @@ TEST(CommandLine, NonFiniteAndJunkNumbersAreRefused) {
   expect_usage_error({"bench-pomdp", "--problem", "tiger", "--deadline-ms", "inf"},
                      "--deadline-ms");
   expect_usage_error({"bench-pomdp", "--problem", "tiger", "--ucb-c", "-1"}, "--ucb-c");
+  expect_usage_error({"bench-pomdp", "--problem", "tiger", "--backup", "median"}, "--backup");
   expect_usage_error({"bench-model", "--episodes", "2147483647"}, "--episodes");
   expect_usage_error({"bench-model", "--particles", "0"}, "--particles");
   expect_usage_error({"bench-geometry", "--queries", "1.5"}, "--queries");

@@ -41,6 +41,7 @@ TEST(PlannerConfig, AppliesEveryKey) {
   apply_planner_setting(config, "seed", "42");
   apply_planner_setting(config, "kind", "constant");
   apply_planner_setting(config, "deadline_ms", "50");
+  apply_planner_setting(config, "backup", "max");
   EXPECT_DOUBLE_EQ(config.dt_s, 0.25);
   EXPECT_EQ(config.horizon, 7);
   EXPECT_EQ(config.episodes, 10000);
@@ -51,6 +52,7 @@ TEST(PlannerConfig, AppliesEveryKey) {
   EXPECT_EQ(*config.seed, 42u);
   EXPECT_EQ(config.kind, PlannerKind::kConstant);
   EXPECT_DOUBLE_EQ(config.deadline_ms, 50.0);
+  EXPECT_EQ(config.backup, pomdp::ValueBackup::kMax);
 }
 
 TEST(PlannerConfig, SettingsRoundTrip) {
@@ -58,6 +60,7 @@ TEST(PlannerConfig, SettingsRoundTrip) {
   apply_planner_setting(config, "dt_s", "0.3");
   apply_planner_setting(config, "seed", "9");
   apply_planner_setting(config, "kind", "constant");
+  apply_planner_setting(config, "backup", "max");
   PlannerConfig copy;
   for (const auto& [key, value] : settings_of(config)) {
     ASSERT_EQ(key.rfind("planner.", 0), 0u) << key;
@@ -87,6 +90,8 @@ TEST(PlannerConfig, MalformedAndImpossibleValuesAreNamed) {
                                                         {"discount", "1.5"},
                                                         {"ucb_c", "-1"},
                                                         {"kind", "greedy"},
+                                                        {"backup", "maximum"},
+                                                        {"backup", ""},
                                                         {"seed", "-3"},
                                                         {"deadline_ms", "nan"}}) {
     const std::string message = error_of([&] { apply_planner_setting(config, key, value); });

@@ -9,7 +9,11 @@
 // (value 0), at depth N (leaf value from the model's heuristic, else 0) or, in kNodeExpansion
 // mode, at the first node it created (heuristic there). Every episode is stored (episode_store.hpp:
 // its states, each linked to its belief node and (b, a)); its discounted return is backed up into
-// every (b, a) on the way, and that backup can be undone and redone.
+// every (b, a) on the way, and that backup can be undone and redone. Q̂(b, a) is the mean of
+// those returns (ValueBackup::kMean, the paper's) or, with ValueBackup::kMax (TAPIR's max()), the
+// mean immediate reward plus γ times the mean over the episodes of the value after the step,
+// where one that goes on at the child b' counts V(b') = max over b''s tried actions of Q̂(b', ·)
+// and one that ends there its leaf value; the max parts are kept exact under undo and redo.
 //
 // advance() makes the child of (action, observation key) the root and discards the rest of the
 // tree (tree reuse). The kept episodes (those through that child) lose their first step; those
@@ -88,7 +92,7 @@ class AbtSolver {
 
   // A new tree with these root particles.
   void reset(std::vector<State> particles) {
-    tree_.clear(num_actions_);
+    tree_.clear(num_actions_, max_backup());
     episodes_.clear();
     root_particles_ = std::move(particles);
   }
@@ -203,6 +207,17 @@ class AbtSolver {
     return result;
   }
 
+  // Q̂ of action node `id` (of tree()) under the configured value backup; it must have visits.
+  double q_value(NodeId id) const {
+    const auto& act = tree_.action(id);
+    const double n = static_cast<double>(act.visits);
+    if (!max_backup()) {
+      return act.return_sum / n;
+    }
+    const auto& parts = tree_.max_parts(id);
+    return (parts.reward_sum + config_.discount * (parts.leaf_sum + parts.child_sum)) / n;
+  }
+
   // Q̂ and visits of every root action, in id order.
   std::vector<ActionStatistics> root_statistics() const { return statistics(0); }
 
@@ -256,6 +271,8 @@ class AbtSolver {
  private:
   static constexpr int kClockCheckPeriod = 16;
 
+  bool max_backup() const { return config_.backup == ValueBackup::kMax; }
+
   static SolverConfig checked(const SolverConfig& config) {
     validate(config);
     return config;
@@ -276,7 +293,7 @@ class AbtSolver {
     const NodeId child =
         first == Tree::kNone ? Tree::kNone : tree_.find_child(first + static_cast<NodeId>(a), key);
     if (child == Tree::kNone) {
-      tree_.clear(num_actions_);
+      tree_.clear(num_actions_, max_backup());
       episodes_.clear();
       return;
     }
@@ -357,7 +374,8 @@ class AbtSolver {
       }
       const auto& act = tree_.action(first + static_cast<NodeId>(a));
       const double n = static_cast<double>(act.visits);
-      const double score = act.return_sum / n + config_.ucb_c * std::sqrt(log_total / n);
+      const double score =
+          q_value(first + static_cast<NodeId>(a)) + config_.ucb_c * std::sqrt(log_total / n);
       if (best < 0 || score > best_score) {
         best = a;
         best_score = score;
@@ -412,14 +430,16 @@ class AbtSolver {
   }
 
   // Adds (sign +1) or removes (sign -1) episode ep's discounted returns and visits in every
-  // (b, a) it passed through.
+  // (b, a) it passed through; with the max backup also its parts of Q_max and the V on its path.
   void backup(const Episodes& store, const Episode& ep, int sign) {
     double value = ep.leaf_value;
+    WeightedValue child;  // the next entry's node: visits × V before and after this backup
     for (std::uint32_t i = ep.size - 1; i-- > 0;) {
       const auto& entry = store.entry(ep, i);
       value = entry.reward + config_.discount * value;
       auto& belief = tree_.belief(entry.node);
-      auto& act = tree_.action(belief.first_action + static_cast<NodeId>(entry.action));
+      const NodeId action_id = belief.first_action + static_cast<NodeId>(entry.action);
+      auto& act = tree_.action(action_id);
       if (sign > 0) {
         act.return_sum += value;
         ++act.visits;
@@ -429,7 +449,55 @@ class AbtSolver {
         --act.visits;
         --belief.visits;
       }
+      if (max_backup()) {
+        child = backup_max(entry.node, action_id, entry.reward, i + 2 == ep.size, ep.leaf_value,
+                           child, sign);
+      }
     }
+  }
+
+  struct WeightedValue {
+    double before = 0.0;
+    double after = 0.0;
+  };
+
+  // The max-backup part of backup() at one entry (its node, action node and reward; `last`: the
+  // episode ends at the child, with `leaf`); visits were updated already. Returns the node's
+  // visits × V before and after, which its parent's child_sum needs.
+  WeightedValue backup_max(NodeId node, NodeId action_id, double reward, bool last, double leaf,
+                           WeightedValue child, int sign) {
+    auto& parts = tree_.max_parts(action_id);
+    parts.reward_sum += sign * reward;
+    if (last) {
+      parts.leaf_sum += sign * leaf;
+    } else {
+      parts.child_sum += child.after - child.before;
+    }
+    const double visits = static_cast<double>(tree_.belief(node).visits);
+    WeightedValue out;
+    out.before = (visits - sign) * tree_.value(node);
+    tree_.value(node) = max_tried_q(node);
+    out.after = visits * tree_.value(node);
+    return out;
+  }
+
+  // max over the tried actions of `node` of Q_max (0 if none was tried).
+  double max_tried_q(NodeId node) const {
+    const NodeId first = tree_.belief(node).first_action;
+    double best = 0.0;
+    bool any = false;
+    for (Action a = 0; a < num_actions_; ++a) {
+      const NodeId id = first + static_cast<NodeId>(a);
+      if (tree_.action(id).visits == 0) {
+        continue;
+      }
+      const double q = q_value(id);
+      if (!any || q > best) {
+        best = q;
+        any = true;
+      }
+    }
+    return best;
   }
 
   static constexpr std::uint32_t kDeleteEpisode = std::numeric_limits<std::uint32_t>::max();
@@ -496,7 +564,7 @@ class AbtSolver {
       }
       const auto& act = tree_.action(first + static_cast<NodeId>(a));
       st.visits = static_cast<int>(act.visits);
-      st.q_value = act.visits > 0 ? act.return_sum / static_cast<double>(act.visits) : 0.0;
+      st.q_value = act.visits > 0 ? q_value(first + static_cast<NodeId>(a)) : 0.0;
     }
     return out;
   }

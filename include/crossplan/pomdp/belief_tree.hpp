@@ -6,6 +6,10 @@
 // ObservationKey, found through one open-addressing table over (action node, key) and listed
 // through a sibling chain (for copying). The states that reached a node are not kept here but in
 // the solver's stored episodes (episode_store.hpp), which link each state to its belief node.
+//
+// With the max value backup (solver_config.hpp, ValueBackup::kMax) the tree also keeps, beside
+// each action node, the parts of its max-backup value (MaxParts) and, per belief node, its value
+// V(b) = max over tried actions; both are left empty with the mean backup.
 
 #include <cstddef>
 #include <cstdint>
@@ -36,16 +40,36 @@ class BeliefTree {
     Id first_child = kNone;
   };
 
-  // An empty tree: just the root (not expanded, no particles).
-  void clear(int num_actions) {
+  // Q_max(b, a) = (reward_sum + γ (leaf_sum + child_sum)) / visits (ValueBackup::kMax).
+  struct MaxParts {
+    double reward_sum = 0.0;  // Σ of the immediate rewards of the episodes through (b, a)
+    double leaf_sum = 0.0;    // Σ of the leaf values of those that end at a child
+    double child_sum = 0.0;   // Σ over the children b' of visits(b') V(b')
+  };
+
+  // An empty tree: just the root (not expanded, no particles); `with_max` keeps MaxParts and V.
+  void clear(int num_actions, bool with_max = false) {
     num_actions_ = num_actions;
+    with_max_ = with_max;
     beliefs_.clear();
     actions_.clear();
     keys_.clear();
+    max_parts_.clear();
+    values_.clear();
     slots_.assign(slots_.empty() ? kInitialSlots : slots_.size(), Slot{});
     used_slots_ = 0;
     beliefs_.push_back(BeliefNode{});
+    if (with_max_) {
+      values_.push_back(0.0);
+    }
   }
+
+  bool with_max() const { return with_max_; }
+  // Only with_max(): the max-backup parts of action node `id`, and V of belief node `id`.
+  const MaxParts& max_parts(Id id) const { return max_parts_[id]; }
+  MaxParts& max_parts(Id id) { return max_parts_[id]; }
+  double value(Id id) const { return values_[id]; }
+  double& value(Id id) { return values_[id]; }
 
   std::size_t size() const { return beliefs_.size(); }
   std::size_t action_count() const { return actions_.size(); }
@@ -62,6 +86,9 @@ class BeliefTree {
     if (beliefs_[node].first_action == kNone) {
       beliefs_[node].first_action = static_cast<Id>(actions_.size());
       actions_.resize(actions_.size() + static_cast<std::size_t>(num_actions_));
+      if (with_max_) {
+        max_parts_.resize(actions_.size());
+      }
     }
     return beliefs_[node].first_action;
   }
@@ -106,7 +133,7 @@ class BeliefTree {
   // space (both are kept by the caller to avoid reallocations).
   void copy_subtree(Id new_root, BeliefTree& out, std::vector<std::pair<Id, Id>>& queue,
                     std::vector<Id>& map) const {
-    out.clear(num_actions_);
+    out.clear(num_actions_, with_max_);
     map.assign(beliefs_.size(), kNone);
     queue.clear();
     queue.emplace_back(new_root, 0);
@@ -114,6 +141,9 @@ class BeliefTree {
       const auto [from, to] = queue[head];
       const BeliefNode& node = beliefs_[from];
       out.beliefs_[to].visits = node.visits;
+      if (with_max_) {
+        out.values_[to] = values_[from];
+      }
       map[from] = to;
       if (node.first_action == kNone) {
         continue;
@@ -124,6 +154,10 @@ class BeliefTree {
         ActionNode& out_act = out.actions_[out_first + static_cast<Id>(a)];
         out_act.return_sum = act.return_sum;
         out_act.visits = act.visits;
+        if (with_max_) {
+          out.max_parts_[out_first + static_cast<Id>(a)] =
+              max_parts_[node.first_action + static_cast<Id>(a)];
+        }
         for (Id c = act.first_child; c != kNone; c = beliefs_[c].next_sibling) {
           queue.emplace_back(c,
                              out.find_or_add_child(out_first + static_cast<Id>(a), key(c)).first);
@@ -158,6 +192,9 @@ class BeliefTree {
     actions_[action_id].first_child = id;
     beliefs_.push_back(node);
     keys_.push_back(key);
+    if (with_max_) {
+      values_.push_back(0.0);
+    }
     return id;
   }
 
@@ -177,9 +214,12 @@ class BeliefTree {
   }
 
   int num_actions_ = 0;
+  bool with_max_ = false;
   std::vector<BeliefNode> beliefs_;
   std::vector<ActionNode> actions_;
-  std::vector<Key> keys_;  // keys_[id - 1]: the key into belief node id
+  std::vector<Key> keys_;            // keys_[id - 1]: the key into belief node id
+  std::vector<MaxParts> max_parts_;  // per action node, with_max_ only
+  std::vector<double> values_;       // V per belief node, with_max_ only
   std::vector<Slot> slots_;
   std::size_t used_slots_ = 0;
 };

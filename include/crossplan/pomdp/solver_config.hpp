@@ -3,7 +3,9 @@
 
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
 
 #include "crossplan/core/error.hpp"
 
@@ -13,6 +15,14 @@ namespace crossplan::pomdp {
 enum class EpisodeMode {
   kFullDepth,      // to depth N (horizon) or a terminal state, as in the paper
   kNodeExpansion,  // stop at the first belief node the episode creates (long horizons)
+};
+
+// How an action node's value Q(b, a) is estimated from its episodes (TAPIR's `estimator`).
+enum class ValueBackup {
+  kMean,  // the mean of the episodes' discounted returns through (b, a): the paper's Q̂
+  kMax,   // mean immediate reward + γ × (mean over the episodes of the value after the step),
+          // where an episode that goes on at the child b' counts V(b') = max over b''s tried
+          // actions of Q(b', ·), and one that ends there its leaf value (TAPIR's max())
 };
 
 struct SolverConfig {
@@ -27,11 +37,27 @@ struct SolverConfig {
   // node's belief); 0 = keep all. Bounds memory and the copy on advance().
   int max_node_particles = 0;
   EpisodeMode mode = EpisodeMode::kFullDepth;
+  ValueBackup backup = ValueBackup::kMean;
   std::uint64_t seed = 0;  // the solver's own Rng stream
 };
 
 inline const char* to_string(EpisodeMode mode) {
   return mode == EpisodeMode::kFullDepth ? "full-depth" : "node-expansion";
+}
+
+inline const char* to_string(ValueBackup backup) {
+  return backup == ValueBackup::kMean ? "mean" : "max";
+}
+
+// "mean" | "max" (to_string's names); nullopt for anything else.
+inline std::optional<ValueBackup> parse_value_backup(std::string_view text) {
+  if (text == "mean") {
+    return ValueBackup::kMean;
+  }
+  if (text == "max") {
+    return ValueBackup::kMax;
+  }
+  return std::nullopt;
 }
 
 // Throws core::Error naming the first bad field ("SolverConfig.horizon = 0: ...").
@@ -69,6 +95,9 @@ inline void validate(const SolverConfig& config) {
   }
   if (config.mode != EpisodeMode::kFullDepth && config.mode != EpisodeMode::kNodeExpansion) {
     bad("mode", std::to_string(static_cast<int>(config.mode)), "unknown episode mode");
+  }
+  if (config.backup != ValueBackup::kMean && config.backup != ValueBackup::kMax) {
+    bad("backup", std::to_string(static_cast<int>(config.backup)), "unknown value backup");
   }
 }
 

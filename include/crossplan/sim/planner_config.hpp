@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "crossplan/core/setting_bounds.hpp"
+#include "crossplan/pomdp/solver_config.hpp"
 
 namespace crossplan::sim {
 
@@ -38,6 +39,7 @@ struct PlannerConfig {
   std::optional<std::uint64_t> seed;  // solver seed; unset = the run's seed
   PlannerKind kind = PlannerKind::kAbt;
   double deadline_ms = 0.0;  // wall-time budget per planning step; 0 = episodes only
+  pomdp::ValueBackup backup = pomdp::ValueBackup::kMean;  // Q̂: mean (the paper's) or max
 };
 
 // Sets one key given without its "planner." prefix (e.g. "episodes", "1000"). Throws core::Error
