@@ -91,10 +91,16 @@ void apply_planner_setting(PlannerConfig& target, const std::string& key,
     config.seed = parse_uint64(value, what);
   } else if (key == "kind") {
     config.kind = trim(value);
+  } else if (key == "backup") {
+    const std::optional<pomdp::ValueBackup> backup = pomdp::parse_value_backup(trim(value));
+    if (!backup) {
+      throw core::Error(what + ": '" + value + "' is not a value backup (mean | max)");
+    }
+    config.backup = *backup;
   } else {
     throw core::Error("unknown setting '" + what +
                       "' (planner keys: dt_s, horizon, episodes, particles, ucb_c, discount, "
-                      "seed, kind, deadline_ms, critical_gap_s)");
+                      "seed, kind, deadline_ms, backup, critical_gap_s)");
   }
   validate(config, 0.0);
   target = config;
@@ -139,6 +145,7 @@ std::vector<std::pair<std::string, std::string>> settings_of(const PlannerConfig
       {"planner.discount", format_double(config.discount)},
       {"planner.deadline_ms", format_double(config.deadline_ms)},
       {"planner.critical_gap_s", format_double(config.critical_gap_s)},
+      {"planner.backup", pomdp::to_string(config.backup)},
   };
   if (config.seed) {
     out.emplace_back("planner.seed", std::to_string(*config.seed));

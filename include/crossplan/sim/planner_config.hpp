@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "crossplan/core/setting_bounds.hpp"
+#include "crossplan/pomdp/solver_config.hpp"
 
 namespace crossplan::sim {
 
@@ -35,6 +36,7 @@ struct PlannerConfig {
   // The decision maker (policy.hpp): abt (default), constant, sumo or gap.
   std::string kind = "abt";
   double deadline_ms = 0.0;  // wall-time budget per planning step; 0 = episodes only
+  pomdp::ValueBackup backup = pomdp::ValueBackup::kMean;  // Q̂: mean (the paper's) or max
   // gap: a priority vehicle closer than this (s at its speed) to the ego's yield zones blocks it
   double critical_gap_s = 4.0;
 };
