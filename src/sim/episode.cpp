@@ -320,16 +320,18 @@ void run_phases(const ScenarioSpec& spec, const RunConfig& config, const RunOpti
   if (a.approach != Approach::kHandover) {
     return;
   }
-  // Phase 3: crossplan drives through the area, planning for the ego's size in SUMO.
+  // Phase 3: crossplan drives through the area (or only measures: planner.kind = sumo),
+  // planning for the ego's size in SUMO.
   const RunConfig sized =
       for_ego_size(config, world.vehicle(spec.ego).value(), spec.ego, c.context);
   write_config_ini(c.out.path() / "config.ini", effective_settings(spec, sized, options.seed));
-  world.take_control(spec.ego, sumo::World::LaneChanges::kStrategic);
   progress.result = run_control_phase(
       world, {area, sized, options, spec.ego, end_time_s, c.run_start, c.trajectory, c.out});
   // Phase 4: SUMO's driver takes the ego back.
   if (progress.result.outcome == Outcome::kGoal && world.vehicle(spec.ego)) {
-    world.release_control(spec.ego);
+    if (progress.result.ego_controlled) {
+      world.release_control(spec.ego);
+    }
     if (options.continue_after_goal) {
       drive_on(world, spec.ego);
     }
