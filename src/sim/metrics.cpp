@@ -28,8 +28,7 @@ void SafetyMetrics::observe(const geometry::OrientedBox& ego, double ego_speed_m
     if (decel > kHardBrakeMps2) {
       hard_brakers_.insert(other.id);
     }
-    // SUMO reports decelerations rounded to its output precision: a margin keeps a vehicle
-    // braking exactly at its decel from counting.
+    // SUMO's own tolerance (kEmergencyMarginMps2): braking at decel + 0.0005 is not emergency.
     if (other.decel_mps2 > 0.0 && decel > other.decel_mps2 + kEmergencyMarginMps2) {
       emergency_brakers_.insert(other.id);
     }

@@ -78,6 +78,20 @@ TEST(SafetyMetrics, EmergencyBrakesAreBrakingBeyondTheVehiclesOwnDecel) {
   EXPECT_EQ(metrics.foe_hard_brakes(), 3);
 }
 
+TEST(SafetyMetrics, EmergencyBrakeToleranceIsSumosNumericalEps) {
+  // MSVehicle::updateState: emergency braking iff -a - decel - NUMERICAL_EPS (0.001) > 0.
+  SafetyMetrics metrics;
+  const auto ego = box_at(0, 0);
+  metrics.observe(ego, 5.0,
+                  {{"within_eps", box_at(10, 0), -4.5009, true, 4.5},
+                   {"beyond_eps", box_at(10, 2), -4.5011, true, 4.5},
+                   {"generated_run", box_at(10, 4), -4.5048, true, 4.5}});  // SUMO counts it too
+  EXPECT_EQ(metrics.foe_emergency_brakes(), 2);
+  SafetyMetrics only_within;
+  only_within.observe(ego, 5.0, {{"within_eps", box_at(10, 0), -4.5009, true, 4.5}});
+  EXPECT_EQ(only_within.foe_emergency_brakes(), 0);
+}
+
 TEST(PeakRss, IsPositiveAndPlausible) {
   const double mb = peak_rss_mb();
   EXPECT_GT(mb, 1.0);

@@ -23,8 +23,11 @@ struct FoeSample {
 // centre is within kHardBrakeRadiusM of its centre.
 inline constexpr double kHardBrakeMps2 = 3.0;
 inline constexpr double kHardBrakeRadiusM = 30.0;
-// Foe emergency brake: decelerating harder than the vehicle's vType decel by more than this.
-inline constexpr double kEmergencyMarginMps2 = 1e-6;
+// Foe emergency brake, SUMO's definition (MSVehicle::updateState, 1.15): a vehicle brakes
+// beyond its wished maximum when -acceleration > decel + NUMERICAL_EPS, NUMERICAL_EPS = 0.001
+// (m/s² here; SUMO prints its "performs emergency braking" warning only when the excess reaches
+// --emergencydecel.warning-threshold (default 1) of the room up to emergencyDecel).
+inline constexpr double kEmergencyMarginMps2 = 0.001;
 
 class SafetyMetrics {
  public:
