@@ -49,18 +49,8 @@ int run_study(const std::vector<std::string>& args) {
       "jobs,j", number("jobs", jobs, 1, 1024), "runs at once (default: the number of cores)")(
       "out", po::value(&out), "the study's directory: one sweep per parameter below it")(
       "set", po::value(&sets)->composing(), "a setting for every run, key=value; repeatable");
-  po::options_description hidden;
   std::vector<std::string> positional;
-  hidden.add_options()("positional", po::value(&positional));
-  po::options_description all;
-  all.add(options).add(hidden);
-  po::positional_options_description order;
-  order.add("positional", -1);
-  po::variables_map vm;
-  po::store(po::command_line_parser(args).options(all).positional(order).run(), vm);
-  if (vm.count("help") == 0) {
-    po::notify(vm);
-  }
+  const po::variables_map vm = parse_command_line(args, options, positional, 2);
   if (vm.count("help")) {
     std::cout << options
               << "\nThe paper's study: N in {1,2,3,5,8}, c in {100,...,50000}, n_par in "
@@ -69,9 +59,6 @@ int run_study(const std::vector<std::string>& args) {
                  "summary.csv (crossplan "
                  "report); tools/plot_sweep DIR/<parameter> draws them.\n";
     return 0;
-  }
-  if (positional.size() > 2) {
-    throw core::Error("unexpected argument '" + positional[2] + "'");
   }
   if (positional.size() != 2 || positional[0] != "paper") {
     throw core::Error(

@@ -62,7 +62,8 @@ po::typed_value<std::string>* optional_number(const std::string& option, std::op
 
 po::variables_map parse_command_line(const std::vector<std::string>& args,
                                      const po::options_description& options,
-                                     std::string* positional) {
+                                     std::vector<std::string>& positional,
+                                     std::size_t max_positional) {
   std::vector<std::string> extra;
   po::options_description hidden;
   hidden.add_options()("positional-argument", po::value(&extra));
@@ -76,14 +77,24 @@ po::variables_map parse_command_line(const std::vector<std::string>& args,
     return vm;
   }
   po::notify(vm);
-  const std::size_t allowed = positional != nullptr ? 1 : 0;
-  if (extra.size() > allowed) {
-    throw core::Error("unexpected argument '" + extra[allowed] + "'" +
-                      (allowed == 0 ? " (this command takes options only)"
-                                    : " (only one positional argument is taken)"));
+  if (extra.size() > max_positional) {
+    throw core::Error("unexpected argument '" + extra[max_positional] + "'" +
+                      (max_positional == 0
+                           ? " (this command takes options only)"
+                           : " (only " + std::to_string(max_positional) + " positional argument" +
+                                 (max_positional == 1 ? " is" : "s are") + " taken)"));
   }
-  if (positional != nullptr && !extra.empty()) {
-    *positional = extra.front();
+  positional = extra;
+  return vm;
+}
+
+po::variables_map parse_command_line(const std::vector<std::string>& args,
+                                     const po::options_description& options,
+                                     std::string* positional) {
+  std::vector<std::string> given;
+  po::variables_map vm = parse_command_line(args, options, given, positional != nullptr ? 1 : 0);
+  if (positional != nullptr && !given.empty()) {
+    *positional = given.front();
   }
   return vm;
 }

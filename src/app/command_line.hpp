@@ -42,6 +42,13 @@ po::variables_map parse_command_line(const std::vector<std::string>& args,
                                      const po::options_description& options,
                                      std::string* positional);
 
+// The same with up to max_positional positional arguments (e.g. `study paper DIR`), stored in
+// order in `positional`; one more is an error naming it.
+po::variables_map parse_command_line(const std::vector<std::string>& args,
+                                     const po::options_description& options,
+                                     std::vector<std::string>& positional,
+                                     std::size_t max_positional);
+
 // parse_command_line with exactly one optional positional argument, stored in `positional`.
 inline po::variables_map parse_with_positional(const std::vector<std::string>& args,
                                                const po::options_description& options,
