@@ -31,7 +31,7 @@ TEST(Rng, UniformMomentsMatchClosedForm) {
     sum_sq += u * u;
   }
   const double mean = sum / n;
-  EXPECT_NEAR(mean, 0.5, 0.005);                        // E[U] = 1/2
+  EXPECT_NEAR(mean, 0.5, 0.005);                             // E[U] = 1/2
   EXPECT_NEAR(sum_sq / n - mean * mean, 1.0 / 12.0, 0.002);  // Var[U] = 1/12
 }
 

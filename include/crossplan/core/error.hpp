@@ -25,9 +25,9 @@ class InternalError : public std::logic_error {
 }  // namespace crossplan::core
 
 // Invariant check that stays on in release builds (cheap conditions only; not in hot loops).
-#define CROSSPLAN_ASSERT(condition, message)                                       \
-  do {                                                                             \
-    if (!(condition)) {                                                            \
+#define CROSSPLAN_ASSERT(condition, message)                                        \
+  do {                                                                              \
+    if (!(condition)) {                                                             \
       ::crossplan::core::fail_assertion(#condition, __FILE__, __LINE__, (message)); \
-    }                                                                              \
+    }                                                                               \
   } while (false)

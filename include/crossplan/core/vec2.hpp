@@ -15,10 +15,14 @@ inline Vec2 unit_from_heading(double heading_rad) {
 }
 
 // Mathematical heading (rad, CCW from +x) of a non-zero vector.
-inline double heading_of(const Vec2& v) { return std::atan2(v.y(), v.x()); }
+inline double heading_of(const Vec2& v) {
+  return std::atan2(v.y(), v.x());
+}
 
 // z-component of the 2D cross product a × b.
-inline double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+inline double cross(const Vec2& a, const Vec2& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
 
 // Wraps an angle to (-pi, pi].
 inline double wrap_angle(double a) {
