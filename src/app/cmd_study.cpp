@@ -82,23 +82,23 @@ int run_study(const std::vector<std::string>& args) {
     throw core::Error("missing --out DIR");
   }
   SweepOptions base;
-  base.scenarios = {positional[1]};
+  base.spec.scenarios = {positional[1]};
   if (!fs::is_directory(positional[1])) {
     throw core::Error("scenario " + positional[1] + ": not a directory");
   }
   for (int s = 1; s <= seeds; ++s) {
-    base.seeds.push_back(static_cast<std::uint64_t>(s));
+    base.spec.seeds.push_back(static_cast<std::uint64_t>(s));
   }
   base.jobs = jobs;
   // One SUMO step for every Δt (0.25 s needs a step dividing it), so that the time steps are
   // compared in the same simulated traffic; a --set run.sumo_step_s=... replaces it.
-  base.fixed_sets = {"run.sumo_step_s=0.05"};
-  base.fixed_sets.insert(base.fixed_sets.end(), sets.begin(), sets.end());
+  base.spec.fixed_sets = {"run.sumo_step_s=0.05"};
+  base.spec.fixed_sets.insert(base.spec.fixed_sets.end(), sets.begin(), sets.end());
   int failed = 0;
   for (const StudyPart& part : kPaperStudy) {
     SweepOptions o = base;
     o.out = fs::path(out) / part.name;
-    o.axes = {sim::parse_grid_axis(part.grid), sim::parse_grid_axis(kPaperTimesteps)};
+    o.spec.axes = {sim::parse_grid_axis(part.grid), sim::parse_grid_axis(kPaperTimesteps)};
     std::cerr << "study: " << part.name << " (" << part.grid << " × " << kPaperTimesteps
               << ") into " << o.out.string() << "\n";
     failed += run_sweep_plan(o);

@@ -22,6 +22,7 @@
 #include "crossplan/core/text.hpp"
 #include "crossplan/sim/interrupt.hpp"
 #include "crossplan/sim/sweep.hpp"
+#include "crossplan/sim/sweep_plan.hpp"
 #include "crossplan/sim/sweep_results.hpp"
 
 extern char** environ;
@@ -47,7 +48,7 @@ namespace {
 std::vector<std::string> run_arguments(const SweepOptions& o, const sim::SweepRun& run) {
   std::vector<std::string> argv = {"crossplan", "run", run.scenario, "--seed",
                                    std::to_string(run.seed)};
-  for (const auto& set : o.fixed_sets) {
+  for (const auto& set : o.spec.fixed_sets) {
     argv.insert(argv.end(), {"--set", set});
   }
   for (const auto& [key, value] : run.settings) {
@@ -223,16 +224,13 @@ int execute(const SweepOptions& o, const std::vector<sim::SweepRun>& pending,
 }  // namespace
 
 int run_sweep_plan(const SweepOptions& o) {
-  std::vector<sim::SweepRun> plan = sim::expand_sweep(o.scenarios, o.axes, o.seeds);
+  std::vector<sim::SweepRun> plan = o.spec.runs();
   if (o.sharded) {
     plan = sim::select_shard(plan, o.shard);
   }
-  std::vector<std::string> keys;
-  for (const auto& axis : o.axes) {
-    keys.push_back(axis.key);
-  }
   fs::create_directories(o.out);
-  sim::SweepResults results(results_path(o), keys);
+  sim::check_or_record_plan(o.out, o.spec, o.sharded ? o.shard.count : 0);
+  sim::SweepResults results(results_path(o), o.spec.grid_keys());
   std::vector<sim::SweepRun> pending;
   for (const auto& run : plan) {
     if (!results.done(run.id)) {

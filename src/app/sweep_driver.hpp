@@ -14,10 +14,7 @@
 namespace crossplan::app {
 
 struct SweepOptions {
-  std::vector<std::string> scenarios;
-  std::vector<sim::GridAxis> axes;
-  std::vector<std::uint64_t> seeds;
-  std::vector<std::string> fixed_sets;  // --set, passed to every run
+  sim::SweepSpec spec;
   int jobs = 1;
   std::filesystem::path out;
   sim::Shard shard;
@@ -27,7 +24,9 @@ struct SweepOptions {
 // DIR/results.csv, or DIR/results-shard-I-of-N.csv for a shard.
 std::filesystem::path results_path(const SweepOptions& o);
 
-// Runs the runs of the plan (its shard) not yet in the results table; progress on stderr.
+// Runs the runs of the plan (its shard) not yet in the results table; progress on stderr. A
+// sharded sweep records DIR/sweep-plan.json, and every sweep into a DIR that has one must be
+// that sweep (sim/sweep_plan.hpp; core::Error otherwise).
 // Returns how many of them failed. On SIGINT/SIGTERM: starts nothing new, forwards the signal to
 // the running ones, waits for them, does not record them (a rerun does them again) and throws
 // sim::Interrupted.

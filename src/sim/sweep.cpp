@@ -145,6 +145,14 @@ std::vector<SweepRun> expand_sweep(const std::vector<std::string>& scenarios,
   return runs;
 }
 
+std::vector<std::string> SweepSpec::grid_keys() const {
+  std::vector<std::string> keys;
+  for (const auto& axis : axes) {
+    keys.push_back(axis.key);
+  }
+  return keys;
+}
+
 Shard parse_shard(std::string_view text) {
   const std::string where = "--shard " + std::string(text);
   const std::size_t slash = text.find('/');

@@ -29,20 +29,12 @@ std::string cell(const nlohmann::json& value) {
   return value.dump();
 }
 
-// The file's complete lines; a last line without '\n' (a kill mid-write) is cut off the file.
-std::vector<std::string> complete_lines(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw core::Error("sweep: cannot read " + path.string());
-  }
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+// The complete lines of `text` (each without its '\n'); *complete_bytes is their length with
+// the '\n's (text.size() unless text ends in a line without '\n').
+std::vector<std::string> complete_lines(const std::string& text, std::uintmax_t* complete_bytes) {
   const std::size_t end = text.rfind('\n');
   const std::size_t complete = end == std::string::npos ? 0 : end + 1;
-  if (complete != text.size()) {
-    std::filesystem::resize_file(path, complete);
-  }
+  *complete_bytes = complete;
   std::vector<std::string> lines;
   std::size_t start = 0;
   while (start < complete) {
@@ -51,6 +43,16 @@ std::vector<std::string> complete_lines(const std::filesystem::path& path) {
     start = nl + 1;
   }
   return lines;
+}
+
+std::string file_text(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw core::Error("sweep: cannot read " + path.string());
+  }
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
 }
 
 }  // namespace
@@ -69,28 +71,47 @@ std::vector<std::string> summary_columns() {
   return keys;
 }
 
-SweepResults::SweepResults(std::filesystem::path path, const std::vector<std::string>& grid_keys)
-    : path_(std::move(path)) {
-  header_ = {"id", "scenario"};
-  header_.insert(header_.end(), grid_keys.begin(), grid_keys.end());
+std::vector<std::string> results_header(const std::vector<std::string>& grid_keys) {
+  std::vector<std::string> header = {"id", "scenario"};
+  header.insert(header.end(), grid_keys.begin(), grid_keys.end());
   for (const char* key : {"seed", "exit_code", "error"}) {
-    header_.emplace_back(key);
+    header.emplace_back(key);
   }
   const auto summary = summary_columns();
-  header_.insert(header_.end(), summary.begin(), summary.end());
+  header.insert(header.end(), summary.begin(), summary.end());
+  return header;
+}
+
+ResultsTable read_results_table(const std::filesystem::path& path) {
+  ResultsTable table;
+  const std::string text = file_text(path);
+  const std::vector<std::string> lines = complete_lines(text, &table.complete_bytes);
+  table.partial_last_line = table.complete_bytes != text.size();
+  if (!lines.empty()) {
+    table.header = parse_csv_line(lines.front());
+  }
+  // Ids never need quoting (run_id), so the id is everything before the first comma.
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    table.rows.emplace_back(lines[i].substr(0, lines[i].find(',')), lines[i]);
+  }
+  return table;
+}
+
+SweepResults::SweepResults(std::filesystem::path path, const std::vector<std::string>& grid_keys)
+    : path_(std::move(path)), header_(results_header(grid_keys)) {
   const std::string header_line = csv_row(header_);
   const bool exists = std::filesystem::exists(path_);
   if (exists) {
-    const std::vector<std::string> lines = complete_lines(path_);
-    if (!lines.empty()) {
-      if (lines.front() + "\n" != header_line) {
-        throw core::Error("sweep: " + path_.string() +
-                          " holds another sweep's results (its columns differ); use another --out");
-      }
-      // Ids never need quoting (run_id), so the id is everything before the first comma.
-      for (std::size_t i = 1; i < lines.size(); ++i) {
-        done_.insert(lines[i].substr(0, lines[i].find(',')));
-      }
+    const ResultsTable table = read_results_table(path_);
+    if (table.partial_last_line) {  // a kill mid-write: cut it off, that run is done again
+      std::filesystem::resize_file(path_, table.complete_bytes);
+    }
+    if (!table.header.empty() && table.header != header_) {
+      throw core::Error("sweep: " + path_.string() +
+                        " holds another sweep's results (its columns differ); use another --out");
+    }
+    for (const auto& row : table.rows) {
+      done_.insert(row.first);
     }
   }
   out_.open(path_, std::ios::binary | std::ios::app);

@@ -50,6 +50,17 @@ std::vector<SweepRun> expand_sweep(const std::vector<std::string>& scenarios,
                                    const std::vector<GridAxis>& axes,
                                    const std::vector<std::uint64_t>& seeds);
 
+// What a sweep runs: its scenarios (outermost), grid axes and seeds, and the settings every run
+// gets (`crossplan sweep --set`, passed before the swept ones).
+struct SweepSpec {
+  std::vector<std::string> scenarios;
+  std::vector<GridAxis> axes;
+  std::vector<std::uint64_t> seeds;
+  std::vector<std::string> fixed_sets;  // key=value
+  std::vector<SweepRun> runs() const { return expand_sweep(scenarios, axes, seeds); }
+  std::vector<std::string> grid_keys() const;
+};
+
 // --shard I/N: the I-th (1-based) of N parts.
 struct Shard {
   int index = 1;

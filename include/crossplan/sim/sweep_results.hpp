@@ -15,6 +15,7 @@
 #include <set>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -26,6 +27,20 @@ namespace crossplan::sim {
 
 // The summary.json keys that become columns, in to_json's order.
 std::vector<std::string> summary_columns();
+
+// The header of a sweep's results table with these grid keys (the columns above).
+std::vector<std::string> results_header(const std::vector<std::string>& grid_keys);
+
+// A results table as it is on disk, read without changing it: the header's fields (empty for an
+// empty file), every complete row as (id, line without its '\n') in file order, and whether a
+// last line without '\n' (a writer killed mid-row) was left out. core::Error if unreadable.
+struct ResultsTable {
+  std::vector<std::string> header;
+  std::vector<std::pair<std::string, std::string>> rows;
+  bool partial_last_line = false;
+  std::uintmax_t complete_bytes = 0;  // the length of the complete lines, header included
+};
+ResultsTable read_results_table(const std::filesystem::path& path);
 
 class SweepResults {
  public:
