@@ -2,8 +2,13 @@
 // --out DIR [--shard I/N] [--set key=value ...]` (issue 10; README § Sweeps): every run of the
 // plan (sim/sweep.hpp) in its own `crossplan run` process, at most JOBS at once, each row of
 // DIR/results.csv appended as its run ends (sim/sweep_results.hpp); a rerun resumes.
+// With --slurm it runs nothing but writes the Slurm job of the sweep (sim/slurm_job.hpp; README
+// § Sweeps on a Slurm cluster), and with --submit also submits it.
+
+#include <sys/wait.h>
 
 #include <boost/program_options.hpp>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -14,7 +19,10 @@
 #include "command_line.hpp"
 #include "crossplan/core/error.hpp"
 #include "crossplan/core/text.hpp"
+#include "crossplan/sim/run_output.hpp"
+#include "crossplan/sim/slurm_job.hpp"
 #include "crossplan/sim/sweep.hpp"
+#include "crossplan/sim/sweep_plan.hpp"
 #include "sweep_driver.hpp"
 
 namespace crossplan::app {
@@ -31,29 +39,29 @@ SweepOptions parse_options(const po::variables_map& vm, const std::string& scena
     throw core::Error("give SCENARIO_DIR or --scenarios, not both");
   }
   if (!scenario.empty()) {
-    o.scenarios = {scenario};
+    o.spec.scenarios = {scenario};
   } else if (!scenarios.empty()) {
-    o.scenarios = sim::parse_list(scenarios, "--scenarios " + scenarios);
+    o.spec.scenarios = sim::parse_list(scenarios, "--scenarios " + scenarios);
   } else {
     throw core::Error("missing SCENARIO_DIR (or --scenarios DIR1,DIR2)");
   }
-  for (const auto& s : o.scenarios) {
+  for (const auto& s : o.spec.scenarios) {
     if (!fs::is_directory(s)) {
       throw core::Error("scenario " + s + ": not a directory");
     }
   }
   for (const auto& g : grids) {
-    o.axes.push_back(sim::parse_grid_axis(g));
+    o.spec.axes.push_back(sim::parse_grid_axis(g));
   }
   if (!seeds.empty() && !seed_list.empty()) {
     throw core::Error("give --seeds or --seed-list, not both");
   }
   if (!seed_list.empty()) {
-    o.seeds = sim::parse_seed_list(seed_list);
+    o.spec.seeds = sim::parse_seed_list(seed_list);
   } else {
     const int n = seeds.empty() ? 1 : core::parse_int(seeds, "--seeds", 1, 1000000);
     for (int s = 1; s <= n; ++s) {
-      o.seeds.push_back(static_cast<std::uint64_t>(s));
+      o.spec.seeds.push_back(static_cast<std::uint64_t>(s));
     }
   }
   if (!vm.count("out")) {
@@ -67,9 +75,59 @@ SweepOptions parse_options(const po::variables_map& vm, const std::string& scena
     o.sharded = true;
   }
   if (vm.count("set")) {
-    o.fixed_sets = vm["set"].as<std::vector<std::string>>();
+    o.spec.fixed_sets = vm["set"].as<std::vector<std::string>>();
   }
   return o;
+}
+
+// --out as an absolute path without a trailing '/'.
+fs::path absolute_out(const fs::path& out) {
+  return fs::path(sim::canonical_scenario(out.string()));
+}
+
+// --slurm: writes DIR/sweep-plan.json and DIR/slurm/{shards.sbatch,merge.sbatch,submit.sh};
+// with `submit`, runs submit.sh (its output, the job ids, on stdout). Returns the exit status.
+int write_slurm_job(const SweepOptions& o, sim::SlurmOptions slurm, bool submit) {
+  const fs::path out = absolute_out(o.out);
+  sim::validate(slurm, out);
+  const sim::SweepSpec spec = sim::canonical(o.spec);
+  const std::size_t runs = spec.runs().size();
+  const sim::SweepPlan plan{spec, sim::shard_count(slurm, runs)};
+  if (const char* home = std::getenv("SUMO_HOME")) {
+    slurm.sumo_home = home;
+  }
+  sim::check_or_record_plan(out, spec, plan.shards);
+  const sim::SlurmJob job = sim::slurm_job(plan, slurm, fs::read_symlink("/proc/self/exe"), out);
+  fs::create_directories(out / "slurm" / "logs");
+  const std::pair<const char*, const std::string*> files[] = {{"shards.sbatch", &job.shards_script},
+                                                              {"merge.sbatch", &job.merge_script},
+                                                              {"submit.sh", &job.submit_script}};
+  for (const auto& [name, text] : files) {
+    sim::write_file_atomically(out / "slurm" / name, *text);
+    fs::permissions(out / "slurm" / name, fs::perms::owner_exec | fs::perms::group_exec,
+                    fs::perm_options::add);
+  }
+  const fs::path submit_sh = out / "slurm" / "submit.sh";
+  std::cerr << "sweep: " << runs << " runs in " << plan.shards << " shards (a Slurm job array, "
+            << slurm.cpus_per_task << " CPUs and " << slurm.time
+            << " per task) and a merge job: " << (out / "slurm").string()
+            << "/{shards.sbatch,merge.sbatch,submit.sh}\n";
+  if (!submit) {
+    std::cerr << "sweep: submit with `bash " << submit_sh.string()
+              << "` (or add --submit); the merged results will be in "
+              << (out / "results.csv").string() << "\n";
+    return 0;
+  }
+  std::cout << std::flush;
+  const int status = std::system(("/bin/bash " + sim::shell_word(submit_sh.string())).c_str());
+  if (status != 0) {
+    std::cerr << "sweep: the submission failed (" << submit_sh.string() << " exited "
+              << (WIFEXITED(status) ? WEXITSTATUS(status) : 128) << ")\n";
+    return 1;
+  }
+  std::cerr << "sweep: submitted; logs in " << (out / "slurm" / "logs").string()
+            << ", merged results in " << (out / "results.csv").string() << "\n";
+  return 0;
 }
 
 int run_sweep(const std::vector<std::string>& args) {
@@ -93,6 +151,22 @@ int run_sweep(const std::vector<std::string>& args) {
       "out", po::value<std::string>(), "the sweep's directory (results.csv, runs/, logs/)")(
       "shard", po::value<std::string>(),
       "run only the I-th of N disjoint parts, I/N (results-shard-I-of-N.csv)");
+  sim::SlurmOptions slurm;
+  po::options_description cluster("Slurm (run nothing here: write the sweep as a Slurm job)");
+  cluster.add_options()("slurm",
+                        "write DIR/slurm/shards.sbatch (a job array, one task per "
+                        "shard), merge.sbatch and submit.sh")(
+      "submit", "with --slurm: submit the job (sbatch) and print its ids")(
+      "slurm-shards", given_number("slurm-shards", slurm.shards, 1, 1000000),
+      "shards = array tasks (default: one per 8 runs, at most 1000)")(
+      "slurm-cpus", number("slurm-cpus", slurm.cpus_per_task, 1, 1024),
+      "CPUs per task = runs at once in a task")("slurm-time",
+                                                po::value(&slurm.time)->default_value(slurm.time),
+                                                "time limit per task (sbatch --time)")(
+      "slurm-partition", po::value(&slurm.partition), "partition (default: the cluster's)")(
+      "slurm-sbatch", po::value(&slurm.extra_sbatch)->composing(),
+      "one more sbatch option for both jobs, e.g. --slurm-sbatch=--account=proj; repeatable");
+  options.add(cluster);
   std::string scenario;
   const po::variables_map vm = parse_with_positional(args, options, scenario);
   if (vm.count("help")) {
@@ -105,6 +179,18 @@ int run_sweep(const std::vector<std::string>& args) {
     return 0;
   }
   const SweepOptions o = parse_options(vm, scenario, grids, seeds, seed_list, scenarios);
+  if (vm.count("slurm")) {
+    if (vm.count("shard")) {
+      throw core::Error("--slurm makes the shards itself: give --slurm-shards N, not --shard");
+    }
+    return write_slurm_job(o, slurm, vm.count("submit") != 0);
+  }
+  for (const char* option :
+       {"submit", "slurm-shards", "slurm-time", "slurm-partition", "slurm-sbatch", "slurm-cpus"}) {
+    if (vm.count(option) && !vm[option].defaulted()) {
+      throw core::Error(std::string("--") + option + " needs --slurm");
+    }
+  }
   return run_sweep_plan(o) == 0 ? 0 : 1;
 }
 
