@@ -115,6 +115,75 @@ TEST(AnyScenario, GzippedNetIsReadLikeAPlainOne) {
   EXPECT_EQ(run.summary["outcome"], "goal") << run.summary.dump();
 }
 
+// The model plans for the ego's size in SUMO (a 7.5 m x 2.3 m van here), not the default 5 m car:
+// config.ini shows the size used; a size set that disagrees with SUMO's is refused naming the key.
+TEST(AnyScenario, TheModelPlansForTheEgosSizeInSumo) {
+  const auto cfg =
+      write_scenario("van", threeway_net(),
+                     R"(<vType id="van" length="7.5" width="2.3" accel="2.6" decel="4.5" sigma="0"/>
+  <vehicle id="e" type="van" depart="0" departPos="50" departSpeed="8"><route edges="S_in E_out"/></vehicle>)",
+                     "60");
+  const SumocfgRun run = run_sumocfg(cfg, "e");
+  ASSERT_EQ(run.process.exit_status, 0) << run.process.err;
+  EXPECT_EQ(run.summary["outcome"], "goal") << run.summary.dump();
+  const std::string ini = read_text(run.out / "config.ini");
+  EXPECT_NE(ini.find("ego_length_m = 7.5\n"), std::string::npos) << ini;
+  EXPECT_NE(ini.find("ego_width_m = 2.3\n"), std::string::npos) << ini;
+
+  const SumocfgRun wrong = run_sumocfg(cfg, "e", {"--set", "model.ego_length_m=12", "--overwrite"});
+  expect_error(wrong.process, "model.ego_length_m = 12 but the ego 'e' is 7.5 m long in SUMO");
+  const SumocfgRun agreeing =
+      run_sumocfg(cfg, "e", {"--set", "model.ego_width_m=2.3", "--overwrite"});
+  EXPECT_EQ(agreeing.process.exit_status, 0) << agreeing.process.err;
+}
+
+// A car standing on the ego's departure position for longer than the scenario: SUMO keeps the
+// ego in its insertion queue, and the error says so (not "is the id right?").
+TEST(AnyScenario, EgoSumoCannotInsertIsNamedAsSuch) {
+  const auto cfg =
+      write_scenario("blocked", threeway_net(),
+                     R"(<vehicle id="b" type="car" depart="0" departPos="50" departSpeed="0">
+    <route edges="S_in E_out"/><stop lane="S_in_0" endPos="55" duration="100"/></vehicle>
+  <vehicle id="e" type="ego_car" depart="1" departPos="50" departSpeed="8"><route edges="S_in E_out"/></vehicle>)",
+                     "20");
+  const SumocfgRun run = run_sumocfg(cfg, "e");
+  expect_error(run.process, "ego 'e' never departed");
+  expect_error(run.process, "SUMO could not insert it");
+  EXPECT_EQ(run.process.err.find("is the id right"), std::string::npos) << run.process.err;
+}
+
+// crossplan runs SUMO with --no-warnings; SUMO's warnings and errors about the ego reach the user
+// all the same: in the error of an ego SUMO dropped, and after a run (all of them in sumo.log).
+TEST(AnyScenario, SumosWarningsAboutTheEgoArePassedOn) {
+  const auto dropped =
+      write_scenario("dropped", threeway_net(),
+                     R"(<vehicle id="e" type="ego_car" depart="0" departPos="1000" departSpeed="8">
+    <route edges="S_in E_out"/></vehicle>)",
+                     "20");
+  const SumocfgRun no_run = run_sumocfg(dropped, "e");
+  expect_error(no_run.process, "SUMO said about 'e': Warning: Invalid departPos 1000.00");
+  expect_error(no_run.process, "will not be able to depart");
+  EXPECT_EQ(no_run.process.err.find("is the id right"), std::string::npos) << no_run.process.err;
+
+  // Inserted at its lane's end (SUMO warns), 100 m before the junction: the run goes on.
+  const auto warned =
+      write_scenario("warned", threeway_net(),
+                     R"(<vehicle id="e" type="ego_car" depart="0" departPos="1000" departSpeed="0">
+    <route edges="S_in E_out"/></vehicle>)",
+                     "60");
+  const SumocfgRun run = run_sumocfg(warned, "e");
+  ASSERT_EQ(run.process.exit_status, 0) << run.process.err;
+  EXPECT_NE(run.process.err.find("SUMO said about the ego 'e'"), std::string::npos)
+      << run.process.err;
+  EXPECT_NE(run.process.err.find("Invalid departPos 1000.00 given for vehicle 'e'"),
+            std::string::npos)
+      << run.process.err;
+  std::ifstream log(run.out / "sumo.log");
+  std::stringstream text;
+  text << log.rdbuf();
+  EXPECT_NE(text.str().find("Invalid departPos"), std::string::npos) << text.str();
+}
+
 TEST(AnyScenario, EgoThatNeverDepartsSaysWhenTheScenarioEnds) {
   const auto cfg = write_scenario(
       "never", threeway_net(),
@@ -254,6 +323,31 @@ TEST(Replay, OthersFollowTheRecordingToOneCentimetre) {
   EXPECT_EQ(again.summary["outcome"], s["outcome"]);
   EXPECT_EQ(again.summary["planning_steps"], s["planning_steps"]);
   EXPECT_EQ(fs::last_write_time(file), written);
+}
+
+// The recording depends on the sumocfg's additional files too (here a vType the others use):
+// changing one records anew instead of replaying the old recording.
+TEST(Replay, TheCacheKeyCoversTheAdditionalFiles) {
+  const auto cfg = write_scenario("replay_additional", threeway_net(), replay_routes(false));
+  const auto write_additional = [&](const std::string& accel) {
+    std::ofstream(cfg.parent_path() / "types.add.xml")
+        << "<additional><vType id=\"slow\" accel=\"" << accel << "\"/></additional>\n";
+  };
+  write_additional("1.0");
+  std::string text = read_text(cfg);
+  text.replace(text.find("</input>"), 8, "<additional-files value=\"types.add.xml\"/></input>");
+  std::ofstream(cfg) << text;
+  const fs::path cache = cfg.parent_path() / "replay_cache";
+  const auto recordings = [&] {
+    return std::distance(fs::directory_iterator(cache), fs::directory_iterator());
+  };
+  ASSERT_EQ(run_sumocfg(cfg, "e", {"--traffic", "replay"}).process.exit_status, 0);
+  EXPECT_EQ(recordings(), 1);
+  ASSERT_EQ(run_sumocfg(cfg, "e", {"--traffic", "replay", "--overwrite"}).process.exit_status, 0);
+  EXPECT_EQ(recordings(), 1);  // unchanged input: the cached recording
+  write_additional("2.0");
+  ASSERT_EQ(run_sumocfg(cfg, "e", {"--traffic", "replay", "--overwrite"}).process.exit_status, 0);
+  EXPECT_EQ(recordings(), 2);
 }
 
 TEST(Replay, AReplayedFollowerIgnoresTheEgo) {
