@@ -12,6 +12,7 @@
 #include "control_phase.hpp"
 #include "crossplan/core/error.hpp"
 #include "crossplan/core/file.hpp"
+#include "crossplan/core/text.hpp"
 #include "crossplan/model/intersection_model.hpp"
 #include "crossplan/road/net.hpp"
 #include "crossplan/sim/area.hpp"
@@ -21,9 +22,23 @@
 #include "ego_progress.hpp"
 #include "handover.hpp"
 #include "replay.hpp"
+#include "sumo_log.hpp"
 
 namespace crossplan::sim {
 namespace {
+
+// The ego never departed: closes the world, so that SUMO writes its log, and rethrows with what
+// SUMO said about the ego there.
+[[noreturn]] void rethrow_with_sumo_log(sumo::World& world, const EgoNeverDeparted& e,
+                                        const std::filesystem::path& log, const std::string& ego) {
+  try {
+    world.close();
+  } catch (const core::Error&) {  // NOLINT(bugprone-empty-catch): the original error stands
+  }
+  const std::string sumo_said = sumo_said_about(log, ego);
+  const bool hint = sumo_said.empty() && !e.in_insertion_queue();
+  throw core::Error(e.what() + sumo_said + (hint ? kEgoIdHint : ""));
+}
 
 // Closes the world however the episode ends (errors included; a connection SUMO has closed
 // meanwhile is no error then).
@@ -43,9 +58,18 @@ class CloseOnExit {
   sumo::World& world_;
 };
 
+// SUMO's log file (--error-log) of the run's load, and of the recording's in replay.
+constexpr const char* kSumoLog = "sumo.log";
+constexpr const char* kRecordingSumoLog = "sumo-recording.log";
+
+// error_log: where SUMO writes its warnings and errors (none when attached to another's SUMO).
 sumo::WorldOptions world_options(const ScenarioSpec& spec, const RunConfig& config,
-                                 const RunOptions& options) {
+                                 const RunOptions& options,
+                                 const std::filesystem::path& error_log) {
   sumo::WorldOptions w;
+  if (!options.attach) {
+    w.error_log = error_log;
+  }
   w.sumocfg = spec.sumocfg;
   w.step_length_s = config.sumo_step_s;
   w.seed = options.seed;
@@ -140,6 +164,36 @@ Approached approach_area(sumo::World& world, const ScenarioSpec& spec, const Run
   return a;
 }
 
+// The configuration for the ego's size in SUMO (the model plans for the vehicle SUMO simulates).
+// A size set in the configuration must agree with it (to 1 cm): else core::Error naming the key.
+RunConfig for_ego_size(const RunConfig& config, const sumo::VehicleSnapshot& ego,
+                       const std::string& ego_id, const std::string& context) {
+  const auto check = [&](bool given, double set_m, double sumo_m, const char* key,
+                         const char* what) {
+    if (given && std::abs(set_m - sumo_m) > 0.01) {
+      throw core::Error(context + ": " + key + " = " + core::format_double(set_m) +
+                        " but the ego '" + ego_id + "' is " + core::format_double(sumo_m) + " m " +
+                        what +
+                        " in SUMO; crossplan plans for the vehicle SUMO simulates: drop the "
+                        "setting or change the ego's vType");
+    }
+  };
+  check(config.ego_length_given, config.model.ego_length_m, ego.length_m, "model.ego_length_m",
+        "long");
+  check(config.ego_width_given, config.model.ego_width_m, ego.width_m, "model.ego_width_m", "wide");
+  RunConfig out = config;
+  out.model.ego_length_m = ego.length_m;
+  out.model.ego_width_m = ego.width_m;
+  try {
+    validate(out);
+  } catch (const core::Error& e) {
+    throw core::Error(context + ": the ego '" + ego_id + "' (" + core::format_double(ego.length_m) +
+                      " m x " + core::format_double(ego.width_m) +
+                      " m in SUMO) is beyond the model's vehicle sizes: " + e.what());
+  }
+  return out;
+}
+
 // The goal test of the ego as the control phase applies it (the model's, on the path of the
 // lane the ego is on until it enters the area), for SUMO's own driver of the ego.
 class SumoDriverGoal {
@@ -173,8 +227,10 @@ class SumoDriverGoal {
 std::string replay_key(const ScenarioSpec& spec, const RunConfig& config,
                        const RunOptions& options) {
   std::vector<std::string> parts = {core::read_file(spec.sumocfg), core::read_file(spec.net_file)};
-  for (const auto& file : spec.route_files) {
-    parts.push_back(core::read_file(file));
+  for (const auto* files : {&spec.route_files, &spec.additional_files}) {
+    for (const auto& file : *files) {
+      parts.push_back(core::read_file(file));
+    }
   }
   for (const auto& [key, value] : effective_settings(spec, config, options.seed)) {
     const bool relevant = key.rfind("scenario.", 0) == 0 || key.rfind("run.", 0) == 0 ||
@@ -206,7 +262,7 @@ std::filesystem::path replay_cache_file(const ScenarioSpec& spec, const RunOptio
 // The recording of the unmodified scenario: from the cache, or recorded now (and cached).
 Recording recorded_traffic(sumo::World& world, const ScenarioSpec& spec, const RunConfig& config,
                            const RunOptions& options, const road::Net& net,
-                           const std::string& context) {
+                           const std::string& context, const std::filesystem::path& sumo_log) {
   const std::string key = replay_key(spec, config, options);
   const std::filesystem::path file = replay_cache_file(spec, options, key);
   if (std::filesystem::exists(file)) {
@@ -215,13 +271,19 @@ Recording recorded_traffic(sumo::World& world, const ScenarioSpec& spec, const R
       return cached;
     }
   }
-  world.start(world_options(spec, config, options));
+  world.start(world_options(spec, config, options, sumo_log));
   const CloseOnExit close_world(world);
-  const Approached a = approach_area(world, spec, config, net, context);
+  Approached a;
+  try {
+    a = approach_area(world, spec, config, net, context);
+  } catch (const EgoNeverDeparted& e) {
+    rethrow_with_sumo_log(world, e, sumo_log, spec.ego);
+  }
   Recording recording;
   if (a.approach == Approach::kHandover) {
-    recording =
-        record_traffic(world, spec.ego, a.end_time_s, SumoDriverGoal(world, a.area, config));
+    const RunConfig sized =
+        for_ego_size(config, world.vehicle(spec.ego).value(), spec.ego, context);
+    recording = record_traffic(world, spec.ego, a.end_time_s, SumoDriverGoal(world, a.area, sized));
   } else {
     recording.handover_s = world.time_s();
   }
@@ -258,9 +320,13 @@ void run_phases(const ScenarioSpec& spec, const RunConfig& config, const RunOpti
   if (a.approach != Approach::kHandover) {
     return;
   }
-  // Phase 3: crossplan drives through the area (or only measures: planner.kind = sumo).
+  // Phase 3: crossplan drives through the area (or only measures: planner.kind = sumo),
+  // planning for the ego's size in SUMO.
+  const RunConfig sized =
+      for_ego_size(config, world.vehicle(spec.ego).value(), spec.ego, c.context);
+  write_config_ini(c.out.path() / "config.ini", effective_settings(spec, sized, options.seed));
   progress.result = run_control_phase(
-      world, {area, config, options, spec.ego, end_time_s, c.run_start, c.trajectory, c.out});
+      world, {area, sized, options, spec.ego, end_time_s, c.run_start, c.trajectory, c.out});
   // Phase 4: SUMO's driver takes the ego back.
   if (progress.result.outcome == Outcome::kGoal && world.vehicle(spec.ego)) {
     if (progress.result.ego_controlled) {
@@ -297,17 +363,20 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
                         ": traffic replay runs the scenario twice in a SUMO of its own; it cannot "
                         "attach to another's (--traci-port)");
     }
-    recording = recorded_traffic(world, spec, config, options, net, context);
+    recording = recorded_traffic(world, spec, config, options, net, context,
+                                 out.path() / kRecordingSumoLog);
     replay_world.emplace(world, *recording, spec.ego);
   }
   sumo::World& w = replay_world ? static_cast<sumo::World&>(*replay_world) : world;
-  w.start(world_options(spec, config, options));
+  w.start(world_options(spec, config, options, out.path() / kSumoLog));
   const CloseOnExit close_world(world);
   EpisodeProgress progress;
   try {
     run_phases(spec, config, options, w, {context, net, run_start, trajectory, out}, progress);
   } catch (const sumo::ConnectionLost&) {
     progress.result.outcome = Outcome::kSumoClosed;  // the results so far stand
+  } catch (const EgoNeverDeparted& e) {
+    rethrow_with_sumo_log(world, e, out.path() / kSumoLog, spec.ego);
   }
   const double handover_s = progress.handover_s.value_or(w.time_s());
   const ControlResult& result = progress.result;
@@ -327,6 +396,8 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
   write_status(out.path() / "status.json",
                summary.outcome == Outcome::kInterrupted ? "interrupted" : "done", t_end,
                summary.planning_steps);
+  world.close();  // SUMO writes its log now (with sumo-gui: once its window is closed)
+  summary.sumo_said_about_ego = sumo_log_lines_about(out.path() / kSumoLog, spec.ego);
   return summary;
 }
 
