@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "crossplan/sim/tree_reuse.hpp"
+
 namespace crossplan::sim {
 
 pomdp::SolverConfig solver_config(const PlannerConfig& planner, std::uint64_t seed) {
@@ -43,16 +45,10 @@ Decision Controller::decide(double ego_p_m, double ego_v_mps,
       }
     }
   } else {
-    const bool same_vehicles =
-        last_ && last_->action >= 0 && belief_.tracked_ids() == last_tracked_;
-    if (same_vehicles) {
-      // Tree reuse with the filter's posterior as the new root belief (no replenishment by
-      // rejection, whose particles the posterior would replace anyway).
-      solver_->advance(last_->action, belief_.observation(), belief_.particles());
-    } else {
-      solver_->reset(belief_.particles());
-      decision.tree_reset = true;
-    }
+    const std::optional<pomdp::Action> applied_action =
+        last_ && last_->action >= 0 ? std::optional<pomdp::Action>(last_->action) : std::nullopt;
+    decision.tree_reset =
+        advance_tree(*solver_, planner_.reuse, applied_action, last_tracked_, belief_).reset;
     const pomdp::PlanResult plan = solver_->plan();
     decision.action = plan.action;
     decision.accel_mps2 = model_.action_accel_mps2(plan.action);

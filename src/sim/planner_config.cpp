@@ -31,6 +31,10 @@ std::string to_string(PlannerKind kind) {
   return kind == PlannerKind::kAbt ? "abt" : "constant";
 }
 
+std::string to_string(TreeReuse reuse) {
+  return reuse == TreeReuse::kRevise ? "revise" : "rebuild";
+}
+
 namespace {
 
 // The bounds table of the numeric planner.* keys (what is physically meaningful, or fits in
@@ -106,10 +110,19 @@ void apply_planner_setting(PlannerConfig& target, const std::string& key,
       throw core::Error(what + ": '" + value + "' is not a value backup (mean | max)");
     }
     config.backup = *backup;
+  } else if (key == "reuse") {
+    const std::string reuse = trim(value);
+    if (reuse == "revise") {
+      config.reuse = TreeReuse::kRevise;
+    } else if (reuse == "rebuild") {
+      config.reuse = TreeReuse::kRebuild;
+    } else {
+      throw core::Error(what + ": '" + value + "' is not a tree reuse (revise | rebuild)");
+    }
   } else {
     throw core::Error("unknown setting '" + what +
                       "' (planner keys: dt_s, horizon, episodes, particles, ucb_c, discount, "
-                      "seed, kind, deadline_ms, backup)");
+                      "seed, kind, deadline_ms, backup, reuse)");
   }
   validate(config, 0.0);
   target = config;
@@ -153,6 +166,7 @@ std::vector<std::pair<std::string, std::string>> settings_of(const PlannerConfig
       {"planner.discount", format_double(config.discount)},
       {"planner.deadline_ms", format_double(config.deadline_ms)},
       {"planner.backup", pomdp::to_string(config.backup)},
+      {"planner.reuse", to_string(config.reuse)},
   };
   if (config.seed) {
     out.emplace_back("planner.seed", std::to_string(*config.seed));

@@ -9,6 +9,7 @@
 
 #include "crossplan/core/rng.hpp"
 #include "crossplan/pomdp/abt_solver.hpp"
+#include "pomdp/support/statistics_oracle.hpp"
 #include "pomdp/support/tabular_pomdp.hpp"
 
 namespace crossplan::pomdp {
@@ -17,41 +18,7 @@ namespace {
 using testing::TabularModel;
 using testing::TabularPomdp;
 using Solver = AbtSolver<TabularModel>;
-
-// The oracle: every (b, a) and belief-node statistic recomputed from the live stored episodes.
-void expect_statistics_match_episodes(const Solver& solver, double discount) {
-  const auto& tree = solver.tree();
-  const auto& store = solver.episodes();
-  std::vector<double> sums(tree.action_count(), 0.0);
-  std::vector<unsigned> counts(tree.action_count(), 0);
-  std::vector<unsigned> node_visits(tree.size(), 0);
-  for (std::size_t e = 0; e < store.episode_count(); ++e) {
-    const Episode& ep = store.episode(e);
-    if (ep.end == EpisodeEnd::kDeleted) {
-      continue;
-    }
-    double value = ep.leaf_value;
-    for (std::uint32_t i = ep.size - 1; i-- > 0;) {
-      const auto& entry = store.entry(ep, i);
-      ASSERT_GE(entry.action, 0);
-      value = entry.reward + discount * value;
-      const auto id =
-          tree.belief(entry.node).first_action + static_cast<std::uint32_t>(entry.action);
-      sums[id] += value;
-      ++counts[id];
-      ++node_visits[entry.node];
-    }
-    ASSERT_EQ(store.entry(ep, ep.size - 1).action, -1);
-  }
-  for (std::uint32_t id = 0; id < tree.action_count(); ++id) {
-    ASSERT_EQ(tree.action(id).visits, counts[id]) << "action node " << id;
-    ASSERT_NEAR(tree.action(id).return_sum, sums[id], 1e-9 * (1.0 + std::abs(sums[id])))
-        << "action node " << id;
-  }
-  for (std::uint32_t node = 0; node < tree.size(); ++node) {
-    ASSERT_EQ(tree.belief(node).visits, node_visits[node]) << "belief node " << node;
-  }
-}
+using testing::expect_statistics_match_episodes;
 
 SolverConfig tabular_config(int episodes, int horizon, std::uint64_t seed) {
   SolverConfig config;
@@ -212,6 +179,77 @@ TEST(Revision, RevisedQValuesConvergeToTheChangedModel) {
     worst = std::max(worst, std::abs(st.q_value - exact[static_cast<std::size_t>(st.action)]));
   }
   EXPECT_GT(worst, 0.05);
+}
+
+// advance_remapped with identity maps and no change is advance(a, o, particles).
+TEST(Revision, RemappedAdvanceWithIdentityMapsIsAdvance) {
+  const TabularPomdp pomdp = TabularPomdp::random(3, 3, 3, 8);
+  const TabularModel model(pomdp);
+  const SolverConfig config = tabular_config(2000, 4, 17);
+  Solver plain(model, config);
+  Solver remapped(model, config);
+  const PlanResult plan = plain.plan();
+  remapped.plan();
+  const std::vector<int> posterior = {0, 1, 2, 2};
+  plain.advance(plan.action, 1, posterior);
+  const RevisionResult r = remapped.advance_remapped(
+      plan.action, [](int key) { return key == 1; }, [](int s) { return s; },
+      [](int key) { return key; }, [](int) { return StateChange::kUnchanged; }, posterior);
+  EXPECT_EQ(r.episodes_revised, 0u);
+  EXPECT_EQ(r.episodes_deleted, 0u);
+  EXPECT_GT(r.episodes_checked, 100u);
+  expect_statistics_match_episodes(remapped, config.discount);
+  const auto x = plain.root_statistics();
+  const auto y = remapped.root_statistics();
+  for (std::size_t a = 0; a < x.size(); ++a) {
+    EXPECT_EQ(x[a].visits, y[a].visits);
+    EXPECT_NEAR(x[a].q_value, y[a].q_value, 1e-9);
+  }
+  EXPECT_EQ(plain.tree_size(), remapped.tree_size());
+  EXPECT_EQ(remapped.root_particles(), posterior);
+}
+
+// A state-space change across the real step: the children of every observation merge (the
+// observation no longer tells them apart), states are relabelled, state 2 becomes impossible and
+// state 0's transitions change: the kept tree's statistics equal those recomputed from the kept
+// episodes (both backups), and it keeps growing from there.
+TEST(Revision, RemappedAdvanceMergesChildrenAndRevisesAffectedEpisodes) {
+  for (ValueBackup backup : {ValueBackup::kMean, ValueBackup::kMax}) {
+    SCOPED_TRACE(to_string(backup));
+    const TabularPomdp pomdp = TabularPomdp::random(3, 2, 3, 31);
+    const TabularModel model(pomdp);
+    SolverConfig config = tabular_config(3000, 4, 5);
+    config.backup = backup;
+    Solver solver(model, config);
+    const PlanResult plan = solver.plan();
+    const RevisionResult r = solver.advance_remapped(
+        plan.action, [](int) { return true; }, [](int s) { return (s + 1) % 3; },
+        [](int) { return 0; },
+        [](int s) {
+          return s == 2 ? StateChange::kImpossible
+                        : (s == 0 ? StateChange::kTransition : StateChange::kUnchanged);
+        },
+        std::vector<int>{0, 1});
+    EXPECT_GT(r.episodes_checked, 1000u);
+    EXPECT_GT(r.episodes_deleted, 0u);
+    EXPECT_GT(r.episodes_revised, 0u);
+    expect_statistics_match_episodes(solver, config.discount);
+    // The merged children: one with key 0 per action node (re-simulated steps add real keys).
+    const auto& tree = solver.tree();
+    for (std::uint32_t id = 0; id < tree.action_count(); ++id) {
+      int zeros = 0;
+      for (auto c = tree.action(id).first_child; c != tree.kNone; c = tree.belief(c).next_sibling) {
+        zeros += tree.key(c) == 0 ? 1 : 0;
+      }
+      EXPECT_LE(zeros, 1) << "action node " << id;
+    }
+    const auto& store = solver.episodes();
+    for (std::size_t e = 0; e < store.episode_count(); ++e) {
+      ASSERT_NE(store.entry(store.episode(e), 0).state, 0);  // old 2 -> new 0 was impossible
+    }
+    solver.plan();
+    expect_statistics_match_episodes(solver, config.discount);
+  }
 }
 
 }  // namespace

@@ -59,7 +59,7 @@ TEST(Controller, ReusesTheTreeWhileTheVehiclesStayTheSame) {
   EXPECT_FALSE(second.tree_reset);
   const Decision third = controller.decide(
       18.0, 8.0, {on_path(f.area, "a", k, 26.0, 6.0), on_path(f.area, "b", k, 5.0, 6.0)});
-  EXPECT_TRUE(third.tree_reset);
+  EXPECT_FALSE(third.tree_reset);  // planner.reuse = revise (tests/sim/tree_reuse_test.cpp)
   EXPECT_EQ(controller.belief().tracked_ids().size(), 2u);
   EXPECT_EQ(controller.decisions(), 3);
 }

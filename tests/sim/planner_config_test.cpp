@@ -42,6 +42,7 @@ TEST(PlannerConfig, AppliesEveryKey) {
   apply_planner_setting(config, "kind", "constant");
   apply_planner_setting(config, "deadline_ms", "50");
   apply_planner_setting(config, "backup", "max");
+  apply_planner_setting(config, "reuse", "rebuild");
   EXPECT_DOUBLE_EQ(config.dt_s, 0.25);
   EXPECT_EQ(config.horizon, 7);
   EXPECT_EQ(config.episodes, 10000);
@@ -53,6 +54,7 @@ TEST(PlannerConfig, AppliesEveryKey) {
   EXPECT_EQ(config.kind, PlannerKind::kConstant);
   EXPECT_DOUBLE_EQ(config.deadline_ms, 50.0);
   EXPECT_EQ(config.backup, pomdp::ValueBackup::kMax);
+  EXPECT_EQ(config.reuse, TreeReuse::kRebuild);
 }
 
 TEST(PlannerConfig, SettingsRoundTrip) {
@@ -61,6 +63,7 @@ TEST(PlannerConfig, SettingsRoundTrip) {
   apply_planner_setting(config, "seed", "9");
   apply_planner_setting(config, "kind", "constant");
   apply_planner_setting(config, "backup", "max");
+  apply_planner_setting(config, "reuse", "rebuild");
   PlannerConfig copy;
   for (const auto& [key, value] : settings_of(config)) {
     ASSERT_EQ(key.rfind("planner.", 0), 0u) << key;
@@ -92,6 +95,7 @@ TEST(PlannerConfig, MalformedAndImpossibleValuesAreNamed) {
                                                         {"kind", "greedy"},
                                                         {"backup", "maximum"},
                                                         {"backup", ""},
+                                                        {"reuse", "reset"},
                                                         {"seed", "-3"},
                                                         {"deadline_ms", "nan"}}) {
     const std::string message = error_of([&] { apply_planner_setting(config, key, value); });

@@ -27,15 +27,10 @@ namespace {
 namespace fs = std::filesystem;
 
 // Keys of config.ini that are not numbers set through apply_setting / [scenario].
-const std::set<std::string> kNotNumeric = {"scenario.name",
-                                           "scenario.dir",
-                                           "scenario.sumocfg",
-                                           "scenario.ego",
-                                           "scenario.junctions",
-                                           "scenario.traffic",
-                                           "planner.kind",
-                                           "planner.backup",
-                                           "run.seed"};  // --seed: tests/sim/command_line_*
+const std::set<std::string> kNotNumeric = {
+    "scenario.name",      "scenario.dir",     "scenario.sumocfg", "scenario.ego",
+    "scenario.junctions", "scenario.traffic", "planner.kind",     "planner.backup",
+    "planner.reuse",      "run.seed"};  // --seed: tests/sim/command_line_*
 
 std::map<std::string, core::SettingBounds> all_bounds() {
   std::map<std::string, core::SettingBounds> out;

@@ -157,11 +157,53 @@ class AbtSolver {
     return root_particles_.empty() ? BeliefStatus::kEmpty : BeliefStatus::kOk;
   }
 
+  // The real step when the model's state space changed with it (e.g. the set of tracked
+  // vehicles): ABT's revision across the change, instead of a new tree. Kept are the episodes
+  // through (root, a, c) for every child c whose old key satisfies match(key) (children merge);
+  // their states become map_state(old state) and the keys on their paths map_key(old key)
+  // (children whose keys now coincide merge). change(old state) -> StateChange says what the
+  // change did to each old state, as in revise(): an episode is cut at its first affected entry
+  // and re-simulated from there with the current statistics, deleted if its first kept state is
+  // impossible; unaffected ones that had stopped at the horizon are continued one step as in
+  // advance(). `particles` become the root belief. The tree is rebuilt from the kept episodes,
+  // so every statistic equals the one recomputed from them. checked = episodes kept or deleted.
+  template <class Match, class MapState, class MapKey, class Change>
+  RevisionResult advance_remapped(Action a, Match&& match, MapState&& map_state, MapKey&& map_key,
+                                  Change&& change, std::vector<State> particles) {
+    check_action(a, "advance_remapped");
+    RevisionResult result;
+    spare_.clear(num_actions_, max_backup());
+    spare_episodes_.clear();
+    affected_.clear();
+    const NodeId first = tree_.belief(0).first_action;
+    for (std::size_t e = 0; first != Tree::kNone && e < episodes_.episode_count(); ++e) {
+      const Episode& ep = episodes_.episode(e);
+      if (ep.end == EpisodeEnd::kDeleted || ep.size < 2 || episodes_.entry(ep, 0).action != a ||
+          !match(tree_.key(episodes_.entry(ep, 1).node))) {
+        continue;
+      }
+      ++result.episodes_checked;
+      const std::optional<std::uint32_t> k = first_affected(ep, change, 1);
+      if (k && *k == kDeleteEpisode) {
+        ++result.episodes_deleted;
+        continue;
+      }
+      copy_remapped(ep, k ? *k : ep.size - 1, map_state, map_key);
+      affected_.push_back(k.has_value() ? 1 : 0);
+    }
+    std::swap(tree_, spare_);
+    episodes_.swap(spare_episodes_);
+    root_particles_ = std::move(particles);
+    result.episodes_revised = finish_remapped();
+    return result;
+  }
+
   // Replaces the root belief (e.g. by a particle filter's posterior); the tree is kept.
   void set_root_particles(std::vector<State> particles) { root_particles_ = std::move(particles); }
 
   const std::vector<State>& root_particles() const { return root_particles_; }
   const SolverConfig& config() const { return config_; }
+  const M& model() const { return model_; }
   std::size_t tree_size() const { return tree_.size(); }
   // The tree and the stored episodes (read-only; for tests and diagnostics). Episodes with
   // end == kDeleted contribute nothing.
@@ -503,13 +545,15 @@ class AbtSolver {
   static constexpr std::uint32_t kDeleteEpisode = std::numeric_limits<std::uint32_t>::max();
 
   // The entry episode ep must be re-simulated from (kDeleteEpisode: delete it), nullopt if the
-  // change does not affect it.
+  // change does not affect it; entries before `from` are not looked at (entry `from` is then the
+  // episode's first).
   template <class Change>
-  std::optional<std::uint32_t> first_affected(const Episode& ep, Change& change) const {
-    for (std::uint32_t i = 0; i < ep.size; ++i) {
+  std::optional<std::uint32_t> first_affected(const Episode& ep, Change& change,
+                                              std::uint32_t from = 0) const {
+    for (std::uint32_t i = from; i < ep.size; ++i) {
       const StateChange c = change(episodes_.entry(ep, i).state);
       if (c == StateChange::kImpossible) {
-        return i == 0 ? kDeleteEpisode : i - 1;
+        return i == from ? kDeleteEpisode : i - 1;
       }
       if (c == StateChange::kTransition) {
         // A terminal last state has no transition and value 0: nothing to redo there.
@@ -520,6 +564,59 @@ class AbtSolver {
       }
     }
     return std::nullopt;
+  }
+
+  // advance_remapped after copying: redoes the unaffected episodes' backups and continues those
+  // that had stopped at the horizon, then re-simulates the affected ones (from their last
+  // entry, after the unaffected statistics are in) and redoes theirs. Returns how many.
+  std::size_t finish_remapped() {
+    const std::size_t count = episodes_.episode_count();
+    for (std::size_t e = 0; e < count; ++e) {
+      if (!affected_[e]) {
+        backup(episodes_, episodes_.episode(e), +1);
+      }
+    }
+    std::size_t revised = 0;
+    for (std::size_t e = 0; e < count; ++e) {
+      const Episode ep = episodes_.episode(e);
+      const bool short_one = !affected_[e] && ep.end == EpisodeEnd::kHorizon;
+      if (!affected_[e] && !short_one) {
+        continue;
+      }
+      if (short_one) {
+        backup(episodes_, ep, -1);
+      } else {
+        ++revised;
+      }
+      episodes_.truncate(e, ep.size);  // to the back of the pool; its last entry acts anew
+      continue_episode(episodes_, e, static_cast<int>(ep.size) - 1);
+      backup(episodes_, episodes_.episode(e), +1);
+    }
+    return revised;
+  }
+
+  // advance_remapped, per kept old episode: appends its entries 1 .. keep_to to spare_episodes_
+  // with mapped states, on a path of spare_ built from the mapped keys (entry 1 at the root).
+  template <class MapState, class MapKey>
+  void copy_remapped(const Episode& ep, std::uint32_t keep_to, MapState& map_state,
+                     MapKey& map_key) {
+    NodeId node = 0;
+    const std::size_t e = spare_episodes_.begin_episode(map_state(episodes_.entry(ep, 1).state), 0);
+    for (std::uint32_t i = 2; i <= keep_to; ++i) {
+      const auto& before = episodes_.entry(ep, i - 1);
+      auto& last = spare_episodes_.entry(spare_episodes_.episode(e), i - 2);
+      last.action = before.action;
+      last.reward = before.reward;
+      const NodeId first = spare_.expand(node);
+      node = spare_
+                 .find_or_add_child(first + static_cast<NodeId>(before.action),
+                                    map_key(tree_.key(episodes_.entry(ep, i).node)))
+                 .first;
+      spare_episodes_.append(e, map_state(episodes_.entry(ep, i).state), node);
+    }
+    Episode& copy = spare_episodes_.episode(e);
+    copy.end = ep.end;
+    copy.leaf_value = ep.leaf_value;
   }
 
   void replenish(Action a, const Observation& o, const ObservationKey& key) {
@@ -633,6 +730,7 @@ class AbtSolver {
   std::vector<Action> untried_;
   std::vector<std::pair<NodeId, NodeId>> copy_queue_;
   std::vector<NodeId> node_map_;
+  std::vector<char> affected_;  // advance_remapped: per kept episode, re-simulate it
 };
 
 }  // namespace crossplan::pomdp

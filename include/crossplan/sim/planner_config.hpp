@@ -19,6 +19,12 @@ enum class PlannerKind {
   kConstant,  // baseline: acceleration 0, i.e. the ego holds its start speed
 };
 
+// What happens to the ABT tree when the tracked set changes (sim/tree_reuse.hpp).
+enum class TreeReuse {
+  kRevise,   // ABT's revision across the change (the default)
+  kRebuild,  // a new tree
+};
+
 // Bounds of the planner.* settings (validate()); the bench commands use the same ones.
 inline constexpr double kMinDtS = 0.001;             // SUMO's time resolution
 inline constexpr double kMaxDtS = 10.0;              // one decision per 10 s is no control
@@ -40,6 +46,7 @@ struct PlannerConfig {
   PlannerKind kind = PlannerKind::kAbt;
   double deadline_ms = 0.0;  // wall-time budget per planning step; 0 = episodes only
   pomdp::ValueBackup backup = pomdp::ValueBackup::kMean;  // Q̂: mean (the paper's) or max
+  TreeReuse reuse = TreeReuse::kRevise;
 };
 
 // Sets one key given without its "planner." prefix (e.g. "episodes", "1000"). Throws core::Error
@@ -56,6 +63,7 @@ void validate(const PlannerConfig& config, double sumo_step_s);
 std::vector<std::pair<std::string, std::string>> settings_of(const PlannerConfig& config);
 
 std::string to_string(PlannerKind kind);
+std::string to_string(TreeReuse reuse);
 
 // The bounds table of the numeric planner.* keys (the one definition apply_planner_setting and
 // validate use); planner.seed is any unsigned 64-bit integer.

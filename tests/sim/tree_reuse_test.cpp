@@ -1,0 +1,146 @@
+// The ABT tree across a change of the tracked set (issue 12, planner.reuse): with `revise` a
+// vehicle that appears or disappears does not reset the tree; the kept episodes are mapped into
+// the new slot layout and revised, and every statistic equals the one recomputed from them.
+#include "crossplan/sim/tree_reuse.hpp"
+
+#include <gtest/gtest.h>
+
+#include "crossplan/sim/area.hpp"
+#include "crossplan/sim/controller.hpp"
+#include "pomdp/support/statistics_oracle.hpp"
+
+namespace crossplan::sim {
+namespace {
+
+using pomdp::testing::expect_statistics_match_episodes;
+using Solver = pomdp::AbtSolver<model::IntersectionModel>;
+
+struct Fixture {
+  Area area;
+  model::IntersectionModel model;
+  static Fixture make() {
+    const auto spec = read_scenario(std::filesystem::path(CROSSPLAN_SOURCE_DIR) / "sumo_scenarios" /
+                                    "roundabout");
+    Area area = build_area(spec, ego_route_edges(spec), RunConfig{});
+    model::IntersectionModel model(area.paths, area.ego_path, model::ModelConfig{});
+    return {std::move(area), std::move(model)};
+  }
+  std::size_t other_path() const { return area.ego_path == 0 ? 1u : 0u; }
+  // A vehicle measured exactly at arc length p of path `index`, moving along it at v.
+  model::VehicleMeasurement on_path(const std::string& id, std::size_t index, double p,
+                                    double v) const {
+    const auto& path = area.paths.paths.at(index).centreline;
+    model::VehicleMeasurement z;
+    z.id = id;
+    z.position_m = path.position(p);
+    z.heading = path.heading(p);
+    z.velocity_mps = v * z.heading;
+    z.length_m = 5.0;
+    z.width_m = 1.8;
+    return z;
+  }
+};
+
+PlannerConfig small_planner(TreeReuse reuse) {
+  PlannerConfig planner;
+  planner.episodes = 400;
+  planner.particles = 60;
+  planner.reuse = reuse;
+  return planner;
+}
+
+// Every stored state (and root particle) has the belief's slot layout.
+void expect_layout(const Solver& solver, int vehicles) {
+  for (const auto& s : solver.root_particles()) {
+    ASSERT_EQ(s.num_others, vehicles);
+  }
+  const auto& store = solver.episodes();
+  for (std::size_t e = 0; e < store.episode_count(); ++e) {
+    const pomdp::Episode& ep = store.episode(e);
+    for (std::uint32_t i = 0; ep.end != pomdp::EpisodeEnd::kDeleted && i < ep.size; ++i) {
+      ASSERT_EQ(store.entry(ep, i).state.num_others, vehicles) << "episode " << e;
+    }
+  }
+}
+
+struct Loop {
+  const Fixture& f;
+  PlannerConfig planner;
+  model::Belief belief;
+  Solver solver;
+  core::Rng rng{3};
+  std::optional<pomdp::Action> last_action;
+  std::vector<std::string> last_tracked;
+  Loop(const Fixture& fixture, TreeReuse reuse)
+      : f(fixture),
+        planner(small_planner(reuse)),
+        belief(fixture.model, planner.particles),
+        solver(fixture.model, solver_config(planner, 7)) {}
+  TreeStep period(double ego_p, const std::vector<model::VehicleMeasurement>& z) {
+    belief.update(ego_p, 8.0, last_action ? f.model.action_accel_mps2(*last_action) : 0.0, z, rng);
+    const TreeStep step = advance_tree(solver, planner.reuse, last_action, last_tracked, belief);
+    expect_statistics_match_episodes(solver, planner.discount);
+    last_action = solver.plan().action;
+    expect_statistics_match_episodes(solver, planner.discount);
+    last_tracked = belief.tracked_ids();
+    return step;
+  }
+};
+
+TEST(TreeReuse, AVehicleThatAppearsIsRevisedIntoTheTreeNotReset) {
+  const Fixture f = Fixture::make();
+  const std::size_t k = f.other_path();
+  Loop loop(f, TreeReuse::kRevise);
+  EXPECT_TRUE(loop.period(10.0, {f.on_path("a", k, 20.0, 6.0)}).reset);
+  const TreeStep same = loop.period(14.0, {f.on_path("a", k, 23.0, 6.0)});
+  EXPECT_FALSE(same.reset);
+  EXPECT_FALSE(same.revised);
+  const std::size_t kept = loop.solver.episodes().episode_count();
+  ASSERT_GT(kept, 400u);  // the new step's episodes and the kept ones
+  // a where the tree predicted it (the observation cell of its most visited child), b new.
+  const TreeStep added =
+      loop.period(18.0, {f.on_path("a", k, 27.5, 6.0), f.on_path("b", k, 5.0, 6.0)});
+  ASSERT_EQ(loop.belief.tracked_ids().size(), 2u);
+  EXPECT_FALSE(added.reset);
+  EXPECT_TRUE(added.revised);
+  // Every kept episode is re-simulated from the new root with b sampled into its first state.
+  EXPECT_GT(added.episodes_kept, 50u);
+  EXPECT_EQ(added.episodes_revised, added.episodes_kept - added.episodes_deleted);
+  expect_layout(loop.solver, 2);
+  EXPECT_GT(loop.solver.episodes().episode_count(), 400u + added.episodes_revised - 1);
+}
+
+TEST(TreeReuse, AVehicleThatDisappearsIsDroppedFromTheStoredStates) {
+  const Fixture f = Fixture::make();
+  const std::size_t k = f.other_path();
+  Loop loop(f, TreeReuse::kRevise);
+  loop.period(10.0, {f.on_path("a", k, 20.0, 6.0), f.on_path("b", k, 5.0, 6.0)});
+  loop.period(14.0, {f.on_path("a", k, 23.0, 6.0), f.on_path("b", k, 8.0, 6.0)});
+  ASSERT_EQ(loop.belief.tracked_ids().size(), 2u);
+  const TreeStep dropped = loop.period(18.0, {f.on_path("b", k, 11.0, 6.0)});
+  ASSERT_EQ(loop.belief.tracked_ids(), std::vector<std::string>{"b"});
+  EXPECT_FALSE(dropped.reset);
+  EXPECT_TRUE(dropped.revised);
+  expect_layout(loop.solver, 1);
+  // a (active in the stored states: it was measured on the ring) took part in every kept
+  // episode, so those are re-simulated from where it was; the tree keeps growing.
+  EXPECT_GT(dropped.episodes_revised, 0u);
+  const TreeStep next = loop.period(22.0, {f.on_path("b", k, 14.0, 6.0)});
+  EXPECT_FALSE(next.reset);
+  expect_layout(loop.solver, 1);
+}
+
+TEST(TreeReuse, RebuildResetsOnEveryTrackedSetChange) {
+  const Fixture f = Fixture::make();
+  const std::size_t k = f.other_path();
+  Loop loop(f, TreeReuse::kRebuild);
+  EXPECT_TRUE(loop.period(10.0, {f.on_path("a", k, 20.0, 6.0)}).reset);
+  EXPECT_FALSE(loop.period(14.0, {f.on_path("a", k, 23.0, 6.0)}).reset);
+  const TreeStep added =
+      loop.period(18.0, {f.on_path("a", k, 26.0, 6.0), f.on_path("b", k, 5.0, 6.0)});
+  EXPECT_TRUE(added.reset);
+  EXPECT_FALSE(added.revised);
+}
+
+}  // namespace
+}  // namespace crossplan::sim
