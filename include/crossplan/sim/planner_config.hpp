@@ -14,11 +14,6 @@
 
 namespace crossplan::sim {
 
-enum class PlannerKind {
-  kAbt,       // the POMDP planner (default)
-  kConstant,  // baseline: acceleration 0, i.e. the ego holds its start speed
-};
-
 // What happens to the ABT tree when the tracked set changes (sim/tree_reuse.hpp).
 enum class TreeReuse {
   kRevise,   // ABT's revision across the change (the default)
@@ -34,6 +29,7 @@ inline constexpr int kMaxParticles = 100000;         // 333x Table 1
 inline constexpr double kMaxUcbC = 1e9;              // 50000x Table 1
 inline constexpr double kMinDiscount = 0.01;         // γ; (0, 1] in the theory
 inline constexpr double kMaxDeadlineMs = 3600000.0;  // one hour per decision
+inline constexpr double kMaxCriticalGapS = 60.0;     // a gap of a minute is no gap acceptance
 
 struct PlannerConfig {
   double dt_s = 0.5;                  // planning period Δt (s); a multiple of the SUMO step
@@ -43,10 +39,13 @@ struct PlannerConfig {
   double ucb_c = 20000.0;             // c
   double discount = 1.0;              // γ
   std::optional<std::uint64_t> seed;  // solver seed; unset = the run's seed
-  PlannerKind kind = PlannerKind::kAbt;
+  // The decision maker (policy.hpp): abt (default), constant, sumo or gap.
+  std::string kind = "abt";
   double deadline_ms = 0.0;  // wall-time budget per planning step; 0 = episodes only
   pomdp::ValueBackup backup = pomdp::ValueBackup::kMean;  // Q̂: mean (the paper's) or max
   TreeReuse reuse = TreeReuse::kRevise;
+  // gap: a priority vehicle closer than this (s at its speed) to the ego's yield zones blocks it
+  double critical_gap_s = 4.0;
 };
 
 // Sets one key given without its "planner." prefix (e.g. "episodes", "1000"). Throws core::Error
@@ -62,7 +61,6 @@ void validate(const PlannerConfig& config, double sumo_step_s);
 // only when set. Re-applying them reproduces the configuration.
 std::vector<std::pair<std::string, std::string>> settings_of(const PlannerConfig& config);
 
-std::string to_string(PlannerKind kind);
 std::string to_string(TreeReuse reuse);
 
 // The bounds table of the numeric planner.* keys (the one definition apply_planner_setting and
