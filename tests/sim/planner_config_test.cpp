@@ -45,6 +45,7 @@ TEST(PlannerConfig, AppliesEveryKey) {
   apply_planner_setting(config, "deadline_ms", "50");
   apply_planner_setting(config, "critical_gap_s", "3.5");
   apply_planner_setting(config, "backup", "max");
+  apply_planner_setting(config, "reuse", "rebuild");
   EXPECT_DOUBLE_EQ(config.dt_s, 0.25);
   EXPECT_EQ(config.horizon, 7);
   EXPECT_EQ(config.episodes, 10000);
@@ -57,6 +58,7 @@ TEST(PlannerConfig, AppliesEveryKey) {
   EXPECT_DOUBLE_EQ(config.deadline_ms, 50.0);
   EXPECT_DOUBLE_EQ(config.critical_gap_s, 3.5);
   EXPECT_EQ(config.backup, pomdp::ValueBackup::kMax);
+  EXPECT_EQ(config.reuse, TreeReuse::kRebuild);
 }
 
 TEST(PlannerConfig, SettingsRoundTrip) {
@@ -65,6 +67,7 @@ TEST(PlannerConfig, SettingsRoundTrip) {
   apply_planner_setting(config, "seed", "9");
   apply_planner_setting(config, "kind", "constant");
   apply_planner_setting(config, "backup", "max");
+  apply_planner_setting(config, "reuse", "rebuild");
   PlannerConfig copy;
   for (const auto& [key, value] : settings_of(config)) {
     ASSERT_EQ(key.rfind("planner.", 0), 0u) << key;
@@ -112,6 +115,7 @@ TEST(PlannerConfig, MalformedAndImpossibleValuesAreNamed) {
                                                         {"kind", "greedy"},
                                                         {"backup", "maximum"},
                                                         {"backup", ""},
+                                                        {"reuse", "reset"},
                                                         {"seed", "-3"},
                                                         {"deadline_ms", "nan"},
                                                         {"critical_gap_s", "-1"}}) {
