@@ -1,12 +1,13 @@
 // planner.kind = abt (the default): the POMDP planner. ABT searches from the belief's particles;
 // its tree is reused between periods (advanced with the applied action and the belief's
-// observation, then the root particles are replaced by the filter's posterior) and rebuilt when
-// the set of tracked vehicles (or their slot order) changes, since the tree's observations then no
-// longer describe the same vehicles.
+// observation, then the root particles are replaced by the filter's posterior) and, when the set
+// of tracked vehicles changes, revised across the change or rebuilt (planner.reuse;
+// sim/tree_reuse.hpp).
 #include <optional>
 
 #include "crossplan/pomdp/abt_solver.hpp"
 #include "crossplan/sim/policy.hpp"
+#include "crossplan/sim/tree_reuse.hpp"
 
 namespace crossplan::sim {
 
@@ -28,19 +29,14 @@ namespace {
 class AbtPolicy final : public Policy {
  public:
   explicit AbtPolicy(const PolicyContext& c)
-      : model_(c.model), solver_(c.model, solver_config(c.planner, c.solver_seed)) {}
+      : model_(c.model),
+        solver_(c.model, solver_config(c.planner, c.solver_seed)),
+        reuse_(c.planner.reuse) {}
 
   PolicyDecision decide(const PolicyInputs& in) override {
     PolicyDecision decision;
     const model::Belief& belief = in.belief;
-    if (last_action_ && belief.tracked_ids() == last_tracked_) {
-      // Tree reuse with the filter's posterior as the new root belief (no replenishment by
-      // rejection, whose particles the posterior would replace anyway).
-      solver_.advance(*last_action_, belief.observation(), belief.particles());
-    } else {
-      solver_.reset(belief.particles());
-      decision.tree_reset = true;
-    }
+    decision.tree_reset = advance_tree(solver_, reuse_, last_action_, last_tracked_, belief).reset;
     const pomdp::PlanResult plan = solver_.plan();
     decision.action = plan.action;
     decision.accel_mps2 = model_.action_accel_mps2(plan.action);
@@ -66,6 +62,7 @@ class AbtPolicy final : public Policy {
   using Solver = pomdp::AbtSolver<model::IntersectionModel>;
   const model::IntersectionModel& model_;
   Solver solver_;
+  TreeReuse reuse_;
   std::optional<pomdp::Action> last_action_;
   std::vector<std::string> last_tracked_;
 };
