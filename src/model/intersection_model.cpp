@@ -153,6 +153,7 @@ IntersectionModel::IntersectionModel(const road::PathSet& paths, int ego_path, M
                       std::to_string(ego.speed_limit_mps) +
                       " m/s; set model.speed_limit_mps or give the path a limit > 0");
   }
+  ego_v_lim_mps_ = v_lim;
   const PathTable& ego_table = tables_[static_cast<std::size_t>(ego_path_)];
   ego_v_des_ = desired_speed_profile(ego.centreline, config_.a_lat_max_mps2, v_lim,
                                      config_.curvature_window_m, config_.v_des_accel_mps2,
@@ -165,6 +166,9 @@ IntersectionModel::IntersectionModel(const road::PathSet& paths, int ego_path, M
   strongest_brake_action_ =
       static_cast<int>(std::min_element(config_.actions_mps2.begin(), config_.actions_mps2.end()) -
                        config_.actions_mps2.begin());
+  strongest_accel_mps2_ =
+      *std::max_element(config_.actions_mps2.begin(), config_.actions_mps2.end());
+  commit_zones_ = crossing_zones(paths_, ego_path_, config_.ego_length_m);
 
   // Conflicts as per-(own, other) relation lists.
   std::vector<std::vector<Relation>> buckets(static_cast<std::size_t>(m * m));
@@ -342,13 +346,30 @@ bool IntersectionModel::can_stop_behind(double gap_m, double leader_v_mps, doubl
          config_.leader_min_gap_m;
 }
 
+bool IntersectionModel::leader_allows(const State& s, pomdp::Action a, const Lead& lead) const {
+  return config_.leader_safety == 0 || a == strongest_brake_action_ || lead.vehicle == kNone ||
+         can_stop_behind(lead.gap_m, lead.v_mps, s.ego_v_mps, action_accel_mps2(a));
+}
+
 bool IntersectionModel::is_legal(const State& s, pomdp::Action a) const {
-  if (config_.leader_safety == 0 || a == strongest_brake_action_ || s.num_others == 0) {
+  const bool commitment = config_.commit_to_crossings == 1 && !commit_zones_.empty();
+  if ((config_.leader_safety == 0 || s.num_others == 0) && !commitment) {
     return true;
   }
-  const Lead lead = ego_leader(s);
-  return lead.vehicle == kNone ||
-         can_stop_behind(lead.gap_m, lead.v_mps, s.ego_v_mps, action_accel_mps2(a));
+  const Lead lead = s.num_others == 0 ? Lead{} : ego_leader(s);
+  if (!leader_allows(s, a, lead)) {
+    return false;
+  }
+  if (commitment_allows(s, a, lead)) {
+    return true;
+  }
+  // Leader safety first: without an action that satisfies both, the leader-safe ones are legal.
+  for (pomdp::Action b = 0; b < num_actions(); ++b) {
+    if (leader_allows(s, b, lead) && commitment_allows(s, b, lead)) {
+      return false;
+    }
+  }
+  return true;
 }
 
 double IntersectionModel::other_mean_accel_mps2(const State& s, int other) const {

@@ -62,6 +62,8 @@ constexpr DoubleKey kDoubleKeys[] = {
     {"others_emergency_decel_mps2", &ModelConfig::others_emergency_decel_mps2, 0.1, 15.0},
     {"priority_margin_m", &ModelConfig::priority_margin_m, 0.0, 100.0},
     {"leader_min_gap_m", &ModelConfig::leader_min_gap_m, 0.0, 50.0},
+    {"commit_min_speed_mps", &ModelConfig::commit_min_speed_mps, 0.0, kMaxSpeedMps},
+    {"commit_gap_s", &ModelConfig::commit_gap_s, 0.0, 60.0},
     {"others_desired_speed_mps", &ModelConfig::others_desired_speed_mps, 0.0, kMaxSpeedMps},
     {"r_acc", &ModelConfig::r_acc, 0.0, kMaxWeight},
     {"r_vel", &ModelConfig::r_vel, 0.0, kMaxWeight},
@@ -96,6 +98,7 @@ constexpr IntKey kIntKeys[] = {
     {"track_by_relevance", &ModelConfig::track_by_relevance, 0, 1},
     {"priority_ignores_ego", &ModelConfig::priority_ignores_ego, 0, 1},
     {"leader_safety", &ModelConfig::leader_safety, 0, 1},
+    {"commit_to_crossings", &ModelConfig::commit_to_crossings, 0, 1},
     {"mix_shared_intentions", &ModelConfig::mix_shared_intentions, 0, 1},
 };
 

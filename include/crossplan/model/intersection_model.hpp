@@ -46,6 +46,24 @@
 // accelerate into a leader it cannot stop behind, whatever it predicts the leader to do. The
 // strongest braking action is always legal.
 //
+// Commitment (is_legal; ModelConfig::commit_to_crossings, off by default): the ego's crossing zones
+// are the kCross zones of its path (commit_zones(): merged where they overlap or leave less than
+// the ego's length between them, so that it cannot stand between them). After one step with an
+// action the ego is committed to a zone it has not cleared (rear before the zone end) when it can
+// no longer stop before it (front + v'² / (2 b) > zone start, b the strongest braking of the action
+// set). An action that leaves the ego committed is legal only if v' >= min(commit_min_speed_mps, v
+// + a_max Δt) (it drives on, at least as hard as it can towards that speed) and the ego's leader,
+// braking at |others_a_min|, leaves room for the whole ego plus leader_min_gap_m beyond the zone
+// (SUMO's drivers do not enter a junction they cannot leave). So the ego decides before the zone:
+// go, or stop outside it. Leader safety comes first: when no action satisfies both rules (a leader
+// stopped in front of an ego already inside), the leader-safe actions are legal. Gap acceptance
+// (SUMO's drivers' rule at a minor link, jmTimegapMinor): an action after which the ego is newly
+// committed to a zone (it could stop before it in s) is legal only if every active vehicle on a
+// path with priority over the ego's there has either passed its interval of the crossing (rear past
+// its end) or, at its current speed (floored at 0.1 m/s), reaches it no sooner than commit_gap_s
+// after the ego, accelerating at the action set's strongest acceleration from its state after the
+// action up to v_lim, has its rear past the zone.
+//
 // Leaf heuristic: lookahead_steps (3) more steps with the ego at lookahead_accel_mps2 (0: hold
 // the current speed), summing the rewards undiscounted, stopping at a terminal state.
 
@@ -85,7 +103,8 @@ class IntersectionModel {
   State sample_initial_state(core::Rng& rng) const;
   // The 3-step lookahead (see above).
   double heuristic_value(const State& s, core::Rng& rng) const;
-  // Leader safety (see above); every action is legal with ModelConfig::leader_safety = 0.
+  // Leader safety and commitment (see above); every action is legal with
+  // ModelConfig::leader_safety = 0 and commit_to_crossings = 0.
   bool is_legal(const State& s, pomdp::Action a) const;
 
   // --- pieces, for the belief, tests and logging ---
@@ -110,6 +129,22 @@ class IntersectionModel {
   // ego at ego_v_mps applying accel_mps2 for one step (see Leader safety).
   bool can_stop_behind(double gap_m, double leader_v_mps, double ego_v_mps,
                        double accel_mps2) const;
+  // The ego's crossing zones as arc-length intervals on its path (see Commitment), sorted.
+  struct Zone {
+    double from_m = 0.0;
+    double to_m = 0.0;
+    // The paths with priority over the ego's in it, each with its own interval of the crossing.
+    struct Foe {
+      int path = 0;
+      double from_m = 0.0;
+      double to_m = 0.0;
+    };
+    std::vector<Foe> foes;
+  };
+  const std::vector<Zone>& commit_zones() const { return commit_zones_; }
+  // The commitment condition for action a in s, the ego's leader in s being `lead` (see
+  // Commitment); true with commit_to_crossings = 0. Defined in commitment.cpp.
+  bool commitment_allows(const State& s, pomdp::Action a, const Lead& lead) const;
   // a_max ρ_IDM for others[other] in s, floored at -emergency decel (no noise).
   double other_mean_accel_mps2(const State& s, int other) const;
 
@@ -274,7 +309,14 @@ class IntersectionModel {
   std::vector<std::vector<SharePartner>> share_partners_;  // per path
   double ego_goal_m_ = 0.0;
   double ego_half_diagonal_m_ = 0.0;
-  int strongest_brake_action_ = 0;  // the action with the lowest acceleration
+  int strongest_brake_action_ = 0;     // the action with the lowest acceleration
+  double strongest_accel_mps2_ = 0.0;  // the highest acceleration of the action set
+  std::vector<Zone> commit_zones_;
+  bool leader_allows(const State& s, pomdp::Action a, const Lead& lead) const;
+  static std::vector<Zone> crossing_zones(const road::PathSet& paths, int ego_path,
+                                          double ego_length_m);
+  bool gap_accepted(const State& s, const Zone& zone, double ego_p_m, double ego_v_mps) const;
+  double ego_v_lim_mps_ = 0.0;
   double grid_x0_m_ = 0.0;
   double grid_y0_m_ = 0.0;
   double inv_position_bin_ = 1.0;

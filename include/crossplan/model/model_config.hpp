@@ -60,6 +60,21 @@ struct ModelConfig {
   // than d_min_m: the belief's estimate of a standing car can run up to ~1.4 m ahead of it
   // before the filter rebuilds it (its particles only move forward).
   double leader_min_gap_m = 2.0;
+  // Commitment at crossings (intersection_model.hpp § Commitment; issue 8 item 8): 1 = an
+  // action is legal only if, after it, the ego can still stop before every crossing zone of its
+  // path it has not cleared, or, where it cannot, it drives on at commit_min_speed_mps or more
+  // (or accelerates as hard as it can towards it) and its leader leaves room beyond the zone:
+  // the ego never stops, nor creeps, inside a crossing; 0 = the paper's action set (the ego
+  // crept into the junction at 1-2 m/s and stood there while priority cars came). Default 0 for
+  // now: the zone starts where the lanes overlap, inside SUMO's junction, so on a generated
+  // four-way junction the ego stood with its front on the internal lane and SUMO's priority
+  // drivers waited for it (a standoff); the zone must start at the junction entry first.
+  int commit_to_crossings = 0;
+  double commit_min_speed_mps = 2.0;
+  // Gap acceptance before committing (intersection_model.hpp § Commitment): a priority vehicle
+  // must reach the crossing at least this long after the ego has cleared it (s; SUMO's
+  // jmTimegapMinor default 1 s).
+  double commit_gap_s = 1.0;
   // IDM desired speed of the others; 0 = from the path set (see others_v_des_per_lane).
   double others_desired_speed_mps = 0.0;
   // 1 = the speed limit of the lane at the vehicle's position (RoadPath::lane_speed_mps), lowered

@@ -1,0 +1,117 @@
+// IntersectionModel's commitment at crossings and gap acceptance (intersection_model.hpp
+// § Commitment).
+#include <algorithm>
+#include <cmath>
+
+#include "crossplan/model/intersection_model.hpp"
+
+namespace crossplan::model {
+
+std::vector<IntersectionModel::Zone> IntersectionModel::crossing_zones(const road::PathSet& paths,
+                                                                       int ego_path,
+                                                                       double ego_length_m) {
+  std::vector<Zone> zones;
+  for (const auto& c : paths.conflicts) {
+    if (c.kind != road::ConflictKind::kCross || (c.a != ego_path && c.b != ego_path)) {
+      continue;
+    }
+    const bool ego_is_a = c.a == ego_path;
+    Zone z = ego_is_a ? Zone{c.a_from_m, c.a_to_m, {}} : Zone{c.b_from_m, c.b_to_m, {}};
+    if (c.priority == (ego_is_a ? road::Priority::kB : road::Priority::kA)) {
+      z.foes.push_back(ego_is_a ? Zone::Foe{c.b, c.b_from_m, c.b_to_m}
+                                : Zone::Foe{c.a, c.a_from_m, c.a_to_m});
+    }
+    zones.push_back(std::move(z));
+  }
+  std::sort(zones.begin(), zones.end(),
+            [](const Zone& x, const Zone& y) { return x.from_m < y.from_m; });
+  std::vector<Zone> merged;
+  for (Zone& z : zones) {
+    // The ego cannot stand between two zones closer than its length without being in one.
+    if (!merged.empty() && z.from_m < merged.back().to_m + ego_length_m) {
+      merged.back().to_m = std::max(merged.back().to_m, z.to_m);
+      merged.back().foes.insert(merged.back().foes.end(), z.foes.begin(), z.foes.end());
+    } else {
+      merged.push_back(std::move(z));
+    }
+  }
+  return merged;
+}
+
+bool IntersectionModel::gap_accepted(const State& s, const Zone& zone, double ego_p_m,
+                                     double ego_v_mps) const {
+  if (zone.foes.empty()) {
+    return true;
+  }
+  // When the ego's rear leaves the zone: accelerating at a_max from (p, v) up to v_lim.
+  const double a = std::max(strongest_accel_mps2_, 1e-3);
+  const double v_top = std::max(ego_v_mps, ego_v_lim_mps_);
+  const double d = zone.to_m + 0.5 * config_.ego_length_m - ego_p_m;
+  const double d_accel = (v_top * v_top - ego_v_mps * ego_v_mps) / (2.0 * a);
+  const double clear_s = d <= 0.0 ? 0.0
+                         : d <= d_accel
+                             ? (std::sqrt(ego_v_mps * ego_v_mps + 2.0 * a * d) - ego_v_mps) / a
+                             : (v_top - ego_v_mps) / a + (d - d_accel) / v_top;
+  // The foes' times are counted from s, the ego's from one step later.
+  const double needed_s = config_.dt_s + clear_s + config_.commit_gap_s;
+  for (int i = 0; i < s.num_others; ++i) {
+    const OtherVehicle& o = s.others[static_cast<std::size_t>(i)];
+    if (!o.active) {
+      continue;
+    }
+    for (const Zone::Foe& f : zone.foes) {
+      if (f.path != o.path) {
+        continue;
+      }
+      const double half = 0.5 * static_cast<double>(o.length_m);
+      if (o.p_m - half >= f.to_m) {
+        continue;  // passed
+      }
+      const double to_zone_m = f.from_m - (o.p_m + half);
+      if (to_zone_m / std::max(o.v_mps, 0.1) < needed_s) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+bool IntersectionModel::commitment_allows(const State& s, pomdp::Action a, const Lead& lead) const {
+  const double brake = -config_.actions_mps2[static_cast<std::size_t>(strongest_brake_action_)];
+  if (config_.commit_to_crossings == 0 || !(brake > 0.0)) {
+    return true;
+  }
+  double p = s.ego_p_m;
+  double v = s.ego_v_mps;
+  integrate(p, v, action_accel_mps2(a));
+  const double half = 0.5 * config_.ego_length_m;
+  const double stop_m = v * v / (2.0 * brake);
+  const double stop_now_m = s.ego_v_mps * s.ego_v_mps / (2.0 * brake);
+  const double required_v =
+      std::min(config_.commit_min_speed_mps, s.ego_v_mps + strongest_accel_mps2_ * config_.dt_s);
+  constexpr double kEps = 1e-9;
+  for (const Zone& z : commit_zones_) {
+    if (p - half >= z.to_m || p + half + stop_m <= z.from_m + kEps) {
+      continue;  // cleared, or can still stop before it
+    }
+    if (v < required_v - kEps) {
+      return false;  // it would stop or creep inside
+    }
+    if (lead.vehicle != kNone) {
+      // Where the leader's rear stands at the latest, braking comfortably from now.
+      const double leader_brake = std::abs(config_.others_a_min_mps2);
+      const double leader_rear_stop =
+          s.ego_p_m + half + lead.gap_m + lead.v_mps * lead.v_mps / (2.0 * leader_brake);
+      if (leader_rear_stop - config_.leader_min_gap_m < z.to_m + config_.ego_length_m) {
+        return false;  // no room to leave the zone behind it
+      }
+    }
+    const bool could_stop_before = s.ego_p_m + half + stop_now_m <= z.from_m + kEps;
+    if (could_stop_before && !gap_accepted(s, z, p, v)) {
+      return false;  // it would commit into a gap too short
+    }
+  }
+  return true;
+}
+
+}  // namespace crossplan::model
