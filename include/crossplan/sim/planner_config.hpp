@@ -14,6 +14,12 @@
 
 namespace crossplan::sim {
 
+// What happens to the ABT tree when the tracked set changes (sim/tree_reuse.hpp).
+enum class TreeReuse {
+  kRevise,   // ABT's revision across the change (the default)
+  kRebuild,  // a new tree
+};
+
 // Bounds of the planner.* settings (validate()); the bench commands use the same ones.
 inline constexpr double kMinDtS = 0.001;             // SUMO's time resolution
 inline constexpr double kMaxDtS = 10.0;              // one decision per 10 s is no control
@@ -37,6 +43,7 @@ struct PlannerConfig {
   std::string kind = "abt";
   double deadline_ms = 0.0;  // wall-time budget per planning step; 0 = episodes only
   pomdp::ValueBackup backup = pomdp::ValueBackup::kMean;  // Q̂: mean (the paper's) or max
+  TreeReuse reuse = TreeReuse::kRevise;
   // gap: a priority vehicle closer than this (s at its speed) to the ego's yield zones blocks it
   double critical_gap_s = 4.0;
 };
@@ -53,6 +60,8 @@ void validate(const PlannerConfig& config, double sumo_step_s);
 // The effective settings as ("planner.<key>", text) pairs in a fixed order; the seed is written
 // only when set. Re-applying them reproduces the configuration.
 std::vector<std::pair<std::string, std::string>> settings_of(const PlannerConfig& config);
+
+std::string to_string(TreeReuse reuse);
 
 // The bounds table of the numeric planner.* keys (the one definition apply_planner_setting and
 // validate use); planner.seed is any unsigned 64-bit integer.
