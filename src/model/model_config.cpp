@@ -7,6 +7,7 @@
 #include <string>
 
 #include "crossplan/core/error.hpp"
+#include "crossplan/core/setting_bounds.hpp"
 #include "crossplan/core/text.hpp"
 
 namespace crossplan::model {
@@ -21,23 +22,9 @@ std::string key_name(std::string_view key) {
 using core::format_double;
 
 // The bounds table: one row per numeric key, its field and the physically meaningful range
-// (inclusive). A row cannot be written without bounds (no two-argument constructor).
-struct DoubleKey {
-  constexpr DoubleKey(const char* key, double ModelConfig::*member, double lo, double hi)
-      : name(key), field(member), min(lo), max(hi) {}
-  const char* name;
-  double ModelConfig::*field;
-  double min;
-  double max;
-};
-struct IntKey {
-  constexpr IntKey(const char* key, int ModelConfig::*member, int lo, int hi)
-      : name(key), field(member), min(lo), max(hi) {}
-  const char* name;
-  int ModelConfig::*field;
-  int min;
-  int max;
-};
+// (inclusive); core::BoundedKey cannot be written without its bounds.
+using DoubleKey = core::BoundedKey<ModelConfig, double>;
+using IntKey = core::BoundedKey<ModelConfig, int>;
 
 constexpr double kMaxAccelMps2 = 12.0;  // beyond what tyres transmit (about 1.2 g)
 constexpr double kMaxSpeedMps = 70.0;   // 252 km/h

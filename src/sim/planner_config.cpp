@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "crossplan/core/error.hpp"
+#include "crossplan/core/setting_bounds.hpp"
 #include "crossplan/core/text.hpp"
 #include "crossplan/sim/policy.hpp"
 
@@ -36,22 +37,8 @@ namespace {
 
 // The bounds table of the numeric planner.* keys (what is physically meaningful, or fits in
 // memory and time); a row cannot be written without its bounds.
-struct DoubleKey {
-  constexpr DoubleKey(const char* key, double PlannerConfig::*member, double lo, double hi)
-      : name(key), field(member), min(lo), max(hi) {}
-  const char* name;
-  double PlannerConfig::*field;
-  double min;
-  double max;
-};
-struct IntKey {
-  constexpr IntKey(const char* key, int PlannerConfig::*member, int lo, int hi)
-      : name(key), field(member), min(lo), max(hi) {}
-  const char* name;
-  int PlannerConfig::*field;
-  int min;
-  int max;
-};
+using DoubleKey = core::BoundedKey<PlannerConfig, double>;
+using IntKey = core::BoundedKey<PlannerConfig, int>;
 
 constexpr DoubleKey kDoubleKeys[] = {
     {"dt_s", &PlannerConfig::dt_s, kMinDtS, kMaxDtS},

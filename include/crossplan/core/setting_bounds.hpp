@@ -16,4 +16,16 @@ struct SettingBounds {
   bool integer = false;
 };
 
+// One row of a section's bounds table: the key (without its section), the config field it sets
+// and its inclusive range. A row cannot be written without bounds (no shorter constructor).
+template <typename Config, typename T>
+struct BoundedKey {
+  constexpr BoundedKey(const char* key, T Config::*member, T lo, T hi)
+      : name(key), field(member), min(lo), max(hi) {}
+  const char* name;
+  T Config::*field;
+  T min;
+  T max;
+};
+
 }  // namespace crossplan::core
