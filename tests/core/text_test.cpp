@@ -5,10 +5,13 @@
 #include <cmath>
 #include <functional>
 
+#include "core/support/thrown_message.hpp"
 #include "crossplan/core/error.hpp"
 
 namespace crossplan::core {
 namespace {
+
+using test_support::thrown_message;
 
 TEST(Text, StrictNumbers) {
   EXPECT_DOUBLE_EQ(parse_double("+2.5", "k"), 2.5);
@@ -43,30 +46,22 @@ TEST(Text, ErrorNamesWhatAndText) {
   }
 }
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
-
 TEST(Text, BoundedNumbersNameTheSettingAndTheRange) {
   EXPECT_DOUBLE_EQ(parse_double("10", "k", 0.0, 10.0), 10.0);
   EXPECT_DOUBLE_EQ(parse_double("0", "k", 0.0, 10.0), 0.0);
-  const std::string big = message_of([] { parse_double("1e9", "planner.dt_s", 0.001, 10.0); });
+  const std::string big = thrown_message([] { parse_double("1e9", "planner.dt_s", 0.001, 10.0); });
   EXPECT_NE(big.find("planner.dt_s"), std::string::npos) << big;
   EXPECT_NE(big.find("[0.001, 10]"), std::string::npos) << big;
   EXPECT_NE(big.find("1e9"), std::string::npos) << big;
   EXPECT_THROW(parse_double("inf", "k", 0.0, 1e300), Error);
   EXPECT_EQ(parse_int("7", "k", 1, 7), 7);
   EXPECT_THROW(parse_int("8", "k", 1, 7), Error);
-  const std::string huge = message_of([] { parse_int("2147483648", "planner.particles", 1, 9); });
+  const std::string huge =
+      thrown_message([] { parse_int("2147483648", "planner.particles", 1, 9); });
   EXPECT_NE(huge.find("must be in [1, 9]"), std::string::npos) << huge;
-  EXPECT_NE(message_of([] { parse_int("1.5", "k", 1, 9); }).find("not an integer"),
+  EXPECT_NE(thrown_message([] { parse_int("1.5", "k", 1, 9); }).find("not an integer"),
             std::string::npos);
-  const std::string negative = message_of([] { parse_uint64("-1", "--seed", 0, 2147483647); });
+  const std::string negative = thrown_message([] { parse_uint64("-1", "--seed", 0, 2147483647); });
   EXPECT_NE(negative.find("--seed"), std::string::npos) << negative;
   EXPECT_NE(negative.find("'-1' is not in [0, 2147483647]"), std::string::npos) << negative;
   EXPECT_EQ(negative.find("18446744073709551615"), std::string::npos) << negative;
@@ -77,7 +72,7 @@ TEST(Text, BoundedNumbersNameTheSettingAndTheRange) {
 TEST(Text, CheckRangeRejectsNan) {
   EXPECT_NO_THROW(check_range(5.0, "k", 0.0, 5.0));
   EXPECT_THROW(check_range(std::nan(""), "k", 0.0, 5.0), Error);
-  EXPECT_NE(message_of([] {
+  EXPECT_NE(thrown_message([] {
               check_range(120.0, "model.ego_length_m", 1.0, 25.0);
             }).find("model.ego_length_m: must be in [1, 25], got 120"),
             std::string::npos);

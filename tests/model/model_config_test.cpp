@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "core/support/thrown_message.hpp"
 #include "crossplan/core/error.hpp"
 
 namespace crossplan::model {
@@ -31,12 +32,7 @@ TEST(ModelConfig, DefaultsAreTable1) {
 }
 
 std::string error_of(const ModelConfig& c) {
-  try {
-    validate(c);
-  } catch (const core::Error& e) {
-    return e.what();
-  }
-  return "";
+  return test_support::thrown_message([&] { validate(c); });
 }
 
 TEST(ModelConfig, ValidateNamesTheKey) {

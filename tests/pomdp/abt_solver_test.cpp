@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/support/thrown_message.hpp"
 #include "crossplan/core/error.hpp"
 #include "crossplan/pomdp/abt_solver.hpp"
 #include "crossplan/pomdp/problems/tiger.hpp"
@@ -463,12 +464,7 @@ TEST(AbtSolver, RejectsBadActionsAndModels) {
 }
 
 std::string error_of(const SolverConfig& config) {
-  try {
-    validate(config);
-  } catch (const core::Error& e) {
-    return e.what();
-  }
-  return "";
+  return test_support::thrown_message([&] { validate(config); });
 }
 
 TEST(SolverConfig, ValidateNamesTheBadField) {

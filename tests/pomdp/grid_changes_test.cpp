@@ -6,6 +6,7 @@
 #include <sstream>
 #include <string>
 
+#include "core/support/thrown_message.hpp"
 #include "crossplan/core/error.hpp"
 #include "crossplan/pomdp/problems/grid_changes.hpp"
 #include "crossplan/pomdp/problems/rock_sample.hpp"
@@ -24,12 +25,7 @@ ChangeSchedule read(const std::string& file) {
 
 std::string thrown(const std::string& text) {
   std::istringstream in(text);
-  try {
-    parse_changes(in, "f.txt");
-  } catch (const core::Error& e) {
-    return e.what();
-  }
-  return "";
+  return test_support::thrown_message([&] { parse_changes(in, "f.txt"); });
 }
 
 TEST(GridChanges, ParsesTapirsRockSampleSchedule) {

@@ -3,40 +3,12 @@
 #include <gtest/gtest.h>
 
 #include "crossplan/sim/area.hpp"
+#include "sim/support/roundabout_fixture.hpp"
 
 namespace crossplan::sim {
 namespace {
 
-struct Fixture {
-  Area area;
-  model::IntersectionModel model;
-  static Fixture make() {
-    const auto spec = read_scenario(std::filesystem::path(CROSSPLAN_SOURCE_DIR) / "sumo_scenarios" /
-                                    "roundabout");
-    Area area = build_area(spec, ego_route_edges(spec), RunConfig{});
-    model::ModelConfig config;
-    model::IntersectionModel model(area.paths, area.ego_path, config);
-    return {std::move(area), std::move(model)};
-  }
-};
-
-// A vehicle measured exactly on a point of path `index` at arc length p, moving along it.
-model::VehicleMeasurement on_path(const Area& area, const std::string& id, size_t index, double p,
-                                  double v) {
-  const auto& path = area.paths.paths.at(index).centreline;
-  model::VehicleMeasurement z;
-  z.id = id;
-  z.position_m = path.position(p);
-  z.heading = path.heading(p);
-  z.velocity_mps = v * z.heading;
-  z.length_m = 5.0;
-  z.width_m = 1.8;
-  return z;
-}
-
-size_t other_path(const Area& area) {
-  return area.ego_path == 0 ? 1u : 0u;
-}
+using Fixture = testing::RoundaboutFixture;
 
 PlannerConfig small_planner(const std::string& kind = "abt") {
   PlannerConfig planner;
@@ -49,16 +21,16 @@ PlannerConfig small_planner(const std::string& kind = "abt") {
 TEST(Controller, ReusesTheTreeWhileTheVehiclesStayTheSame) {
   const Fixture f = Fixture::make();
   Controller controller(f.model, small_planner(), 1, 2);
-  const size_t k = other_path(f.area);
-  const Decision first = controller.decide(10.0, 8.0, {on_path(f.area, "a", k, 20.0, 6.0)});
+  const size_t k = f.other_path();
+  const Decision first = controller.decide(10.0, 8.0, {f.on_path("a", k, 20.0, 6.0)});
   EXPECT_TRUE(first.tree_reset);
   EXPECT_EQ(first.episodes, 200);
   ASSERT_GE(first.action, 0);
   EXPECT_DOUBLE_EQ(first.accel_mps2, f.model.action_accel_mps2(first.action));
-  const Decision second = controller.decide(14.0, 8.0, {on_path(f.area, "a", k, 23.0, 6.0)});
+  const Decision second = controller.decide(14.0, 8.0, {f.on_path("a", k, 23.0, 6.0)});
   EXPECT_FALSE(second.tree_reset);
-  const Decision third = controller.decide(
-      18.0, 8.0, {on_path(f.area, "a", k, 26.0, 6.0), on_path(f.area, "b", k, 5.0, 6.0)});
+  const Decision third =
+      controller.decide(18.0, 8.0, {f.on_path("a", k, 26.0, 6.0), f.on_path("b", k, 5.0, 6.0)});
   EXPECT_FALSE(third.tree_reset);  // planner.reuse = revise (tests/sim/tree_reuse_test.cpp)
   EXPECT_EQ(controller.belief().tracked_ids().size(), 2u);
   EXPECT_EQ(controller.decisions(), 3);
@@ -66,14 +38,13 @@ TEST(Controller, ReusesTheTreeWhileTheVehiclesStayTheSame) {
 
 TEST(Controller, IsDeterministicForFixedSeeds) {
   const Fixture f = Fixture::make();
-  const size_t k = other_path(f.area);
+  const size_t k = f.other_path();
   std::vector<double> runs[2];
   for (auto& accelerations : runs) {
     Controller controller(f.model, small_planner(), 5, 6);
     for (int step = 0; step < 4; ++step) {
       accelerations.push_back(
-          controller
-              .decide(10.0 + 4.0 * step, 8.0, {on_path(f.area, "a", k, 20.0 + 3.0 * step, 6.0)})
+          controller.decide(10.0 + 4.0 * step, 8.0, {f.on_path("a", k, 20.0 + 3.0 * step, 6.0)})
               .accel_mps2);
     }
   }
@@ -83,10 +54,10 @@ TEST(Controller, IsDeterministicForFixedSeeds) {
 TEST(Controller, ConstantBaselineHoldsItsSpeedAndStillTracks) {
   const Fixture f = Fixture::make();
   Controller controller(f.model, small_planner("constant"), 1, 2);
-  const size_t k = other_path(f.area);
+  const size_t k = f.other_path();
   for (int step = 0; step < 3; ++step) {
-    const Decision d = controller.decide(10.0 + 4.0 * step, 8.0,
-                                         {on_path(f.area, "a", k, 20.0 + 3.0 * step, 6.0)});
+    const Decision d =
+        controller.decide(10.0 + 4.0 * step, 8.0, {f.on_path("a", k, 20.0 + 3.0 * step, 6.0)});
     EXPECT_EQ(d.accel_mps2, 0.0);
     EXPECT_EQ(d.episodes, 0);
     ASSERT_GE(d.action, 0);

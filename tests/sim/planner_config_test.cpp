@@ -2,22 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include "core/support/thrown_message.hpp"
 #include "crossplan/core/error.hpp"
 #include "crossplan/sim/policy.hpp"
 
 namespace crossplan::sim {
 namespace {
 
-// The message of the core::Error thrown by f, or "" when none is thrown.
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const core::Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using test_support::thrown_message;
 
 TEST(PlannerConfig, DefaultsAreTable1) {
   const PlannerConfig config;
@@ -86,7 +78,8 @@ TEST(PlannerConfig, KindsAreThePolicyTable) {
     EXPECT_EQ(config.kind, kind);
   }
   PlannerConfig config;
-  const std::string message = error_of([&] { apply_planner_setting(config, "kind", "greedy"); });
+  const std::string message =
+      thrown_message([&] { apply_planner_setting(config, "kind", "greedy"); });
   EXPECT_NE(message.find("'greedy' is not a planner kind (abt | constant | sumo | gap)"),
             std::string::npos)
       << message;
@@ -95,7 +88,8 @@ TEST(PlannerConfig, KindsAreThePolicyTable) {
 
 TEST(PlannerConfig, UnknownKeyIsNamed) {
   PlannerConfig config;
-  const std::string message = error_of([&] { apply_planner_setting(config, "episode", "3"); });
+  const std::string message =
+      thrown_message([&] { apply_planner_setting(config, "episode", "3"); });
   EXPECT_NE(message.find("planner.episode"), std::string::npos) << message;
   EXPECT_NE(message.find("unknown"), std::string::npos) << message;
 }
@@ -119,7 +113,7 @@ TEST(PlannerConfig, MalformedAndImpossibleValuesAreNamed) {
                                                         {"seed", "-3"},
                                                         {"deadline_ms", "nan"},
                                                         {"critical_gap_s", "-1"}}) {
-    const std::string message = error_of([&] { apply_planner_setting(config, key, value); });
+    const std::string message = thrown_message([&] { apply_planner_setting(config, key, value); });
     EXPECT_NE(message.find("planner." + key), std::string::npos) << key << "=" << value;
   }
   EXPECT_EQ(config.episodes, 3000);  // untouched by the failed parses
@@ -138,7 +132,7 @@ TEST(PlannerConfig, ValuesAreBounded) {
                                                         {"ucb_c", "1e300"},
                                                         {"deadline_ms", "1e300"},
                                                         {"critical_gap_s", "61"}}) {
-    const std::string message = error_of([&] { apply_planner_setting(config, key, value); });
+    const std::string message = thrown_message([&] { apply_planner_setting(config, key, value); });
     EXPECT_NE(message.find("planner." + key + ": must be in ["), std::string::npos)
         << key << "=" << value << ": " << message;
   }
@@ -150,11 +144,11 @@ TEST(PlannerConfig, PeriodMustBeAMultipleOfTheSumoStep) {
   PlannerConfig config;
   config.dt_s = 0.25;
   EXPECT_NO_THROW(validate(config, 0.05));
-  const std::string message = error_of([&] { validate(config, 0.1); });
+  const std::string message = thrown_message([&] { validate(config, 0.1); });
   EXPECT_NE(message.find("planner.dt_s"), std::string::npos) << message;
   EXPECT_NE(message.find("multiple"), std::string::npos) << message;
   config.dt_s = 0.05;
-  EXPECT_FALSE(error_of([&] { validate(config, 0.1); }).empty());  // shorter than a step
+  EXPECT_FALSE(thrown_message([&] { validate(config, 0.1); }).empty());  // shorter than a step
   config.dt_s = 0.3;  // 0.3 / 0.1 is 2.9999999999999996 in binary
   EXPECT_NO_THROW(validate(config, 0.1));
 }

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "crossplan/sim/controller.hpp"
+#include "sim/support/roundabout_fixture.hpp"
 
 namespace crossplan::sim {
 namespace {
@@ -39,15 +40,7 @@ constexpr double kHalf_m = 2.5;   // half the 5 m boxes
 // The car on path 1 with its front `time_s` at v_mps before the zone.
 model::VehicleMeasurement priority_car(const road::PathSet& paths, double time_s, double v_mps) {
   const double p = kLine_m - kHalf_m - time_s * std::max(v_mps, 1.0);
-  const auto& path = paths.paths[1].centreline;
-  model::VehicleMeasurement z;
-  z.id = "car";
-  z.position_m = path.position(p);
-  z.heading = path.heading(p);
-  z.velocity_mps = v_mps * z.heading;
-  z.length_m = 5.0;
-  z.width_m = 1.8;
-  return z;
+  return testing::measured_on_path(paths, "car", 1, p, v_mps);
 }
 
 PlannerConfig gap_planner() {

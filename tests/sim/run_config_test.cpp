@@ -4,20 +4,13 @@
 
 #include <map>
 
+#include "core/support/thrown_message.hpp"
 #include "crossplan/core/error.hpp"
 
 namespace crossplan::sim {
 namespace {
 
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const core::Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using test_support::thrown_message;
 
 ScenarioSpec spec_with(std::map<std::string, std::string> settings) {
   ScenarioSpec spec;
@@ -45,19 +38,21 @@ TEST(RunConfig, DelegatesBothSections) {
 
 TEST(RunConfig, UnknownSectionsAndKeysAreNamed) {
   RunConfig config;
-  EXPECT_NE(
-      error_of([&] { apply_setting(config, "solver.episodes", "5"); }).find("solver.episodes"),
-      std::string::npos);
-  EXPECT_NE(
-      error_of([&] { apply_setting(config, "model.no_such_key", "5"); }).find("model.no_such_key"),
-      std::string::npos);
-  EXPECT_NE(error_of([&] { apply_setting(config, "model.dt_s", "1"); }).find("planner.dt_s"),
+  EXPECT_NE(thrown_message([&] {
+              apply_setting(config, "solver.episodes", "5");
+            }).find("solver.episodes"),
+            std::string::npos);
+  EXPECT_NE(thrown_message([&] {
+              apply_setting(config, "model.no_such_key", "5");
+            }).find("model.no_such_key"),
+            std::string::npos);
+  EXPECT_NE(thrown_message([&] { apply_setting(config, "model.dt_s", "1"); }).find("planner.dt_s"),
             std::string::npos);
 }
 
 TEST(RunConfig, ImpossibleModelValueLeavesConfigUnchanged) {
   RunConfig config;
-  const std::string message = error_of([&] { apply_setting(config, "model.tau_s", "-1"); });
+  const std::string message = thrown_message([&] { apply_setting(config, "model.tau_s", "-1"); });
   EXPECT_NE(message.find("model.tau_s"), std::string::npos) << message;
   EXPECT_DOUBLE_EQ(config.model.tau_s, 2.0);
 }
@@ -71,10 +66,10 @@ TEST(RunConfig, OverridesWinOverTheScenario) {
 
 TEST(RunConfig, ErrorsNameTheirSource) {
   const auto bad_file = spec_with({{"planner.episodez", "100"}});
-  const std::string from_file = error_of([&] { make_run_config(bad_file, {}); });
+  const std::string from_file = thrown_message([&] { make_run_config(bad_file, {}); });
   EXPECT_NE(from_file.find("scenario.ini"), std::string::npos) << from_file;
   EXPECT_NE(from_file.find("planner.episodez"), std::string::npos) << from_file;
-  const std::string from_set = error_of([&] {
+  const std::string from_set = thrown_message([&] {
     make_run_config(spec_with({}), {{"planner.dt_s", "0.25"}});
   });
   EXPECT_NE(from_set.find("planner.dt_s"), std::string::npos) << from_set;
@@ -116,11 +111,11 @@ TEST(RunConfig, SumoStepIsSettableInEitherOrder) {
   const RunConfig b =
       make_run_config(spec_with({{"run.sumo_step_s", "0.05"}}), {{"planner.dt_s", "0.25"}});
   EXPECT_DOUBLE_EQ(b.sumo_step_s, 0.05);
-  EXPECT_NE(error_of([&] {
+  EXPECT_NE(thrown_message([&] {
               make_run_config(spec_with({}), {{"run.sumo_step_s", "0"}});
             }).find("run.sumo_step_s"),
             std::string::npos);
-  EXPECT_NE(error_of([&] {
+  EXPECT_NE(thrown_message([&] {
               make_run_config(spec_with({}), {{"run.sumo_step_s", "0.2"}, {"planner.dt_s", "0.3"}});
             }).find("run.sumo_step_s"),
             std::string::npos);

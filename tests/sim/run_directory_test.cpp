@@ -7,6 +7,7 @@
 
 #include <fstream>
 
+#include "core/support/thrown_message.hpp"
 #include "crossplan/core/error.hpp"
 #include "sim/support/run_binary.hpp"
 
@@ -22,12 +23,7 @@ void write(const fs::path& file, const std::string& text) {
 }
 
 std::string error_of(const fs::path& target, bool overwrite) {
-  try {
-    RunDirectory dir(target, overwrite);
-  } catch (const core::Error& e) {
-    return e.what();
-  }
-  return "";
+  return test_support::thrown_message([&] { RunDirectory dir(target, overwrite); });
 }
 
 // An earlier, finished run in `dir`.

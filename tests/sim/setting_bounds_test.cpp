@@ -14,6 +14,7 @@
 
 #include <unistd.h>
 
+#include "core/support/thrown_message.hpp"
 #include "crossplan/core/error.hpp"
 #include "crossplan/core/text.hpp"
 #include "crossplan/model/model_config.hpp"
@@ -60,17 +61,14 @@ fs::path scenario_with(const std::string& key, const std::string& value) {
 
 // The error apply_setting (or read_scenario) gives for key = value; "" when accepted.
 std::string error_of(const std::string& key, const std::string& value) {
-  try {
+  return test_support::thrown_message([&] {
     if (key.rfind("scenario.", 0) == 0) {
       read_scenario(scenario_with(key.substr(9), value));
     } else {
       RunConfig config;
       apply_setting(config, key, value);
     }
-  } catch (const core::Error& e) {
-    return e.what();
-  }
-  return "";
+  });
 }
 
 std::string text_of(double value, bool integer) {

@@ -9,12 +9,15 @@
 #include <functional>
 #include <sstream>
 
+#include "core/support/thrown_message.hpp"
 #include "crossplan/core/error.hpp"
 #include "crossplan/sim/slurm_job.hpp"
 #include "sim/support/run_binary.hpp"
 
 namespace crossplan::sim {
 namespace {
+
+using test_support::thrown_message;
 
 namespace fs = std::filesystem;
 using testing::read_text;
@@ -65,15 +68,6 @@ int run_bash(const std::string& environment, const fs::path& script) {
   const int status = std::system(
       (environment + " /bin/bash " + shell_quoted(script.string()) + " > /dev/null 2>&1").c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const core::Error& e) {
-    return e.what();
-  }
-  return "(no error)";
 }
 
 TEST(SlurmJob, ArrayTaskRunsItsShardWithTheSweepsArgumentsQuoted) {
@@ -199,18 +193,18 @@ TEST(SlurmJob, OptionsAreCheckedAndShardCountsDefaulted) {
     EXPECT_NO_THROW(validate(o, out)) << time;
   }
   o.time = "2h";
-  EXPECT_NE(message_of([&] { validate(o, out); }).find("--slurm-time 2h"), std::string::npos);
+  EXPECT_NE(thrown_message([&] { validate(o, out); }).find("--slurm-time 2h"), std::string::npos);
   o = {};
   o.partition = "short queue";
-  EXPECT_NE(message_of([&] { validate(o, out); }).find("--slurm-partition"), std::string::npos);
+  EXPECT_NE(thrown_message([&] { validate(o, out); }).find("--slurm-partition"), std::string::npos);
   o = {};
   o.extra_sbatch = {"mem=2G"};
-  EXPECT_NE(message_of([&] { validate(o, out); }).find("--slurm-sbatch 'mem=2G'"),
+  EXPECT_NE(thrown_message([&] { validate(o, out); }).find("--slurm-sbatch 'mem=2G'"),
             std::string::npos);
   o.extra_sbatch = {"--mem=2G\n#SBATCH --x"};
   EXPECT_THROW(validate(o, out), core::Error);
   o = {};
-  EXPECT_NE(message_of([&] { validate(o, "/w/my sweep"); }).find("--out /w/my sweep"),
+  EXPECT_NE(thrown_message([&] { validate(o, "/w/my sweep"); }).find("--out /w/my sweep"),
             std::string::npos);
   EXPECT_THROW(validate(o, "/w/100%"), core::Error);
   EXPECT_EQ(default_shards(1), 1);
@@ -221,7 +215,8 @@ TEST(SlurmJob, OptionsAreCheckedAndShardCountsDefaulted) {
   o.shards = 20;
   EXPECT_EQ(shard_count(o, 20), 20);
   o.shards = 21;
-  EXPECT_NE(message_of([&] { shard_count(o, 20); }).find("--slurm-shards 21"), std::string::npos);
+  EXPECT_NE(thrown_message([&] { shard_count(o, 20); }).find("--slurm-shards 21"),
+            std::string::npos);
   EXPECT_EQ(shell_word("it's"), "'it'\\''s'");
 }
 

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <functional>
 
+#include "core/support/thrown_message.hpp"
 #include "crossplan/core/error.hpp"
 #include "crossplan/sim/sweep_merge.hpp"
 #include "crossplan/sim/sweep_plan.hpp"
@@ -15,6 +16,8 @@
 
 namespace crossplan::sim {
 namespace {
+
+using test_support::thrown_message;
 
 namespace fs = std::filesystem;
 using testing::read_text;
@@ -50,15 +53,6 @@ std::vector<std::string> ids_in(const fs::path& csv) {
     ids.push_back(id);
   }
   return ids;
-}
-
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const core::Error& e) {
-    return e.what();
-  }
-  return "(no error)";
 }
 
 TEST(SweepMerge, KeepsAHalfDeadShardNamesWhatIsMissingAndIsIdempotent) {
@@ -141,7 +135,7 @@ TEST(SweepMerge, RowsAlreadyInResultsCsvCountSoAPlainSweepCanFillTheGaps) {
 TEST(SweepMerge, RefusesFilesOfAnotherSweepAndWritesNothing) {
   const fs::path dir = testing::fresh_dir("SweepMerge_refuse");
   const SweepSpec spec = six_runs();
-  EXPECT_NE(message_of([&] { merge_shards(dir); }).find("sweep-plan.json is missing"),
+  EXPECT_NE(thrown_message([&] { merge_shards(dir); }).find("sweep-plan.json is missing"),
             std::string::npos);
   check_or_record_plan(dir, spec, 2);
   append(shard_file(dir, 1), spec, 0);
@@ -150,26 +144,26 @@ TEST(SweepMerge, RefusesFilesOfAnotherSweepAndWritesNothing) {
 
   // A shard of a 3-way split.
   SweepResults(shard_file(dir, 1, 3), spec.grid_keys());
-  std::string e = message_of([&] { merge_shards(dir); });
+  std::string e = thrown_message([&] { merge_shards(dir); });
   EXPECT_NE(e.find("results-shard-1-of-3.csv: a shard of a split into 3"), std::string::npos) << e;
   fs::remove(shard_file(dir, 1, 3));
   // A row of shard 1 in shard 2's file.
   append(shard_file(dir, 2), spec, 2);
-  e = message_of([&] { merge_shards(dir); });
+  e = thrown_message([&] { merge_shards(dir); });
   EXPECT_NE(e.find("belongs to shard 1, not 2"), std::string::npos) << e;
   fs::remove(shard_file(dir, 2));
   // A row of another sweep (seed 9 is not in the plan).
   SweepSpec other = spec;
   other.seeds = {9};
   append(shard_file(dir, 2), other, 0);
-  e = message_of([&] { merge_shards(dir); });
+  e = thrown_message([&] { merge_shards(dir); });
   EXPECT_NE(e.find("row threeway__planner.horizon=3__seed9 is not a run of this sweep"),
             std::string::npos)
       << e;
   fs::remove(shard_file(dir, 2));
   // Another sweep's columns.
   SweepResults(shard_file(dir, 2), {"model.r_crash"});
-  e = message_of([&] { merge_shards(dir); });
+  e = thrown_message([&] { merge_shards(dir); });
   EXPECT_NE(e.find("another sweep's results"), std::string::npos) << e;
   EXPECT_EQ(read_text(dir / "results.csv"), before);  // nothing written on refusal
 }
@@ -188,21 +182,21 @@ TEST(SweepPlanFile, SameSweepNamedTwoWaysAgreesAnotherIsRefused) {
   trailing.scenarios = {"/scenarios/./threeway/"};
   EXPECT_NO_THROW(check_or_record_plan(dir, trailing, 3));
   EXPECT_NO_THROW(check_or_record_plan(dir, spec, 0));  // a plain sweep of the same spec
-  EXPECT_NE(message_of([&] { check_or_record_plan(dir, spec, 2); }).find("split into 3 shards"),
+  EXPECT_NE(thrown_message([&] { check_or_record_plan(dir, spec, 2); }).find("split into 3 shards"),
             std::string::npos);
   SweepSpec other = spec;
   other.seeds = {1, 2};
-  EXPECT_NE(message_of([&] { check_or_record_plan(dir, other, 3); }).find("the seeds differ"),
+  EXPECT_NE(thrown_message([&] { check_or_record_plan(dir, other, 3); }).find("the seeds differ"),
             std::string::npos);
   other = spec;
   other.axes[0].values = {"3", "8"};
-  EXPECT_NE(message_of([&] {
+  EXPECT_NE(thrown_message([&] {
               check_or_record_plan(dir, other, 0);
             }).find("the values of --grid planner.horizon differ"),
             std::string::npos);
   other = spec;
   other.fixed_sets = {};
-  EXPECT_NE(message_of([&] { check_or_record_plan(dir, other, 3); }).find("--set"),
+  EXPECT_NE(thrown_message([&] { check_or_record_plan(dir, other, 3); }).find("--set"),
             std::string::npos);
   EXPECT_EQ(canonical_scenario("/a/b/../c/"), "/a/c");
   EXPECT_EQ(canonical_scenario("x"), (fs::current_path() / "x").string());

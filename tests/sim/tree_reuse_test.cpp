@@ -8,6 +8,7 @@
 #include "crossplan/sim/area.hpp"
 #include "crossplan/sim/controller.hpp"
 #include "pomdp/support/statistics_oracle.hpp"
+#include "sim/support/roundabout_fixture.hpp"
 
 namespace crossplan::sim {
 namespace {
@@ -15,31 +16,7 @@ namespace {
 using pomdp::testing::expect_statistics_match_episodes;
 using Solver = pomdp::AbtSolver<model::IntersectionModel>;
 
-struct Fixture {
-  Area area;
-  model::IntersectionModel model;
-  static Fixture make() {
-    const auto spec = read_scenario(std::filesystem::path(CROSSPLAN_SOURCE_DIR) / "sumo_scenarios" /
-                                    "roundabout");
-    Area area = build_area(spec, ego_route_edges(spec), RunConfig{});
-    model::IntersectionModel model(area.paths, area.ego_path, model::ModelConfig{});
-    return {std::move(area), std::move(model)};
-  }
-  std::size_t other_path() const { return area.ego_path == 0 ? 1u : 0u; }
-  // A vehicle measured exactly at arc length p of path `index`, moving along it at v.
-  model::VehicleMeasurement on_path(const std::string& id, std::size_t index, double p,
-                                    double v) const {
-    const auto& path = area.paths.paths.at(index).centreline;
-    model::VehicleMeasurement z;
-    z.id = id;
-    z.position_m = path.position(p);
-    z.heading = path.heading(p);
-    z.velocity_mps = v * z.heading;
-    z.length_m = 5.0;
-    z.width_m = 1.8;
-    return z;
-  }
-};
+using Fixture = testing::RoundaboutFixture;
 
 PlannerConfig small_planner(TreeReuse reuse) {
   PlannerConfig planner;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <functional>
 
+#include "core/support/thrown_message.hpp"
 #include "crossplan/core/error.hpp"
 #include "crossplan/sumo/world.hpp"
 #include "sumo/support/sumo_files.hpp"
@@ -16,13 +17,10 @@ using testing::scenario_dir;
 using testing::TempDir;
 using testing::write_file;
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const core::Error& e) {
-    return e.what();
-  }
-  return "<no core::Error thrown>";
+// The message of the core::Error thrown by f, or a marker when none is thrown.
+template <class F>
+std::string error_of(F&& f) {
+  return test_support::thrown_message(std::forward<F>(f), "<no core::Error thrown>");
 }
 
 struct StepRecord {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/support/thrown_message.hpp"
 #include "crossplan/core/error.hpp"
 #include "crossplan/sumo/world.hpp"
 #include "sumo/support/sumo_files.hpp"
@@ -14,6 +15,12 @@ namespace {
 
 using testing::TempDir;
 using testing::write_file;
+
+// The message of the core::Error thrown by f, or a marker when none is thrown.
+template <class F>
+std::string error_of(F&& f) {
+  return test_support::thrown_message(std::forward<F>(f), "<no core::Error thrown>");
+}
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -85,15 +92,6 @@ core::Vec2 point_on_lane(const std::string& lane, double s) {
 
 bool contains(const std::vector<std::string>& ids, const std::string& id) {
   return std::find(ids.begin(), ids.end(), id) != ids.end();
-}
-
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const core::Error& e) {
-    return e.what();
-  }
-  return "<no core::Error thrown>";
 }
 
 TEST(LibsumoWorld, SnapshotOnStraightLaneIsCentreAndLaneHeading) {

@@ -1,0 +1,31 @@
+#include "sim/support/roundabout_fixture.hpp"
+
+#include <filesystem>
+#include <utility>
+
+#include "crossplan/sim/scenario.hpp"
+
+namespace crossplan::sim::testing {
+
+model::VehicleMeasurement measured_on_path(const road::PathSet& paths, const std::string& id,
+                                           std::size_t index, double p, double v) {
+  const auto& path = paths.paths.at(index).centreline;
+  model::VehicleMeasurement z;
+  z.id = id;
+  z.position_m = path.position(p);
+  z.heading = path.heading(p);
+  z.velocity_mps = v * z.heading;
+  z.length_m = 5.0;
+  z.width_m = 1.8;
+  return z;
+}
+
+RoundaboutFixture RoundaboutFixture::make() {
+  const auto spec =
+      read_scenario(std::filesystem::path(CROSSPLAN_SOURCE_DIR) / "sumo_scenarios" / "roundabout");
+  Area area = build_area(spec, ego_route_edges(spec), RunConfig{});
+  model::IntersectionModel model(area.paths, area.ego_path, model::ModelConfig{});
+  return {std::move(area), std::move(model)};
+}
+
+}  // namespace crossplan::sim::testing
