@@ -1,4 +1,5 @@
-// `crossplan sweep SCENARIO_DIR --grid KEY=V1,V2 ... [--seeds N | --seed-list S1,S2] [-j JOBS]
+// `crossplan sweep SCENARIO_DIR|--scenarios D1,D2|--ego-list FILE --grid KEY=V1,V2 ... [--seeds N |
+// --seed-list S1,S2] [-j JOBS]
 // --out DIR [--shard I/N] [--set key=value ...]` (issue 10; README § Sweeps): every run of the
 // plan (sim/sweep.hpp) in its own `crossplan run` process, at most JOBS at once, each row of
 // DIR/results.csv appended as its run ends (sim/sweep_results.hpp); a rerun resumes.
@@ -22,6 +23,7 @@
 #include "crossplan/sim/run_output.hpp"
 #include "crossplan/sim/slurm_job.hpp"
 #include "crossplan/sim/sweep.hpp"
+#include "crossplan/sim/sweep_ego_list.hpp"
 #include "crossplan/sim/sweep_plan.hpp"
 #include "sweep_driver.hpp"
 
@@ -31,20 +33,32 @@ namespace {
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
 
-SweepOptions parse_options(const po::variables_map& vm, const std::string& scenario,
-                           const std::vector<std::string>& grids, const std::string& seeds,
-                           const std::string& seed_list, const std::string& scenarios) {
-  SweepOptions o;
-  if (!scenario.empty() && !scenarios.empty()) {
-    throw core::Error("give SCENARIO_DIR or --scenarios, not both");
+// SCENARIO_DIR, --scenarios or --ego-list (exactly one) into o.spec.
+void parse_scenarios(const std::string& scenario, const std::string& scenarios,
+                     const std::string& ego_list, SweepOptions& o) {
+  if (static_cast<int>(!scenario.empty()) + static_cast<int>(!scenarios.empty()) +
+          static_cast<int>(!ego_list.empty()) >
+      1) {
+    throw core::Error("give one of SCENARIO_DIR, --scenarios and --ego-list");
   }
   if (!scenario.empty()) {
     o.spec.scenarios = {scenario};
   } else if (!scenarios.empty()) {
     o.spec.scenarios = sim::parse_list(scenarios, "--scenarios " + scenarios);
+  } else if (!ego_list.empty()) {
+    o.spec.egos = sim::read_ego_list(ego_list);
+    o.spec.ego_list = sim::canonical_scenario(ego_list);
   } else {
-    throw core::Error("missing SCENARIO_DIR (or --scenarios DIR1,DIR2)");
+    throw core::Error("missing SCENARIO_DIR (or --scenarios DIR1,DIR2, or --ego-list FILE)");
   }
+}
+
+SweepOptions parse_options(const po::variables_map& vm, const std::string& scenario,
+                           const std::vector<std::string>& grids, const std::string& seeds,
+                           const std::string& seed_list, const std::string& scenarios,
+                           const std::string& ego_list) {
+  SweepOptions o;
+  parse_scenarios(scenario, scenarios, ego_list, o);
   for (const auto& s : o.spec.scenarios) {
     if (!fs::is_directory(s)) {
       throw core::Error("scenario " + s + ": not a directory");
@@ -138,6 +152,7 @@ int run_sweep(const std::vector<std::string>& args) {
   std::string seeds;
   std::string seed_list;
   std::string scenarios;
+  std::string ego_list;
   options.add_options()("help,h", "this help")(
       "grid", po::value(&grids)->composing(),
       "a swept setting and its values, KEY=V1,V2,... (any key of `crossplan run --set`); "
@@ -145,6 +160,9 @@ int run_sweep(const std::vector<std::string>& args) {
       "seeds", po::value(&seeds), "seeds 1..N (default 1)")("seed-list", po::value(&seed_list),
                                                             "these seeds, comma-separated")(
       "scenarios", po::value(&scenarios), "sweep these scenario directories, comma-separated")(
+      "ego-list", po::value(&ego_list),
+      "sweep these SUMO configurations and egos instead: one `SUMOCFG EGO [JUNCTIONS]` per line "
+      "(# comments; SUMOCFG relative to the file)")(
       "set", po::value<std::vector<std::string>>()->composing(),
       "a setting for every run, key=value; repeatable")(
       "jobs,j", po::value<std::string>(), "runs at once (default: the number of cores)")(
@@ -178,7 +196,7 @@ int run_sweep(const std::vector<std::string>& args) {
                  "if some failed.\n";
     return 0;
   }
-  const SweepOptions o = parse_options(vm, scenario, grids, seeds, seed_list, scenarios);
+  const SweepOptions o = parse_options(vm, scenario, grids, seeds, seed_list, scenarios, ego_list);
   if (vm.count("slurm")) {
     if (vm.count("shard")) {
       throw core::Error("--slurm makes the shards itself: give --slurm-shards N, not --shard");

@@ -46,8 +46,16 @@ namespace {
 
 // argv of the `crossplan run` process of one run.
 std::vector<std::string> run_arguments(const SweepOptions& o, const sim::SweepRun& run) {
-  std::vector<std::string> argv = {"crossplan", "run", run.scenario, "--seed",
-                                   std::to_string(run.seed)};
+  std::vector<std::string> argv = {"crossplan", "run"};
+  if (run.ego_case) {
+    argv.insert(argv.end(), {"--sumocfg", run.ego_case->sumocfg, "--ego", run.ego_case->ego});
+    if (!run.ego_case->junctions.empty()) {
+      argv.insert(argv.end(), {"--junctions", run.ego_case->junctions});
+    }
+  } else {
+    argv.push_back(run.scenario);
+  }
+  argv.insert(argv.end(), {"--seed", std::to_string(run.seed)});
   for (const auto& set : o.spec.fixed_sets) {
     argv.insert(argv.end(), {"--set", set});
   }
@@ -230,7 +238,7 @@ int run_sweep_plan(const SweepOptions& o) {
   }
   fs::create_directories(o.out);
   sim::check_or_record_plan(o.out, o.spec, o.sharded ? o.shard.count : 0);
-  sim::SweepResults results(results_path(o), o.spec.grid_keys());
+  sim::SweepResults results(results_path(o), o.spec.key_columns());
   std::vector<sim::SweepRun> pending;
   for (const auto& run : plan) {
     if (!results.done(run.id)) {

@@ -107,7 +107,9 @@ void validate(const SlurmOptions& o, const fs::path& out) {
 
 std::vector<std::string> sweep_arguments(const SweepSpec& spec, const fs::path& out, int jobs) {
   std::vector<std::string> args = {"sweep"};
-  if (spec.scenarios.size() == 1) {
+  if (!spec.egos.empty()) {
+    args.insert(args.end(), {"--ego-list", spec.ego_list});
+  } else if (spec.scenarios.size() == 1) {
     args.push_back(spec.scenarios.front());
   } else {
     args.insert(args.end(), {"--scenarios", joined(spec.scenarios, ",")});

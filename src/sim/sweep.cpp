@@ -98,11 +98,37 @@ std::string run_id(const std::string& scenario,
   return id + "__seed" + std::to_string(seed);
 }
 
+std::string ego_case_label(const EgoCase& c) {
+  std::string label = std::filesystem::path(c.sumocfg).stem().string() + "-" + c.ego;
+  if (!c.junctions.empty()) {
+    label += "-" + c.junctions;
+  }
+  std::replace(label.begin(), label.end(), '/', '_');
+  return label;
+}
+
+const std::vector<std::string>& ego_case_columns() {
+  static const std::vector<std::string> columns = {"sumocfg", "ego", "junctions"};
+  return columns;
+}
+
 std::vector<SweepRun> expand_sweep(const std::vector<std::string>& scenarios,
                                    const std::vector<GridAxis>& axes,
-                                   const std::vector<std::uint64_t>& seeds) {
-  if (scenarios.empty()) {
+                                   const std::vector<std::uint64_t>& seeds,
+                                   const std::vector<EgoCase>& egos) {
+  if (!scenarios.empty() && !egos.empty()) {
+    throw core::Error("sweep: give scenario directories or an --ego-list, not both");
+  }
+  if (scenarios.empty() && egos.empty()) {
     throw core::Error("sweep: no scenario");
+  }
+  // One entry per scenario: its name in the table and, for an ego case, the case.
+  std::vector<std::pair<std::string, std::optional<EgoCase>>> targets;
+  for (const auto& s : scenarios) {
+    targets.emplace_back(s, std::nullopt);
+  }
+  for (const auto& c : egos) {
+    targets.emplace_back(ego_case_label(c), c);
   }
   if (seeds.empty()) {
     throw core::Error("sweep: no seed");
@@ -116,7 +142,7 @@ std::vector<SweepRun> expand_sweep(const std::vector<std::string>& scenarios,
   std::vector<SweepRun> runs;
   std::set<std::string> ids;
   std::vector<std::size_t> digit(axes.size(), 0);  // mixed-radix counter over the axes
-  for (const auto& scenario : scenarios) {
+  for (const auto& [scenario, ego_case] : targets) {
     std::fill(digit.begin(), digit.end(), 0);
     while (true) {
       std::vector<std::pair<std::string, std::string>> settings;
@@ -124,7 +150,7 @@ std::vector<SweepRun> expand_sweep(const std::vector<std::string>& scenarios,
         settings.emplace_back(axes[a].key, axes[a].values[digit[a]]);
       }
       for (const std::uint64_t seed : seeds) {
-        SweepRun run{run_id(scenario, settings, seed), scenario, settings, seed};
+        SweepRun run{run_id(scenario, settings, seed), scenario, settings, seed, ego_case};
         if (!ids.insert(run.id).second) {
           throw core::Error("sweep: two runs would share the id " + run.id +
                             " (values or scenario names that differ only in characters other "
@@ -151,6 +177,16 @@ std::vector<std::string> SweepSpec::grid_keys() const {
     keys.push_back(axis.key);
   }
   return keys;
+}
+
+std::vector<std::string> SweepSpec::key_columns() const {
+  std::vector<std::string> columns;
+  if (!egos.empty()) {
+    columns = ego_case_columns();
+  }
+  const std::vector<std::string> keys = grid_keys();
+  columns.insert(columns.end(), keys.begin(), keys.end());
+  return columns;
 }
 
 Shard parse_shard(std::string_view text) {

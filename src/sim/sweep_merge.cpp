@@ -23,7 +23,7 @@ class Rows {
   Rows(const SweepPlan& plan, fs::path plan_file)
       : plan_file_(std::move(plan_file)),
         runs_(plan.spec.runs()),
-        header_(results_header(plan.spec.grid_keys())),
+        header_(results_header(plan.spec.key_columns())),
         shards_(plan.shards),
         lines_(runs_.size()) {
     for (std::size_t k = 0; k < runs_.size(); ++k) {

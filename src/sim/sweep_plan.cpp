@@ -30,6 +30,9 @@ std::string difference(const SweepSpec& recorded, const SweepSpec& now) {
   if (recorded.fixed_sets != now.fixed_sets) {
     return "the --set settings differ";
   }
+  if (recorded.egos != now.egos) {
+    return "the --ego-list cases differ";
+  }
   return "";
 }
 
@@ -47,6 +50,12 @@ SweepSpec canonical(SweepSpec spec) {
   for (auto& s : spec.scenarios) {
     s = canonical_scenario(s);
   }
+  for (auto& c : spec.egos) {
+    c.sumocfg = canonical_scenario(c.sumocfg);
+  }
+  if (!spec.ego_list.empty()) {
+    spec.ego_list = canonical_scenario(spec.ego_list);
+  }
   return spec;
 }
 
@@ -63,6 +72,13 @@ nlohmann::ordered_json to_json(const SweepPlan& plan) {
   }
   j["seeds"] = plan.spec.seeds;
   j["set"] = plan.spec.fixed_sets;
+  if (!plan.spec.egos.empty()) {
+    j["ego_list"] = plan.spec.ego_list;
+    j["egos"] = nlohmann::ordered_json::array();
+    for (const auto& c : plan.spec.egos) {
+      j["egos"].push_back({{"sumocfg", c.sumocfg}, {"ego", c.ego}, {"junctions", c.junctions}});
+    }
+  }
   j["shards"] = plan.shards;
   return j;
 }
@@ -77,6 +93,14 @@ SweepPlan plan_from_json(const nlohmann::json& json, const std::string& where) {
     }
     plan.spec.seeds = json.at("seeds").get<std::vector<std::uint64_t>>();
     plan.spec.fixed_sets = json.at("set").get<std::vector<std::string>>();
+    if (json.contains("egos")) {  // an --ego-list sweep
+      plan.spec.ego_list = json.at("ego_list").get<std::string>();
+      for (const auto& c : json.at("egos")) {
+        plan.spec.egos.push_back({c.at("sumocfg").get<std::string>(),
+                                  c.at("ego").get<std::string>(),
+                                  c.at("junctions").get<std::string>()});
+      }
+    }
     plan.shards = json.at("shards").get<int>();
     if (plan.shards < 1) {
       throw core::Error(where + ": shards must be at least 1");

@@ -71,9 +71,9 @@ std::vector<std::string> summary_columns() {
   return keys;
 }
 
-std::vector<std::string> results_header(const std::vector<std::string>& grid_keys) {
+std::vector<std::string> results_header(const std::vector<std::string>& key_columns) {
   std::vector<std::string> header = {"id", "scenario"};
-  header.insert(header.end(), grid_keys.begin(), grid_keys.end());
+  header.insert(header.end(), key_columns.begin(), key_columns.end());
   for (const char* key : {"seed", "exit_code", "error"}) {
     header.emplace_back(key);
   }
@@ -97,8 +97,8 @@ ResultsTable read_results_table(const std::filesystem::path& path) {
   return table;
 }
 
-SweepResults::SweepResults(std::filesystem::path path, const std::vector<std::string>& grid_keys)
-    : path_(std::move(path)), header_(results_header(grid_keys)) {
+SweepResults::SweepResults(std::filesystem::path path, const std::vector<std::string>& key_columns)
+    : path_(std::move(path)), header_(results_header(key_columns)) {
   const std::string header_line = csv_row(header_);
   const bool exists = std::filesystem::exists(path_);
   if (exists) {
@@ -126,6 +126,9 @@ SweepResults::SweepResults(std::filesystem::path path, const std::vector<std::st
 void SweepResults::append(const SweepRun& run, int exit_code, std::string_view error,
                           const nlohmann::json& summary) {
   std::vector<std::string> row = {run.id, run.scenario};
+  if (run.ego_case) {
+    row.insert(row.end(), {run.ego_case->sumocfg, run.ego_case->ego, run.ego_case->junctions});
+  }
   for (const auto& [key, value] : run.settings) {
     row.push_back(value);
   }

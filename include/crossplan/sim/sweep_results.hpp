@@ -3,7 +3,8 @@
 // and flushed as each run ends, so a killed sweep loses nothing it finished and a rerun of the
 // same command resumes (runs whose id is already in the file are skipped).
 //
-// Columns: id, scenario, every grid key (in axis order), seed, exit_code, error, then every scalar
+// Columns: id, scenario, for an --ego-list sweep sumocfg, ego and junctions (ego_case_columns()),
+// every grid key (in axis order), seed, exit_code, error, then every scalar
 // key of the run's summary.json (sim::to_json(RunSummary), without scenario and seed). A run that
 // failed (exit code != 0, or no summary) has its error text (one line) and empty figures.
 // Every row is written whole in one write; a partial last line (a kill mid-write) is dropped on
@@ -28,8 +29,9 @@ namespace crossplan::sim {
 // The summary.json keys that become columns, in to_json's order.
 std::vector<std::string> summary_columns();
 
-// The header of a sweep's results table with these grid keys (the columns above).
-std::vector<std::string> results_header(const std::vector<std::string>& grid_keys);
+// The header of a sweep's results table with these key columns (SweepSpec::key_columns(): the
+// ego case's columns if any, then the grid keys; the columns above).
+std::vector<std::string> results_header(const std::vector<std::string>& key_columns);
 
 // A results table as it is on disk, read without changing it: the header's fields (empty for an
 // empty file), every complete row as (id, line without its '\n') in file order, and whether a
@@ -46,7 +48,7 @@ class SweepResults {
  public:
   // Opens `path` for appending, creating it with the header if it does not exist. An existing
   // file must have exactly this header (else core::Error: it belongs to another sweep).
-  SweepResults(std::filesystem::path path, const std::vector<std::string>& grid_keys);
+  SweepResults(std::filesystem::path path, const std::vector<std::string>& key_columns);
 
   bool done(const std::string& run_id) const { return done_.count(run_id) != 0; }
   std::size_t rows() const { return done_.size(); }

@@ -1,0 +1,78 @@
+// An --ego-list file's cases (sweep_ego_list.hpp).
+#include "crossplan/sim/sweep_ego_list.hpp"
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "crossplan/core/error.hpp"
+
+namespace crossplan::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string joined(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& item : items) {
+    out.append(out.empty() ? "" : ",").append(item);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<EgoCase> read_ego_list(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in || fs::is_directory(file)) {
+    throw core::Error("--ego-list " + file.string() + ": cannot read the file");
+  }
+  const fs::path base = fs::absolute(file).parent_path();
+  std::vector<EgoCase> cases;
+  std::vector<int> case_lines;
+  int number = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++number;
+    const std::string where = file.string() + ":" + std::to_string(number);
+    std::istringstream words(line.substr(0, line.find('#')));
+    std::vector<std::string> fields;
+    for (std::string w; words >> w;) {
+      fields.push_back(w);
+    }
+    if (fields.empty()) {
+      continue;
+    }
+    if (fields.size() > 3 || fields.size() < 2) {
+      throw core::Error(where + ": expected SUMOCFG EGO [JUNCTIONS], got " +
+                        std::to_string(fields.size()) +
+                        " fields (blanks separate them; a path with blanks is not supported)");
+    }
+    EgoCase c;
+    const fs::path sumocfg =
+        fs::path(fields[0]).is_absolute() ? fs::path(fields[0]) : base / fields[0];
+    if (!fs::is_regular_file(sumocfg)) {
+      throw core::Error(where + ": " + fields[0] + ": no such file (" + sumocfg.string() + ")");
+    }
+    c.sumocfg = sumocfg.lexically_normal().string();
+    c.ego = fields[1];
+    if (fields.size() == 3) {
+      c.junctions = joined(parse_list(fields[2], where + ": junctions " + fields[2]));
+    }
+    for (std::size_t k = 0; k < cases.size(); ++k) {
+      if (cases[k] == c) {
+        throw core::Error(where + ": the same case as line " + std::to_string(case_lines[k]));
+      }
+    }
+    cases.push_back(c);
+    case_lines.push_back(number);
+  }
+  if (in.bad()) {
+    throw core::Error("--ego-list " + file.string() + ": cannot read the file");
+  }
+  if (cases.empty()) {
+    throw core::Error("--ego-list " + file.string() + ": no case (lines SUMOCFG EGO [JUNCTIONS])");
+  }
+  return cases;
+}
+
+}  // namespace crossplan::sim
