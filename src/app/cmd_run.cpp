@@ -117,7 +117,17 @@ int run_run(const std::vector<std::string>& args) {
   }
   std::vector<std::pair<std::string, std::string>> overrides;
   for (const auto& text : sets) {
-    overrides.push_back(split_assignment(text));
+    auto [key, value] = split_assignment(text);
+    // The traffic mode is a [scenario] key, but --set takes it too, so that a sweep can set or
+    // sweep it (`--grid scenario.traffic=interactive,replay`, also with --ego-list).
+    if (core::trim(key) == "scenario.traffic") {
+      if (vm.count("traffic")) {
+        throw core::Error("give --traffic or --set scenario.traffic, not both");
+      }
+      spec.traffic = sim::parse_traffic(core::trim(value), "--set scenario.traffic");
+      continue;
+    }
+    overrides.emplace_back(std::move(key), std::move(value));
   }
   const sim::RunConfig config = sim::make_run_config(spec, overrides);
 

@@ -101,6 +101,35 @@ TEST(SweepEgoList, RunsEachCaseAsCrossplanRunAndResumesAndShards) {
   EXPECT_NE(refused.err.find("the --ego-list cases differ"), std::string::npos) << refused.err;
 }
 
+// The traffic mode, a [scenario] key, is also a --set key of `crossplan run`, so a sweep (here
+// of an ego list, which has no scenario.ini) can sweep it.
+TEST(SweepEgoList, SweepsTheTrafficModeAsScenarioTraffic) {
+  const fs::path dir = testing::fresh_dir("SweepEgoList_traffic");
+  std::ofstream(dir / "egos.txt")
+      << (testing::scenario_dir("threeway") / "threeway.sumocfg").string() << " ego C\n";
+  const auto r =
+      run_crossplan({"sweep", "--ego-list", (dir / "egos.txt").string(), "--grid",
+                     "scenario.traffic=interactive,replay", "--set", "planner.episodes=300", "-j",
+                     "2", "--out", (dir / "out").string()});
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const auto rows = read_csv(dir / "out" / "results.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  for (const auto& row : rows) {
+    EXPECT_EQ(row.at("traffic"), row.at("scenario.traffic")) << row.at("id");  // summary.json's
+  }
+  const auto bad = run_crossplan({"run", testing::scenario_dir("threeway").string(), "--set",
+                                  "scenario.traffic=bogus", "--out", (dir / "bad").string()});
+  EXPECT_EQ(bad.exit_status, 2);
+  EXPECT_NE(bad.err.find("--set scenario.traffic 'bogus': expected interactive or replay"),
+            std::string::npos)
+      << bad.err;
+  const auto both =
+      run_crossplan({"run", testing::scenario_dir("threeway").string(), "--traffic", "replay",
+                     "--set", "scenario.traffic=replay", "--out", (dir / "both").string()});
+  EXPECT_EQ(both.exit_status, 2);
+  EXPECT_NE(both.err.find("not both"), std::string::npos) << both.err;
+}
+
 TEST(SweepEgoList, ABadListIsRefusedNamingFileAndLine) {
   const fs::path dir = testing::fresh_dir("SweepEgoList_bad");
   std::ofstream(dir / "egos.txt") << "# comment\nmissing.sumocfg ego\n";
