@@ -47,7 +47,8 @@ struct ControlResult {
   Outcome outcome = Outcome::kTimeout;
   std::optional<double> goal_time_s;  // simulation time of the goal
   std::vector<double> plan_ms;        // per decision
-  int tree_resets = 0;                // decisions whose ABT tree was rebuilt
+  int tree_resets = 0;                // decisions planned from an empty ABT tree
+  int tree_empty_starts = 0;          // of those: reused trees that kept no stored episode
   SafetyMetrics safety;
   int sumo_collisions = 0;  // distinct SUMO collision pairs involving the ego
   bool crashed = false;     // our box check

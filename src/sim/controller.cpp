@@ -23,6 +23,7 @@ Decision Controller::decide(double ego_p_m, double ego_v_mps,
   decision.episodes = chosen.episodes;
   decision.value = chosen.value;
   decision.tree_reset = chosen.tree_reset;
+  decision.tree_empty_start = chosen.tree_empty_start;
   decision.plan_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   decision.tracked = static_cast<int>(belief_.tracked_ids().size());

@@ -36,7 +36,9 @@ class AbtPolicy final : public Policy {
   PolicyDecision decide(const PolicyInputs& in) override {
     PolicyDecision decision;
     const model::Belief& belief = in.belief;
-    decision.tree_reset = advance_tree(solver_, reuse_, last_action_, last_tracked_, belief).reset;
+    const TreeStep step = advance_tree(solver_, reuse_, last_action_, last_tracked_, belief);
+    decision.tree_reset = step.reset || step.empty_start;
+    decision.tree_empty_start = step.empty_start;
     const pomdp::PlanResult plan = solver_.plan();
     decision.action = plan.action;
     decision.accel_mps2 = model_.action_accel_mps2(plan.action);

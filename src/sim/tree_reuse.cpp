@@ -51,6 +51,8 @@ TreeStep advance_tree(Solver& solver, TreeReuse reuse, std::optional<pomdp::Acti
     solver.reset(belief.particles());
     step.reset = true;
   }
+  // The root's visits count the stored episodes that take an action there.
+  step.empty_start = !step.reset && solver.tree().belief(0).visits == 0;
   return step;
 }
 

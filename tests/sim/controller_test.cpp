@@ -48,15 +48,18 @@ PlannerConfig small_planner(const std::string& kind = "abt") {
 
 TEST(Controller, ReusesTheTreeWhileTheVehiclesStayTheSame) {
   const Fixture f = Fixture::make();
-  Controller controller(f.model, small_planner(), 1, 2);
+  PlannerConfig planner = small_planner();
+  planner.episodes = 400;  // enough that the measured cell is among the applied action's children
+  Controller controller(f.model, planner, 1, 2);
   const size_t k = other_path(f.area);
   const Decision first = controller.decide(10.0, 8.0, {on_path(f.area, "a", k, 20.0, 6.0)});
   EXPECT_TRUE(first.tree_reset);
-  EXPECT_EQ(first.episodes, 200);
+  EXPECT_FALSE(first.tree_empty_start);
+  EXPECT_EQ(first.episodes, 400);
   ASSERT_GE(first.action, 0);
   EXPECT_DOUBLE_EQ(first.accel_mps2, f.model.action_accel_mps2(first.action));
   const Decision second = controller.decide(14.0, 8.0, {on_path(f.area, "a", k, 23.0, 6.0)});
-  EXPECT_FALSE(second.tree_reset);
+  EXPECT_FALSE(second.tree_reset);  // tree_reuse_test.cpp: an empty start is a reset too
   const Decision third = controller.decide(
       18.0, 8.0, {on_path(f.area, "a", k, 26.0, 6.0), on_path(f.area, "b", k, 5.0, 6.0)});
   EXPECT_FALSE(third.tree_reset);  // planner.reuse = revise (tests/sim/tree_reuse_test.cpp)

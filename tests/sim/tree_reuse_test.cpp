@@ -94,6 +94,7 @@ TEST(TreeReuse, AVehicleThatAppearsIsRevisedIntoTheTreeNotReset) {
   EXPECT_TRUE(loop.period(10.0, {f.on_path("a", k, 20.0, 6.0)}).reset);
   const TreeStep same = loop.period(14.0, {f.on_path("a", k, 23.0, 6.0)});
   EXPECT_FALSE(same.reset);
+  EXPECT_FALSE(same.empty_start);
   EXPECT_FALSE(same.revised);
   const std::size_t kept = loop.solver.episodes().episode_count();
   ASSERT_GT(kept, 400u);  // the new step's episodes and the kept ones
@@ -102,6 +103,7 @@ TEST(TreeReuse, AVehicleThatAppearsIsRevisedIntoTheTreeNotReset) {
       loop.period(18.0, {f.on_path("a", k, 27.5, 6.0), f.on_path("b", k, 5.0, 6.0)});
   ASSERT_EQ(loop.belief.tracked_ids().size(), 2u);
   EXPECT_FALSE(added.reset);
+  EXPECT_FALSE(added.empty_start);
   EXPECT_TRUE(added.revised);
   // Every kept episode is re-simulated from the new root with b sampled into its first state.
   EXPECT_GT(added.episodes_kept, 50u);
@@ -128,6 +130,62 @@ TEST(TreeReuse, AVehicleThatDisappearsIsDroppedFromTheStoredStates) {
   const TreeStep next = loop.period(22.0, {f.on_path("b", k, 14.0, 6.0)});
   EXPECT_FALSE(next.reset);
   expect_layout(loop.solver, 1);
+}
+
+// The number of stored episodes through the root (each takes one action there).
+std::uint32_t root_episodes(const Solver& solver) {
+  std::uint32_t n = 0;
+  const pomdp::EpisodeStore<model::State>& store = solver.episodes();
+  for (std::size_t e = 0; e < store.episode_count(); ++e) {
+    const pomdp::Episode& ep = store.episode(e);
+    n += ep.end != pomdp::EpisodeEnd::kDeleted && ep.size >= 2 ? 1u : 0u;
+  }
+  return n;
+}
+
+TEST(TreeReuse, AnObservationNoChildPredictedIsAnEmptyStartNotASilentReuse) {
+  const Fixture f = Fixture::make();
+  const std::size_t k = f.other_path();
+  // a measured 30 m beyond every prediction: the filter re-seeds it there (same tracked set),
+  // and the observation's key is in no child of the applied action.
+  Loop twin(f, TreeReuse::kRevise);
+  twin.period(10.0, {f.on_path("a", k, 20.0, 6.0)});
+  const std::optional<pomdp::Action> applied = twin.last_action;
+  twin.belief.update(14.0, 8.0, f.model.action_accel_mps2(*applied), {f.on_path("a", k, 53.0, 6.0)},
+                     twin.rng);
+  ASSERT_EQ(twin.belief.tracked_ids(), std::vector<std::string>{"a"});
+  ASSERT_FALSE(twin.solver.child_statistics(*applied, twin.belief.observation()).has_value());
+  const TreeStep jumped =
+      advance_tree(twin.solver, TreeReuse::kRevise, applied, {"a"}, twin.belief);
+  EXPECT_FALSE(jumped.reset);
+  EXPECT_EQ(root_episodes(twin.solver), 0u);
+  EXPECT_TRUE(jumped.empty_start);
+}
+
+TEST(TreeReuse, ARevisionThatKeepsNoEpisodeIsAnEmptyStart) {
+  const Fixture f = Fixture::make();
+  const std::size_t k = f.other_path();
+  for (const TreeReuse reuse : {TreeReuse::kRevise, TreeReuse::kRebuild}) {
+    Loop loop(f, reuse);
+    loop.period(10.0, {f.on_path("a", k, 20.0, 6.0)});
+    loop.period(14.0, {f.on_path("a", k, 23.0, 6.0)});
+    // b appears while a jumps far off every prediction: no kept child agrees on a.
+    const std::optional<pomdp::Action> applied = loop.last_action;
+    const std::vector<std::string> before = loop.last_tracked;
+    loop.belief.update(18.0, 8.0, f.model.action_accel_mps2(*applied),
+                       {f.on_path("a", k, 56.0, 6.0), f.on_path("b", k, 5.0, 6.0)}, loop.rng);
+    ASSERT_EQ(loop.belief.tracked_ids().size(), 2u);
+    const TreeStep step = advance_tree(loop.solver, reuse, applied, before, loop.belief);
+    EXPECT_EQ(root_episodes(loop.solver), 0u);
+    if (reuse == TreeReuse::kRevise) {
+      EXPECT_TRUE(step.revised);
+      EXPECT_FALSE(step.reset);
+      EXPECT_TRUE(step.empty_start);
+    } else {
+      EXPECT_TRUE(step.reset);  // an explicit new tree is a reset, not an empty start
+      EXPECT_FALSE(step.empty_start);
+    }
+  }
 }
 
 TEST(TreeReuse, RebuildResetsOnEveryTrackedSetChange) {

@@ -28,8 +28,9 @@ struct Decision {
   double plan_ms = 0.0;      // wall time of the whole decision (filter + policy)
   int episodes = 0;          // ABT episodes run (0 for baselines)
   double value = 0.0;        // Q̂ of the chosen action (0 for baselines)
-  bool tree_reset = false;   // ABT's tree was rebuilt this period
-  int tracked = 0;           // vehicles the belief tracks after this period's update
+  bool tree_reset = false;   // ABT planned from an empty tree this period (new or nothing kept)
+  bool tree_empty_start = false;  // of those: the tree was reused but kept no stored episode
+  int tracked = 0;                // vehicles the belief tracks after this period's update
 };
 
 class Controller {

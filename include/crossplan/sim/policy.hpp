@@ -38,7 +38,8 @@ struct PolicyDecision {
   int action = -1;          // model action id; -1 when the acceleration is not one of the set
   int episodes = 0;         // ABT episodes run (0 for baselines)
   double value = 0.0;       // Q̂ of the chosen action (0 for baselines)
-  bool tree_reset = false;  // ABT's tree was rebuilt this period
+  bool tree_reset = false;  // ABT planned from an empty tree this period (new or nothing kept)
+  bool tree_empty_start = false;  // of those: the tree was reused but kept no stored episode
 };
 
 class Policy {

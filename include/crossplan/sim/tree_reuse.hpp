@@ -9,6 +9,11 @@
 //     part in re-simulated from there; new vehicles sampled from the posterior, the kept episodes
 //     re-simulated from the new root); with reuse = rebuild (the old behaviour) a new tree;
 //   - first period, or nothing kept: a new tree from the posterior.
+// The step reports honestly whether planning starts from an empty tree: besides an explicit new
+// tree (reset), advance and advance_remapped can keep no stored episode (the observation's key
+// matches no child of the applied action, or every kept episode was deleted); that is an empty
+// start (TreeStep::empty_start). summary.json counts both in tree_resets, the latter also in
+// tree_empty_starts.
 
 #include <cstddef>
 #include <optional>
@@ -24,6 +29,7 @@ namespace crossplan::sim {
 
 struct TreeStep {
   bool reset = false;             // a new tree (counted in tree_resets)
+  bool empty_start = false;       // reuse tried, but the new root holds no stored episode
   bool revised = false;           // advance_remapped across a tracked-set change
   std::size_t episodes_kept = 0;  // stored episodes through the new root (kept or deleted)
   std::size_t episodes_revised = 0;

@@ -170,6 +170,7 @@ const std::vector<std::string>& issue_summary_keys() {
                                                 "min_ego_speed_mps",
                                                 "planning_steps",
                                                 "tree_resets",
+                                                "tree_empty_starts",
                                                 "planning_ms_median",
                                                 "planning_ms_p95",
                                                 "planning_ms_max",
