@@ -357,6 +357,7 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
   // Replay: the unmodified scenario first (or its cached recording), then the rerun replays it.
   std::optional<Recording> recording;
   std::optional<ReplayWorld> replay_world;
+  LaneLinks links;
   if (spec.traffic == Traffic::kReplay) {
     if (options.attach) {
       throw core::Error(context +
@@ -365,7 +366,8 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
     }
     recording = recorded_traffic(world, spec, config, options, net, context,
                                  out.path() / kRecordingSumoLog);
-    replay_world.emplace(world, *recording, spec.ego);
+    links = lane_links(net);
+    replay_world.emplace(world, *recording, spec.ego, links);
   }
   sumo::World& w = replay_world ? static_cast<sumo::World&>(*replay_world) : world;
   w.start(world_options(spec, config, options, out.path() / kSumoLog));

@@ -190,8 +190,24 @@ Recording read_recording(const std::filesystem::path& path) {
   return recording;
 }
 
-ReplayWorld::ReplayWorld(sumo::World& inner, const Recording& recording, std::string ego)
-    : inner_(inner), recording_(recording), ego_(std::move(ego)) {}
+LaneLinks lane_links(const road::Net& net) {
+  LaneLinks links;
+  for (const road::Connection& c : net.connections) {
+    const road::Edge& from = net.edge(c.from_edge);
+    const road::Edge& to = net.edge(c.to_edge);
+    const std::string& from_lane =
+        net.lanes[static_cast<size_t>(from.lanes.at(static_cast<size_t>(c.from_lane)))].id;
+    links[from_lane].push_back(
+        c.via.empty()
+            ? net.lanes[static_cast<size_t>(to.lanes.at(static_cast<size_t>(c.to_lane)))].id
+            : c.via);
+  }
+  return links;
+}
+
+ReplayWorld::ReplayWorld(sumo::World& inner, const Recording& recording, std::string ego,
+                         const LaneLinks& links)
+    : inner_(inner), recording_(recording), ego_(std::move(ego)), links_(links) {}
 
 void ReplayWorld::step() {
   const double dt = inner_.step_length_s();
@@ -254,21 +270,22 @@ void ReplayWorld::apply(const RecordedStep& next) {
 }
 
 bool ReplayWorld::on_track(const sumo::VehicleSnapshot& actual, const RecordedVehicle* was,
-                           const RecordedVehicle& next) {
+                           const RecordedVehicle& next) const {
   constexpr double kOnTrackM = 1e-4;
   if (was &&
       ((actual.centre_m - was->centre_m).norm() > kOnTrackM || actual.lane_id != was->lane_id)) {
     return false;  // the vehicle is off its recorded pose (or lane)
   }
-  // The recording changes its lane within an edge (internal edges too), or moves it onto another
-  // normal lane (the next edge, whose lane SUMO might choose otherwise): placed. Into a
-  // junction, SUMO follows the link of the lane it is on, as in the recording.
-  auto edge = [](const std::string& lane) { return lane.substr(0, lane.rfind('_')); };
+  // The recording changes its lane within an edge, or moves it onto another normal lane (the next
+  // edge, whose lane SUMO might choose otherwise): placed. Onto an internal lane SUMO follows the
+  // link of the lane it is on: on track if that link leads to the recorded lane.
   if (actual.lane_id == next.lane_id) {
     return true;
   }
   const bool internal = !next.lane_id.empty() && next.lane_id[0] == ':';
-  return internal && edge(actual.lane_id) != edge(next.lane_id);
+  const auto links = links_.find(actual.lane_id);
+  return internal && links != links_.end() &&
+         std::find(links->second.begin(), links->second.end(), next.lane_id) != links->second.end();
 }
 
 void ReplayWorld::measure(const RecordedStep& expected) {

@@ -7,7 +7,8 @@
 //      recording has after that step end the step exactly there, so the others ignore the ego:
 //      a vehicle on its recorded pose and lane drives the step at its recorded speed (speed mode
 //      32: SUMO's ballistic move along its route is then the recorded move); one off it, or one
-//      the recording moves to another lane of its edge or onto the next normal edge, is put there
+//      the recording moves to another lane of its edge or onto the next normal edge, or into a
+//      junction's internal lane that its lane's links do not lead to, is put there
 //      (World::place: moveToXY keepRoute 2, the recorded lane as hint). moveToXY on every vehicle
 //      every step aborts SUMO 1.15 in Bologna (an assertion in MSVehicle::getBackPositionOnLane
 //      when a vehicle placed on a junction's internal lane is a leader). A recorded vehicle that
@@ -24,9 +25,11 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "crossplan/core/vec2.hpp"
+#include "crossplan/road/net.hpp"
 #include "crossplan/sim/area.hpp"
 #include "crossplan/sumo/world.hpp"
 
@@ -74,11 +77,18 @@ std::string recording_key(const std::vector<std::string>& parts);
 void write_recording(const std::filesystem::path& path, const Recording& recording);
 Recording read_recording(const std::filesystem::path& path);
 
+// For each lane of the net, the lanes a vehicle on it drives onto without changing lanes: the via
+// (internal) lane of each of its connections, or the target lane when a connection has none.
+using LaneLinks = std::unordered_map<std::string, std::vector<std::string>>;
+LaneLinks lane_links(const road::Net& net);
+
 // The World seen by the rerun: `inner` with the others replayed from `recording` (see above).
 // Everything but step() is inner's.
 class ReplayWorld final : public sumo::World {
  public:
-  ReplayWorld(sumo::World& inner, const Recording& recording, std::string ego);
+  // links: lane_links of the scenario's net (referenced: it must outlive the ReplayWorld).
+  ReplayWorld(sumo::World& inner, const Recording& recording, std::string ego,
+              const LaneLinks& links);
 
   void step() override;
 
@@ -151,15 +161,17 @@ class ReplayWorld final : public sumo::World {
   void apply(const RecordedStep& next);
   // Whether SUMO's own move of the vehicle (at the recorded speed) gives the recorded pose `next`:
   // it is on its recorded pose `was` (nullptr: not recorded before, as inserted) and lane, and
-  // the recording keeps it on its lane or moves it into a junction (onto an internal lane of
-  // another edge).
-  static bool on_track(const sumo::VehicleSnapshot& actual, const RecordedVehicle* was,
-                       const RecordedVehicle& next);
+  // the recording keeps it on its lane or moves it onto an internal lane one of its lane's links
+  // leads to (SUMO follows that link; a recording that also changed lanes within the step, onto
+  // the neighbouring lane of a multi-lane internal edge, is not: Bologna, Costa_1_231 seed 2).
+  bool on_track(const sumo::VehicleSnapshot& actual, const RecordedVehicle* was,
+                const RecordedVehicle& next) const;
   void measure(const RecordedStep& expected);
 
   sumo::World& inner_;
   const Recording& recording_;
   std::string ego_;
+  const LaneLinks& links_;
   std::set<std::string> placed_;    // replayed in the coming step
   std::set<std::string> replayed_;  // ever placed
   double max_error_m_ = 0.0;

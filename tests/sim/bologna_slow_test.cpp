@@ -132,5 +132,25 @@ TEST(Bologna, EveryCandidateRunsToAnOutcomeInBothTrafficModes) {
   }
 }
 
+// Replay fidelity where the recording changes lanes on a junction: in the unmodified run of seed 2
+// XXI_Aprile_93_154 enters junction 40 on :40_2_1 and changes to :40_2_0 within the same SUMO
+// step (at 636.3 s); SUMO's own move in the rerun follows the link of its lane (:40_2_1), 3.29 m
+// off, unless the replay puts it on the recorded lane.
+TEST(Bologna, ReplayFollowsALaneChangeOnAJunction) {
+  if (!fs::exists(kBologna / "run.sumocfg")) {
+    GTEST_SKIP() << "shared Bologna scenario not found at " << kBologna << " (needs ../shared)";
+  }
+  const fs::path cfg = bologna_from_590();
+  const fs::path out = cfg.parent_path() / "runs" / "Costa_1_231-replay-seed2";
+  const ProcessResult r = run_crossplan({"run", "--sumocfg", cfg.string(), "--ego", "Costa_1_231",
+                                         "--traffic", "replay", "--seed", "2", "--out",
+                                         out.string(), "--quiet", "--set", "planner.episodes=200"});
+  ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
+  const auto s = read_json(out / "summary.json");
+  // The run must last past the lane change for the check to mean anything.
+  EXPECT_GT(std::stod(read_csv(out / "trajectory.csv").back().at("time_s")), 636.3) << s.dump();
+  EXPECT_LT(s["replay_max_error_m"].get<double>(), 0.01) << s.dump();
+}
+
 }  // namespace
 }  // namespace crossplan::sim::testing
