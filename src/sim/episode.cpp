@@ -393,6 +393,7 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
     summary.replay_max_error_m = replay_world->max_error_m();
     summary.replay_missing = replay_world->missing();
     summary.replayed_vehicles = replay_world->replayed_vehicles();
+    summary.replay_released = replay_world->released();
   }
   write_summary(out.path() / "summary.json", summary);
   write_status(out.path() / "status.json",

@@ -233,12 +233,17 @@ void ReplayWorld::apply(const RecordedStep& next) {
     }
   }
   std::set<std::string> replaying;
+  const auto ego = inner_.vehicle(ego_);
   for (const auto& v : next.vehicles) {
     // Only vehicles in the net: one the recording has first after this step is inserted by SUMO
     // itself in it (a <flow>'s vehicle does not even exist before); measure() counts it missing
     // if it is not there after the step.
     const auto actual = v.id == ego_ ? std::nullopt : inner_.vehicle(v.id);
-    if (!actual) {
+    if (!actual || released_.count(v.id) > 0) {
+      continue;
+    }
+    if (ego && runs_into_from_behind(*actual, v, *ego)) {
+      released_.insert(v.id);  // SUMO's driver from now on (handed back below if it was replayed)
       continue;
     }
     const auto it = before.find(v.id);
@@ -288,9 +293,30 @@ bool ReplayWorld::on_track(const sumo::VehicleSnapshot& actual, const RecordedVe
          std::find(links->second.begin(), links->second.end(), next.lane_id) != links->second.end();
 }
 
+bool ReplayWorld::runs_into_from_behind(const sumo::VehicleSnapshot& actual,
+                                        const RecordedVehicle& next,
+                                        const sumo::VehicleSnapshot& ego) {
+  constexpr double kHeadway_s = 0.5;      // half SUMO's default tau
+  constexpr double kMinGap_m = 1.0;       // below SUMO's default minGap (2.5 m)
+  constexpr double kSameDirection = 0.7;  // cos of the largest heading difference (about 45°)
+  const core::Vec2 h = core::unit_from_heading(ego.heading_rad);
+  const core::Vec2 d = ego.centre_m - next.centre_m;  // from the vehicle's recorded pose to the ego
+  const double along = d.dot(h);
+  const double lateral = std::abs(d.x() * h.y() - d.y() * h.x());
+  if (along <= 0.0 || lateral >= 0.5 * (ego.width_m + actual.width_m) ||
+      core::unit_from_heading(next.heading_rad).dot(h) < kSameDirection) {
+    return false;  // not behind the ego in its lane
+  }
+  const double gap_m = along - 0.5 * (ego.length_m + actual.length_m);
+  const double v = next.speed_mps;
+  const double decel = actual.decel_mps2 > 0.0 ? actual.decel_mps2 : 4.5;
+  const double braking_m = std::max(0.0, (v * v - ego.speed_mps * ego.speed_mps) / (2.0 * decel));
+  return gap_m < braking_m + kHeadway_s * v + kMinGap_m;
+}
+
 void ReplayWorld::measure(const RecordedStep& expected) {
   for (const auto& v : expected.vehicles) {
-    if (v.id == ego_) {
+    if (v.id == ego_ || released_.count(v.id) > 0) {
       continue;
     }
     const auto actual = inner_.vehicle(v.id);

@@ -84,6 +84,7 @@ nlohmann::ordered_json to_json(const RunSummary& s) {
   };
   j["replay_missing"] = optional_int(s.replay_missing);
   j["replayed_vehicles"] = optional_int(s.replayed_vehicles);
+  j["replay_released"] = optional_int(s.replay_released);
   return j;
 }
 

@@ -301,8 +301,9 @@ double follower_deviation_m(const fs::path& out) {
 }
 
 TEST(Replay, OthersFollowTheRecordingToOneCentimetre) {
-  // Without the follower (replayed, it runs into the ego when the ego is slower than SUMO's
-  // driver): the run lasts until the ego has passed the major-road traffic.
+  // Without the follower (replayed, it would run into the ego, which is slower than SUMO's
+  // driver, and be handed to SUMO's driver): the run lasts until the ego has passed the
+  // major-road traffic.
   const auto cfg = write_scenario("replay_fidelity", threeway_net(), replay_routes(false));
   const SumocfgRun run = run_sumocfg(cfg, "e", {"--traffic", "replay"});
   ASSERT_EQ(run.process.exit_status, 0) << run.process.err;
@@ -310,6 +311,7 @@ TEST(Replay, OthersFollowTheRecordingToOneCentimetre) {
   EXPECT_EQ(s["traffic"], "replay");
   EXPECT_LT(s["replay_max_error_m"].get<double>(), 0.01) << s.dump();
   EXPECT_EQ(s["replay_missing"], 0) << s.dump();
+  EXPECT_EQ(s["replay_released"], 0) << s.dump();                // nobody behind the ego
   EXPECT_GE(s["replayed_vehicles"].get<int>(), 4) << s.dump();   // follower, west and east cars
   ASSERT_FALSE(s["sumo_time_to_goal_s"].is_null()) << s.dump();  // SUMO's own driver got there
   EXPECT_GT(s["sumo_time_to_goal_s"].get<double>(), 0.0);
@@ -350,19 +352,25 @@ TEST(Replay, TheCacheKeyCoversTheAdditionalFiles) {
   EXPECT_EQ(recordings(), 2);
 }
 
-TEST(Replay, AReplayedFollowerIgnoresTheEgo) {
+TEST(Replay, AReplayedFollowerIgnoresTheEgoUntilItWouldRunIntoIt) {
   // Interactive: the follower reacts to crossplan's ego (which drives unlike SUMO's driver), so
-  // it leaves its recorded trajectory; replayed, it stays on it.
+  // it leaves its recorded trajectory. Replayed, it stays on it (fidelity below 1 cm) until the
+  // recording would run it into the ego, which yields earlier than SUMO's driver did (before,
+  // that ended the run as a crash at 6.5 s); then SUMO's driver takes it and stops behind the ego.
   const auto cfg = write_scenario("replay_follower", threeway_net(), replay_routes(true));
   const SumocfgRun replay = run_sumocfg(cfg, "e", {"--traffic", "replay"});
   ASSERT_EQ(replay.process.exit_status, 0) << replay.process.err;
-  const double replayed = follower_deviation_m(replay.out);
-  EXPECT_GE(replayed, 0.0);
-  EXPECT_LT(replayed, 0.01);
+  const auto& s = replay.summary;
+  EXPECT_LT(s["replay_max_error_m"].get<double>(), 0.01) << s.dump();
+  EXPECT_GE(s["replay_released"].get<int>(), 1) << s.dump();  // the follower (and others behind)
+  EXPECT_FALSE(s["crashed"].get<bool>()) << s.dump();
+  EXPECT_EQ(s["sumo_collisions"], 0) << s.dump();
+  EXPECT_GT(follower_deviation_m(replay.out), 0.01);  // SUMO's driver, after the release
   const SumocfgRun interactive = run_sumocfg(cfg, "e", {"--overwrite"});
   ASSERT_EQ(interactive.process.exit_status, 0) << interactive.process.err;
   EXPECT_EQ(interactive.summary["traffic"], "interactive");
   EXPECT_TRUE(interactive.summary["replay_max_error_m"].is_null());
+  EXPECT_TRUE(interactive.summary["replay_released"].is_null());
   EXPECT_GT(follower_deviation_m(interactive.out), 1.0);
 }
 

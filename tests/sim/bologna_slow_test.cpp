@@ -119,7 +119,8 @@ TEST(Bologna, EveryCandidateRunsToAnOutcomeInBothTrafficModes) {
       EXPECT_EQ(kOutcomes.count(outcome), 1u) << s.dump();
       EXPECT_GT(s["planning_steps"].get<int>(), 0) << "no handover: " << s.dump();
       if (outcome == "crash" && !crash_before_area_not_yet_enforced(ego, traffic)) {
-        // Replayed vehicles ignore the ego by design: one may run into it from behind anywhere.
+        // A replayed follower is handed to SUMO's driver before it runs into the ego (README §
+        // Traffic), whose braking may still come too late: allowed anywhere.
         const CrashSite site = crash_site(out);
         EXPECT_TRUE(site.in_area || (traffic == "replay" && site.rear_ended))
             << "crashed before its area: " << s.dump();

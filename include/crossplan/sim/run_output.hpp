@@ -74,13 +74,15 @@ struct RunSummary {
   std::optional<double> replay_max_error_m;
   std::optional<int> replay_missing;
   std::optional<int> replayed_vehicles;
+  std::optional<int> replay_released;  // replayed vehicles handed to SUMO's driver behind the ego
   // SUMO's warnings and errors naming the ego, from its log (sumo.log in the run directory),
   // which SUMO writes when it closes: known only after summary.json is written, so not in it.
   std::vector<std::string> sumo_said_about_ego;
 };
 
 // Exactly the keys of issue 5, in its order, then those of issue 9 (handover_time_s, startup_s,
-// traffic, sumo_time_to_goal_s, replay_max_error_m, replay_missing, replayed_vehicles).
+// traffic, sumo_time_to_goal_s, replay_max_error_m, replay_missing, replayed_vehicles,
+// replay_released).
 nlohmann::ordered_json to_json(const RunSummary& summary);
 
 // Writes text to path atomically (path.tmp, then rename). Throws core::Error naming the path.

@@ -181,7 +181,8 @@ const std::vector<std::string>& issue_summary_keys() {
                                                 "sumo_time_to_goal_s",
                                                 "replay_max_error_m",
                                                 "replay_missing",
-                                                "replayed_vehicles"};
+                                                "replayed_vehicles",
+                                                "replay_released"};
   return keys;
 }
 
