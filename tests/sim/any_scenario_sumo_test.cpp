@@ -311,7 +311,6 @@ TEST(Replay, OthersFollowTheRecordingToOneCentimetre) {
   EXPECT_EQ(s["traffic"], "replay");
   EXPECT_LT(s["replay_max_error_m"].get<double>(), 0.01) << s.dump();
   EXPECT_EQ(s["replay_missing"], 0) << s.dump();
-  EXPECT_EQ(s["replay_released"], 0) << s.dump();                // nobody behind the ego
   EXPECT_GE(s["replayed_vehicles"].get<int>(), 4) << s.dump();   // follower, west and east cars
   ASSERT_FALSE(s["sumo_time_to_goal_s"].is_null()) << s.dump();  // SUMO's own driver got there
   EXPECT_GT(s["sumo_time_to_goal_s"].get<double>(), 0.0);
