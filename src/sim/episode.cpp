@@ -358,6 +358,7 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
   // Replay: the unmodified scenario first (or its cached recording), then the rerun replays it.
   std::optional<Recording> recording;
   std::optional<ReplayWorld> replay_world;
+  LaneLinks links;
   if (spec.traffic == Traffic::kReplay) {
     if (options.attach) {
       throw core::Error(context +
@@ -366,7 +367,8 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
     }
     recording = recorded_traffic(world, spec, config, options, net, context,
                                  out.path() / kRecordingSumoLog);
-    replay_world.emplace(world, *recording, spec.ego);
+    links = lane_links(net);
+    replay_world.emplace(world, *recording, spec.ego, links);
   }
   sumo::World& w = replay_world ? static_cast<sumo::World&>(*replay_world) : world;
   w.start(world_options(spec, config, options, out.path() / kSumoLog));
@@ -392,6 +394,7 @@ RunSummary run_episode(const ScenarioSpec& spec, const RunConfig& config, const 
     summary.replay_max_error_m = replay_world->max_error_m();
     summary.replay_missing = replay_world->missing();
     summary.replayed_vehicles = replay_world->replayed_vehicles();
+    summary.replay_released = replay_world->released();
   }
   write_summary(out.path() / "summary.json", summary);
   write_status(out.path() / "status.json",

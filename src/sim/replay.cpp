@@ -190,8 +190,24 @@ Recording read_recording(const std::filesystem::path& path) {
   return recording;
 }
 
-ReplayWorld::ReplayWorld(sumo::World& inner, const Recording& recording, std::string ego)
-    : inner_(inner), recording_(recording), ego_(std::move(ego)) {}
+LaneLinks lane_links(const road::Net& net) {
+  LaneLinks links;
+  for (const road::Connection& c : net.connections) {
+    const road::Edge& from = net.edge(c.from_edge);
+    const road::Edge& to = net.edge(c.to_edge);
+    const std::string& from_lane =
+        net.lanes[static_cast<size_t>(from.lanes.at(static_cast<size_t>(c.from_lane)))].id;
+    links[from_lane].push_back(
+        c.via.empty()
+            ? net.lanes[static_cast<size_t>(to.lanes.at(static_cast<size_t>(c.to_lane)))].id
+            : c.via);
+  }
+  return links;
+}
+
+ReplayWorld::ReplayWorld(sumo::World& inner, const Recording& recording, std::string ego,
+                         const LaneLinks& links)
+    : inner_(inner), recording_(recording), ego_(std::move(ego)), links_(links) {}
 
 void ReplayWorld::step() {
   const double dt = inner_.step_length_s();
@@ -217,12 +233,17 @@ void ReplayWorld::apply(const RecordedStep& next) {
     }
   }
   std::set<std::string> replaying;
+  const auto ego = inner_.vehicle(ego_);
   for (const auto& v : next.vehicles) {
     // Only vehicles in the net: one the recording has first after this step is inserted by SUMO
     // itself in it (a <flow>'s vehicle does not even exist before); measure() counts it missing
     // if it is not there after the step.
     const auto actual = v.id == ego_ ? std::nullopt : inner_.vehicle(v.id);
-    if (!actual) {
+    if (!actual || released_.count(v.id) > 0) {
+      continue;
+    }
+    if (ego && runs_into_from_behind(*actual, v, *ego)) {
+      released_.insert(v.id);  // SUMO's driver from now on (handed back below if it was replayed)
       continue;
     }
     const auto it = before.find(v.id);
@@ -254,26 +275,48 @@ void ReplayWorld::apply(const RecordedStep& next) {
 }
 
 bool ReplayWorld::on_track(const sumo::VehicleSnapshot& actual, const RecordedVehicle* was,
-                           const RecordedVehicle& next) {
+                           const RecordedVehicle& next) const {
   constexpr double kOnTrackM = 1e-4;
   if (was &&
       ((actual.centre_m - was->centre_m).norm() > kOnTrackM || actual.lane_id != was->lane_id)) {
     return false;  // the vehicle is off its recorded pose (or lane)
   }
-  // The recording changes its lane within an edge (internal edges too), or moves it onto another
-  // normal lane (the next edge, whose lane SUMO might choose otherwise): placed. Into a
-  // junction, SUMO follows the link of the lane it is on, as in the recording.
-  auto edge = [](const std::string& lane) { return lane.substr(0, lane.rfind('_')); };
+  // The recording changes its lane within an edge, or moves it onto another normal lane (the next
+  // edge, whose lane SUMO might choose otherwise): placed. Onto an internal lane SUMO follows the
+  // link of the lane it is on: on track if that link leads to the recorded lane.
   if (actual.lane_id == next.lane_id) {
     return true;
   }
   const bool internal = !next.lane_id.empty() && next.lane_id[0] == ':';
-  return internal && edge(actual.lane_id) != edge(next.lane_id);
+  const auto links = links_.find(actual.lane_id);
+  return internal && links != links_.end() &&
+         std::find(links->second.begin(), links->second.end(), next.lane_id) != links->second.end();
+}
+
+bool ReplayWorld::runs_into_from_behind(const sumo::VehicleSnapshot& actual,
+                                        const RecordedVehicle& next,
+                                        const sumo::VehicleSnapshot& ego) {
+  constexpr double kHeadway_s = 0.5;      // half SUMO's default tau
+  constexpr double kMinGap_m = 1.0;       // below SUMO's default minGap (2.5 m)
+  constexpr double kSameDirection = 0.7;  // cos of the largest heading difference (about 45°)
+  const core::Vec2 h = core::unit_from_heading(ego.heading_rad);
+  const core::Vec2 d = ego.centre_m - next.centre_m;  // from the vehicle's recorded pose to the ego
+  const double along = d.dot(h);
+  const double lateral = std::abs(d.x() * h.y() - d.y() * h.x());
+  if (along <= 0.0 || lateral >= 0.5 * (ego.width_m + actual.width_m) ||
+      core::unit_from_heading(next.heading_rad).dot(h) < kSameDirection) {
+    return false;  // not behind the ego in its lane
+  }
+  const double gap_m = along - 0.5 * (ego.length_m + actual.length_m);
+  const double v = next.speed_mps;
+  const double decel = actual.decel_mps2 > 0.0 ? actual.decel_mps2 : 4.5;
+  const double braking_m = std::max(0.0, (v * v - ego.speed_mps * ego.speed_mps) / (2.0 * decel));
+  return gap_m < braking_m + kHeadway_s * v + kMinGap_m;
 }
 
 void ReplayWorld::measure(const RecordedStep& expected) {
   for (const auto& v : expected.vehicles) {
-    if (v.id == ego_) {
+    if (v.id == ego_ || released_.count(v.id) > 0) {
       continue;
     }
     const auto actual = inner_.vehicle(v.id);
