@@ -146,7 +146,7 @@ class ControlLoop {
     if (planner_.progress().entered(*ego_)) {
       entered_ = true;
       if (controlled_) {
-        world_.take_control(in_.ego, sumo::World::LaneChanges::kNone);
+        set_modes();
       }
       return;
     }
@@ -181,9 +181,9 @@ class ControlLoop {
     const road::PathSet& paths = in_.area.paths;
     control(!decision.sumo_drives, ego_k.speed_mps);
     const bool step_crash = act(decision);
-    if (decision.sumo_drives) {
-      // What SUMO's driver applied (m/s², mean over the period): for the reward, the log and the
-      // belief's next prediction of the ego.
+    if (decision.sumo_drives || sumo_checks_) {
+      // What SUMO's driver applied, or our command under SUMO's checks became (m/s², mean over
+      // the period): for the reward, the log and the belief's next prediction of the ego.
       const double elapsed_s = world_.time_s() - t_k;
       decision.accel_mps2 =
           ego_ && elapsed_s > 0.0 ? (ego_->speed_mps - ego_k.speed_mps) / elapsed_s : 0.0;
@@ -211,17 +211,30 @@ class ControlLoop {
   }
 
   // Takes the ego from SUMO's driver (from its current speed) or gives it back, as the policy
-  // wants: lane changes strategic before the area's entry, off inside.
+  // wants. Upstream of its path's start (ego_p_ < 0: after a handover farther out than the
+  // path's run-in) nothing there is tracked, not even the ego's leader, so SUMO's safety checks
+  // stay on (safe speed, right of way, red lights); on its path crossplan alone decides.
   void control(bool wanted, double speed_mps) {
-    if (wanted && !controlled_) {
-      world_.take_control(in_.ego, entered_ ? sumo::World::LaneChanges::kNone
-                                            : sumo::World::LaneChanges::kStrategic);
-      v_cmd_ = speed_mps;
+    const bool checks = ego_p_ < 0.0;
+    if (wanted && (!controlled_ || checks != sumo_checks_)) {
+      sumo_checks_ = checks;
+      set_modes();
+      if (!controlled_) {
+        v_cmd_ = speed_mps;
+      }
     } else if (!wanted && controlled_) {
       world_.release_control(in_.ego);
     }
     controlled_ = wanted;
     result_.ego_controlled = controlled_;
+  }
+
+  // The ego's modes under our control: lane changes strategic before the area's entry, off
+  // inside; SUMO's speed checks as sumo_checks_ says.
+  void set_modes() {
+    world_.take_control(
+        in_.ego, entered_ ? sumo::World::LaneChanges::kNone : sumo::World::LaneChanges::kStrategic,
+        sumo_checks_ ? sumo::World::SpeedChecks::kSumo : sumo::World::SpeedChecks::kNone);
   }
 
   // Applies the decision over one planning period (the acceleration through set_speed, or SUMO's
@@ -235,7 +248,9 @@ class ControlLoop {
       if (decision.sumo_drives) {
         v_cmd_ = ego_->speed_mps;  // for the arrival test of follow_ego
       } else {
-        v_cmd_ = std::max(0.0, v_cmd_ + decision.accel_mps2 * dt_sumo);
+        // Under SUMO's checks the speed driven may be below the command: go on from it.
+        const double from_mps = sumo_checks_ ? ego_->speed_mps : v_cmd_;
+        v_cmd_ = std::max(0.0, from_mps + decision.accel_mps2 * dt_sumo);
         world_.set_speed(in_.ego, v_cmd_);
       }
       world_.step();
@@ -332,7 +347,8 @@ class ControlLoop {
   double last_moving_s_ = 0.0;
   double t_start_ = 0.0;  // the handover
   bool entered_ = false;
-  bool controlled_ = false;  // crossplan sets the ego's speed (World::take_control)
+  bool controlled_ = false;   // crossplan sets the ego's speed (World::take_control)
+  bool sumo_checks_ = false;  // ... with SUMO's speed checks on (upstream of the ego's path)
 };
 
 }  // namespace

@@ -62,7 +62,9 @@ struct ControlResult {
 // Runs from the handover (the ego in the net, world stepped to that moment, SUMO's driver driving
 // it) to an outcome. The ego is taken from SUMO's driver (World::take_control, strategic lane
 // changes before the area's entry) when the policy first returns an acceleration; while the
-// policy says "SUMO drives" (planner.kind = sumo: always) crossplan only measures.
+// policy says "SUMO drives" (planner.kind = sumo: always) crossplan only measures. While the ego
+// is upstream of its path's start (a handover farther out than the path's run-in), SUMO's speed
+// checks stay on (World::SpeedChecks::kSumo): nothing there is tracked, not even its leader.
 ControlResult run_control_phase(sumo::World& world, const ControlInputs& in);
 
 }  // namespace crossplan::sim

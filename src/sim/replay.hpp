@@ -116,8 +116,8 @@ class ReplayWorld final : public sumo::World {
                                            double pos_m) const override {
     return inner_.driving_distance_m(id, edge, pos_m);
   }
-  void take_control(const std::string& id, LaneChanges lanes) override {
-    inner_.take_control(id, lanes);
+  void take_control(const std::string& id, LaneChanges lanes, SpeedChecks checks) override {
+    inner_.take_control(id, lanes, checks);
   }
   void release_control(const std::string& id) override { inner_.release_control(id); }
   void set_speed(const std::string& id, double speed_mps) override {

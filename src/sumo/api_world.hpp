@@ -311,14 +311,14 @@ class ApiWorld final : public World {
     });
   }
 
-  void take_control(const std::string& id, LaneChanges lanes) override {
+  void take_control(const std::string& id, LaneChanges lanes, SpeedChecks checks) override {
     require_vehicle("take_control", id);
     call("take_control", [&] {
       activate();
       if (sumo_modes_.count(id) == 0) {
         sumo_modes_[id] = {Vehicle::getSpeedMode(id), Vehicle::getLaneChangeMode(id)};
       }
-      Vehicle::setSpeedMode(id, 32);
+      Vehicle::setSpeedMode(id, checks == SpeedChecks::kSumo ? 31 : 32);
       Vehicle::setLaneChangeMode(id, lanes == LaneChanges::kStrategic ? 513 : 0);
     });
   }

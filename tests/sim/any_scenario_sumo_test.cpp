@@ -423,6 +423,38 @@ TEST(Handover, BehindATrafficLightSumoDrivesAndCrossplanTakesOverWithinHandoverM
   EXPECT_GE(entry_y - front_y, 70.0 - 1.39 - 1.0);
 }
 
+// A handover farther out than the ego path's run-in (run.handover_m = 300 m; the path starts at
+// y = -138.4, 131 m before C): between the two nothing is tracked, not even the ego's leader, so
+// SUMO's speed checks stay on until the ego is on its path. "blocker" stands 20 s on S_in_0
+// (starts at y = -220) with its front at y = -160 or -140, upstream of the path; the ego departs
+// behind it at 13.89 m/s. Before, crossplan drove it blind (speed mode 32) into the blocker.
+TEST(Handover, UpstreamOfItsPathTheEgoKeepsSumosSafetyChecks) {
+  for (const int stop_end_m : {60, 80}) {
+    SCOPED_TRACE("blocker's stop ends at " + std::to_string(stop_end_m) + " m on S_in_0");
+    const std::string routes =
+        R"(<vehicle id="blocker" type="car" depart="0" departPos=")" +
+        std::to_string(stop_end_m - 5) +
+        R"(" departSpeed="0"><route edges="S_in E_out"/><stop lane="S_in_0" endPos=")" +
+        std::to_string(stop_end_m) + R"(" duration="20"/></vehicle>
+<vehicle id="e" type="ego_car" depart="0" departPos="5" departSpeed="13.89"><route edges="S_in E_out"/></vehicle>)";
+    const auto cfg =
+        write_scenario("upstream_checks_" + std::to_string(stop_end_m),
+                       scenario_dir("signal_approach") / "signal_approach.net.xml", routes);
+    const SumocfgRun run = run_sumocfg(cfg, "e", {"--set", "run.handover_m=300"});
+    ASSERT_EQ(run.process.exit_status, 0) << run.process.err;
+    const auto paths = read_json(run.out / "paths.json");
+    for (const auto& path : paths["paths"]) {
+      if (path["id"] == paths["ego_path"]) {  // the blocker's front is upstream of the path
+        EXPECT_GT(path["points"][0][1].get<double>(), -220.0 + stop_end_m);
+      }
+    }
+    EXPECT_LT(run.summary["handover_time_s"].get<double>(), 1.0) << run.summary.dump();
+    EXPECT_EQ(run.summary["outcome"], "goal") << run.summary.dump();
+    EXPECT_FALSE(run.summary["crashed"].get<bool>()) << run.summary.dump();
+    EXPECT_EQ(run.summary["sumo_collisions"], 0) << run.summary.dump();
+  }
+}
+
 TEST(Handover, EndCountsFromTheHandover) {
   // The handover comes about 48 s after the ego's departure; 40 s from there are enough for the
   // goal (about 25 s); counted from the departure, the run would time out before the handover.

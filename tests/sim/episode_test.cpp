@@ -96,7 +96,7 @@ class ScriptedWorld : public sumo::World {
     const double d = path_.area_entry_m - (p_ + 2.5);
     return d >= 0.0 ? std::optional<double>(d) : std::nullopt;
   }
-  void take_control(const std::string& id, LaneChanges) override {
+  void take_control(const std::string& id, LaneChanges, SpeedChecks) override {
     EXPECT_EQ(id, "ego");
     EXPECT_TRUE(present_);
     controlled_ = true;

@@ -187,6 +187,14 @@ TEST(LibsumoWorld, HandoverAndReleaseRestoreSumosDriver) {
   world->set_speed("v", 2.0);
   world->step();
   EXPECT_TRUE(world->departed().empty());
+  // Again, with SUMO's checks (speed mode 31, its default), then without: only the modes change;
+  // the modes release_control restores are still the ones from before the first call.
+  world->take_control("v", World::LaneChanges::kStrategic, World::SpeedChecks::kSumo);
+  EXPECT_EQ(libsumo::Vehicle::getSpeedMode("v"), 31);
+  EXPECT_EQ(libsumo::Vehicle::getLaneChangeMode("v"), 513);
+  world->take_control("v", World::LaneChanges::kNone, World::SpeedChecks::kNone);
+  EXPECT_EQ(libsumo::Vehicle::getSpeedMode("v"), 32);
+  EXPECT_EQ(libsumo::Vehicle::getLaneChangeMode("v"), 0);
   world->release_control("v");
   EXPECT_EQ(libsumo::Vehicle::getSpeedMode("v"), sumo_speed_mode);
   EXPECT_EQ(libsumo::Vehicle::getLaneChangeMode("v"), sumo_lane_mode);

@@ -136,10 +136,17 @@ class World {
     kNone,       // lane-change mode 0: the vehicle stays on its lane
     kStrategic,  // mode 513: only the changes its route needs, never into a conflict with others
   };
-  // Hands the vehicle's longitudinal control to crossplan: speed mode 32 (SUMO checks nothing),
-  // lane changes as given (strategic: SUMO still changes lanes to follow its route). Remembers
-  // SUMO's modes of the vehicle for release_control; calling it again only changes the lanes.
-  virtual void take_control(const std::string& id, LaneChanges lanes = LaneChanges::kNone) = 0;
+  enum class SpeedChecks {
+    kNone,  // speed mode 32: SUMO checks nothing; set_speed is the speed driven
+    // speed mode 31 (SUMO's default): SUMO keeps its safe speed behind a leader, its accel/decel
+    // bounds, right of way and red lights; set_speed is then an upper bound
+    kSumo,
+  };
+  // Hands the vehicle's longitudinal control to crossplan: speed mode per `checks`, lane changes
+  // as given (strategic: SUMO still changes lanes to follow its route). Remembers SUMO's modes of
+  // the vehicle for release_control; calling it again only changes the lanes and the checks.
+  virtual void take_control(const std::string& id, LaneChanges lanes = LaneChanges::kNone,
+                            SpeedChecks checks = SpeedChecks::kNone) = 0;
   // Gives the vehicle back to SUMO's driver: the speed and lane-change modes it had before
   // take_control, and setSpeed(-1) (SUMO's own speed choice again).
   virtual void release_control(const std::string& id) = 0;
