@@ -236,6 +236,66 @@ TEST(Tag, FullyObservedValuesAreConsistent) {
             tag.fully_observed_value(a, tag.cell_at(9, 0)));
 }
 
+TEST(Tag, LeafValueIsTheOpenSpacePursuitOverTheShortestPath) {
+  Tag tag;
+  const auto pursuit = [](int d) {
+    const double reach = std::pow(kGamma, d / 0.2);
+    return -(1.0 - reach) / (1.0 - kGamma) + 10.0 * reach;
+  };
+  core::Rng rng(1);
+  for (int r = 0; r < Tag::kCells; ++r) {
+    for (int o = 0; o < Tag::kCells; ++o) {
+      // On the standard map the shortest path is the Manhattan distance (TAPIR's).
+      const int d =
+          std::abs(tag.cell_x(r) - tag.cell_x(o)) + std::abs(tag.cell_y(r) - tag.cell_y(o));
+      ASSERT_EQ(tag.distance(r, o), d) << r << " " << o;
+      EXPECT_NEAR(tag.heuristic_value(
+                      Tag::State{static_cast<std::uint8_t>(r), static_cast<std::uint8_t>(o)}, rng),
+                  pursuit(d), 1e-12);
+    }
+  }
+  EXPECT_DOUBLE_EQ(tag.pursuit_value(3, 3), 10.0);
+  // TAPIR's first Tag change blocks the corridor at x = 6: from (5, 0) to (7, 0) through the room.
+  tag.apply(GridChange{true, 3, 6, 4, 6});
+  const int from = tag.cell_at(5, 0);
+  const int to = tag.cell_at(7, 0);
+  EXPECT_EQ(tag.distance(from, to), 6);
+  EXPECT_NEAR(tag.pursuit_value(from, to), pursuit(6), 1e-12);
+}
+
+// Tag with the fully observed game's V* as its leaf value (the heuristic before the pursuit).
+struct TagWithFullyObservedLeaf : Tag {
+  double heuristic_value(const State& s, core::Rng& /*rng*/) const {
+    return fully_observed_value(s.robot, s.opponent);
+  }
+};
+
+// bench-pomdp's Tag settings at 1,000 episodes per step; the mean discounted return of 40 runs.
+template <class M>
+double tag_return_at_1000_episodes(const M& tag) {
+  SolverConfig config;
+  config.episodes_per_step = 1000;
+  config.mode = EpisodeMode::kNodeExpansion;
+  config.horizon = 100;
+  config.ucb_c = 10.0;
+  config.discount = kGamma;
+  config.particles = 1000;
+  core::Rng world(11);
+  double sum = 0.0;
+  for (int run = 0; run < 40; ++run) {
+    config.seed = 500 + static_cast<std::uint64_t>(run);
+    sum += simulate_run(tag, config, 100, world).discounted_return;
+  }
+  return sum / 40.0;
+}
+
+TEST(Tag, ThePursuitLeafValueReturnsMoreThanVStarAtASmallBudget) {
+  // Measured with bench-pomdp (100 runs, seed 1): -6.78 ± 0.59 against -8.73 ± 0.51.
+  const double pursuit = tag_return_at_1000_episodes(Tag());
+  const double fully_observed = tag_return_at_1000_episodes(TagWithFullyObservedLeaf());
+  EXPECT_GT(pursuit, fully_observed + 1.0) << pursuit << " vs " << fully_observed;
+}
+
 TEST(Simulate, ShortRunsOfEveryProblemFinish) {
   SolverConfig config;
   config.episodes_per_step = 1000;

@@ -10,15 +10,22 @@
 // robot moves. It observes its own cell and whether the opponent is in it. γ = 0.95.
 //
 // Legal actions (is_legal): tag only where the opponent is (known from the last observation).
-// Leaf heuristic: the optimal value of the fully observed problem, V*(robot, opponent), computed
-// by value iteration in the constructor and after every map change (an optimistic, QMDP-style
-// estimate).
+// Leaf heuristic (TAPIR's Tag heuristic, with shortest-path instead of Manhattan distance): the
+// value of a pursuit in which the robot gains one cell on the opponent only when it stays
+// (probability 0.2): d / 0.2 steps at -1, then +10, d being the shortest-path distance on the
+// current map. The optimal value of the fully observed problem, V*(robot, opponent) (value
+// iteration), is kept as fully_observed_value but is not the leaf value: it assumes the robot
+// knows the opponent's cell at every step and corners it, so its average over a node's particles
+// does not pay for not knowing where the opponent is (with it, Tag at 1,000 episodes per step
+// returned -8.73 ± 0.51 against -6.78 ± 0.59; README § POMDP solver). Both are recomputed after
+// every map change.
 //
 // Map changes (grid_changes.hpp, TAPIR's Tag change file): every cell of the 10x5 grid has an
 // index, the 29 cells of the standard map first (0..28, the same as without changes), the 21
 // walls after them; apply() makes cells blocked or free. TAPIR's (row, column) is (4 - y, x):
 // its row 0 is the top of the room.
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -136,8 +143,14 @@ class Tag {
   }
 
   double heuristic_value(const State& s, core::Rng& /*rng*/) const {
-    return value_[s.robot][s.opponent];
+    return pursuit_[s.robot][s.opponent];
   }
+
+  // The leaf heuristic (see the top) and the shortest-path distance it uses (moves through free
+  // cells, see solve_pursuit; kGridCells if unreachable).
+  double pursuit_value(int robot, int opponent) const { return pursuit_[robot][opponent]; }
+  int distance(int a, int b) const { return distance_[a][b]; }
+  static constexpr double kOpponentStayProbability = 0.2;
 
  private:
   static constexpr int kColumns = 10;
@@ -206,11 +219,46 @@ class Tag {
       }
     }
     solve_fully_observed();
+    solve_pursuit();
+  }
+
+  // distance_ by breadth-first search over the moves (they lead into free cells only, so an
+  // agent inside an obstacle may step out of it but none walks through one); a target inside an
+  // obstacle is one step beyond its nearest free neighbour. Then pursuit_.
+  void solve_pursuit() {
+    for (int from = 0; from < kGridCells; ++from) {
+      std::array<int, kGridCells> queue{};
+      distance_[from].fill(kGridCells);
+      distance_[from][from] = 0;
+      int head = 0;
+      int tail = 0;
+      queue[tail++] = from;
+      while (head < tail) {
+        const int c = queue[head++];
+        for (int a = 0; a < 4; ++a) {
+          const int n = move_[c][a];
+          if (distance_[from][n] > distance_[from][c] + 1) {
+            distance_[from][n] = distance_[from][c] + 1;
+            queue[tail++] = n;
+          }
+        }
+      }
+      for (int to = 0; to < kGridCells; ++to) {
+        for (int a = 0; !free_[to] && a < 4; ++a) {
+          distance_[from][to] = std::min(distance_[from][to], distance_[from][move_[to][a]] + 1);
+        }
+      }
+      for (int to = 0; to < kGridCells; ++to) {
+        const double steps = distance_[from][to] / kOpponentStayProbability;
+        const double reach = std::pow(discount(), steps);
+        pursuit_[from][to] = -(1.0 - reach) / (1.0 - discount()) + reach * kTagReward;
+      }
+    }
   }
 
   void build_opponent_moves(int r, int o) {
     std::array<double, kGridCells> p{};
-    p[o] += 0.2;
+    p[o] += kOpponentStayProbability;
     const auto axis = [&](int robot_coord, int opp_coord, int toward_plus, int toward_minus) {
       if (opp_coord == robot_coord) {
         p[neighbour(o, toward_plus)] += 0.2;
@@ -286,6 +334,8 @@ class Tag {
   std::array<std::array<std::uint8_t, 4>, kGridCells> move_{};
   std::array<std::array<OpponentMoves, kGridCells>, kGridCells> opponent_{};
   std::array<std::array<double, kGridCells>, kGridCells> value_{};
+  std::array<std::array<int, kGridCells>, kGridCells> distance_{};
+  std::array<std::array<double, kGridCells>, kGridCells> pursuit_{};
 };
 
 }  // namespace crossplan::pomdp::problems
