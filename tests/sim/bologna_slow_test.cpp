@@ -119,7 +119,8 @@ TEST(Bologna, EveryCandidateRunsToAnOutcomeInBothTrafficModes) {
       EXPECT_EQ(kOutcomes.count(outcome), 1u) << s.dump();
       EXPECT_GT(s["planning_steps"].get<int>(), 0) << "no handover: " << s.dump();
       if (outcome == "crash" && !crash_before_area_not_yet_enforced(ego, traffic)) {
-        // Replayed vehicles ignore the ego by design: one may run into it from behind anywhere.
+        // A replayed follower is handed to SUMO's driver before it runs into the ego (README §
+        // Traffic), whose braking may still come too late: allowed anywhere.
         const CrashSite site = crash_site(out);
         EXPECT_TRUE(site.in_area || (traffic == "replay" && site.rear_ended))
             << "crashed before its area: " << s.dump();
@@ -130,6 +131,28 @@ TEST(Bologna, EveryCandidateRunsToAnOutcomeInBothTrafficModes) {
       }
     }
   }
+}
+
+// Replay fidelity where the recording changes lanes on a junction: in the unmodified run of seed 2
+// XXI_Aprile_93_154 enters junction 40 on :40_2_1 and changes to :40_2_0 within the same SUMO
+// step (at 636.3 s); SUMO's own move in the rerun follows the link of its lane (:40_2_1), 3.29 m
+// off, unless the replay puts it on the recorded lane.
+TEST(Bologna, ReplayFollowsALaneChangeOnAJunction) {
+  if (!fs::exists(kBologna / "run.sumocfg")) {
+    GTEST_SKIP() << "shared Bologna scenario not found at " << kBologna << " (needs ../shared)";
+  }
+  const fs::path cfg = bologna_from_590();
+  const fs::path out = cfg.parent_path() / "runs" / "Costa_1_231-replay-seed2";
+  const ProcessResult r = run_crossplan({"run", "--sumocfg", cfg.string(), "--ego", "Costa_1_231",
+                                         "--traffic", "replay", "--seed", "2", "--out",
+                                         out.string(), "--quiet", "--set", "planner.episodes=200"});
+  ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
+  const auto s = read_json(out / "summary.json");
+  // The run must last past the lane change for the check to mean anything.
+  EXPECT_GT(std::stod(read_csv(out / "trajectory.csv").back().at("time_s")), 636.3) << s.dump();
+  // 3.29 m before the fix. Later in this run (once followers are handed to SUMO's driver it
+  // lasts ~55 s) one step is 1.06 cm off, a residual not explained yet: the bound is 2 cm here.
+  EXPECT_LT(s["replay_max_error_m"].get<double>(), 0.02) << s.dump();
 }
 
 }  // namespace
