@@ -11,12 +11,16 @@ std::vector<IntersectionModel::Zone> IntersectionModel::crossing_zones(const roa
                                                                        int ego_path,
                                                                        double ego_length_m) {
   std::vector<Zone> zones;
+  const auto ego = static_cast<std::size_t>(ego_path);
   for (const auto& c : paths.conflicts) {
     if (c.kind != road::ConflictKind::kCross || (c.a != ego_path && c.b != ego_path)) {
       continue;
     }
     const bool ego_is_a = c.a == ego_path;
     Zone z = ego_is_a ? Zone{c.a_from_m, c.a_to_m, {}} : Zone{c.b_from_m, c.b_to_m, {}};
+    // SUMO's drivers treat a vehicle whose front is on the junction as one on it: the zone starts
+    // where the ego enters the junction the crossing lies in, not where the lanes overlap.
+    z.from_m = std::min(z.from_m, road::junction_entry_m(paths.paths[ego], z.from_m));
     if (c.priority == (ego_is_a ? road::Priority::kB : road::Priority::kA)) {
       z.foes.push_back(ego_is_a ? Zone::Foe{c.b, c.b_from_m, c.b_to_m}
                                 : Zone::Foe{c.a, c.a_from_m, c.a_to_m});

@@ -44,6 +44,41 @@ TEST(Commitment, CrossingZonesOfTheEgoPath) {
   EXPECT_TRUE(IntersectionModel(testing::fork_paths(), 0, quiet()).commit_zones().empty());
 }
 
+// crossing_paths() with SUMO lane ids: the ego's path enters junction C at 92 m on internal
+// lane :C_0_0 (then :C_0_1 from 96 m), 6.4 m before the lanes overlap (98.4 m).
+road::PathSet crossing_paths_with_lanes() {
+  road::PathSet paths = testing::crossing_paths();
+  road::RoadPath& ego = paths.paths[0];
+  ego.lanes = {"W_0", ":C_0_0", ":C_0_1", "E_0"};
+  ego.lane_start_m = {0.0, 92.0, 96.0, 108.0};
+  return paths;
+}
+
+TEST(Commitment, ZonesStartAtTheJunctionEntry) {
+  const IntersectionModel model(crossing_paths_with_lanes(), 0, quiet());
+  ASSERT_EQ(model.commit_zones().size(), 1u);
+  EXPECT_NEAR(model.commit_zones()[0].from_m, 92.0, 1e-9);
+  EXPECT_NEAR(model.commit_zones()[0].to_m, 101.6, 1e-9);
+  // The closed form of LegalActionsMatchTheClosedForm, 6.4 m earlier: creeping at 1.5 m/s with
+  // the front 0.9 m before the junction, holding the speed would end with the front on it.
+  EXPECT_EQ(legal_actions(model, ego_at(95.0 - 6.4, 1.5)),
+            (std::vector<bool>{true, true, false, true}));
+  // Standing with the front 1 m into the junction (before the lanes overlap): only going on.
+  EXPECT_EQ(legal_actions(model, ego_at(92.0 + 1.0 - 2.5, 0.0)),
+            (std::vector<bool>{false, false, false, true}));
+  // Gap acceptance: after +1 (p' = 89.475 m, v' = 2 m/s) the ego's rear leaves the zone after
+  // sqrt(4 + 2 * 14.625) - 2 = 3.766 s; with the step and the 1 s gap a priority car at 10 m/s
+  // must be 52.66 m or more before its interval of the crossing (from 98.4 m).
+  State s = ego_at(95.0 - 6.4, 1.5);
+  s.num_others = 1;
+  s.others[0].path = 1;
+  s.others[0].v_mps = 10.0;
+  s.others[0].p_m = 98.4 - 52.6 - 2.5;
+  EXPECT_EQ(legal_actions(model, s), (std::vector<bool>{true, true, false, false}));
+  s.others[0].p_m = 98.4 - 52.7 - 2.5;
+  EXPECT_EQ(legal_actions(model, s), (std::vector<bool>{true, true, false, true}));
+}
+
 TEST(Commitment, LegalActionsMatchTheClosedForm) {
   const auto paths = testing::crossing_paths();
   const IntersectionModel model(paths, 0, quiet());

@@ -47,8 +47,11 @@
 // strongest braking action is always legal.
 //
 // Commitment (is_legal; ModelConfig::commit_to_crossings, off by default): the ego's crossing zones
-// are the kCross zones of its path (commit_zones(): merged where they overlap or leave less than
-// the ego's length between them, so that it cannot stand between them). After one step with an
+// are the kCross zones of its path, each starting where the ego enters the SUMO junction the
+// crossing lies in (road::junction_entry_m: the start of its internal lanes; SUMO's drivers wait
+// for a vehicle whose front is on the junction) and ending where the lanes stop overlapping
+// (commit_zones(): merged where they overlap or leave less than the ego's length between them, so
+// that it cannot stand between them). After one step with an
 // action the ego is committed to a zone it has not cleared (rear before the zone end) when it can
 // no longer stop before it (front + v'² / (2 b) > zone start, b the strongest braking of the action
 // set). An action that leaves the ego committed is legal only if v' >= min(commit_min_speed_mps, v

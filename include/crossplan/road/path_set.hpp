@@ -30,6 +30,11 @@ struct RoadPath {
   std::vector<double> lane_speed_mps;
 };
 
+// Where the SUMO junction that `path` is in at arc length p_m begins: the start of the run of
+// consecutive internal lanes (ids starting with ':') containing p_m. p_m itself when p_m is on a
+// normal lane or the path has no lane list (hand-built sets). Defined in road/junction_entry.cpp.
+double junction_entry_m(const RoadPath& path, double p_m);
+
 enum class ConflictKind {
   kCross,  // the paths cross: a zone both occupy briefly, then they diverge again
   kMerge,  // the paths join and continue on common lanes (zone = the merge area + common part)
