@@ -9,7 +9,8 @@ namespace crossplan::model {
 
 std::vector<IntersectionModel::Zone> IntersectionModel::crossing_zones(const road::PathSet& paths,
                                                                        int ego_path,
-                                                                       double ego_length_m) {
+                                                                       double ego_length_m,
+                                                                       double stop_margin_m) {
   std::vector<Zone> zones;
   const auto ego = static_cast<std::size_t>(ego_path);
   for (const auto& c : paths.conflicts) {
@@ -20,7 +21,8 @@ std::vector<IntersectionModel::Zone> IntersectionModel::crossing_zones(const roa
     Zone z = ego_is_a ? Zone{c.a_from_m, c.a_to_m, {}} : Zone{c.b_from_m, c.b_to_m, {}};
     // SUMO's drivers treat a vehicle whose front is on the junction as one on it: the zone starts
     // where the ego enters the junction the crossing lies in, not where the lanes overlap.
-    z.from_m = std::min(z.from_m, road::junction_entry_m(paths.paths[ego], z.from_m));
+    z.from_m =
+        std::min(z.from_m, road::junction_entry_m(paths.paths[ego], z.from_m)) - stop_margin_m;
     if (c.priority == (ego_is_a ? road::Priority::kB : road::Priority::kA)) {
       z.foes.push_back(ego_is_a ? Zone::Foe{c.b, c.b_from_m, c.b_to_m}
                                 : Zone::Foe{c.a, c.a_from_m, c.a_to_m});

@@ -168,8 +168,18 @@ IntersectionModel::IntersectionModel(const road::PathSet& paths, int ego_path, M
                        config_.actions_mps2.begin());
   strongest_accel_mps2_ =
       *std::max_element(config_.actions_mps2.begin(), config_.actions_mps2.end());
-  commit_zones_ = crossing_zones(paths_, ego_path_, config_.ego_length_m);
+  commit_zones_ =
+      crossing_zones(paths_, ego_path_, config_.ego_length_m, config_.commit_stop_margin_m);
 
+  // How far before a zone starting at from_m on `path` a priority vehicle occupies it.
+  const auto priority_margin = [&](int path, double from_m) {
+    double margin = config_.priority_margin_m;
+    if (config_.priority_occupies_junction == 1) {
+      margin = std::max(margin, from_m - road::junction_entry_m(
+                                             paths_.paths[static_cast<std::size_t>(path)], from_m));
+    }
+    return margin;
+  };
   // Conflicts as per-(own, other) relation lists.
   std::vector<std::vector<Relation>> buckets(static_cast<std::size_t>(m * m));
   for (const auto& c : paths_.conflicts) {
@@ -177,9 +187,10 @@ IntersectionModel::IntersectionModel(const road::PathSet& paths, int ego_path, M
       throw core::Error("IntersectionModel: conflict between paths " + std::to_string(c.a) +
                         " and " + std::to_string(c.b) + " does not name two paths of the set");
     }
-    const double margin = config_.priority_margin_m;
-    const double b_margin = c.priority == road::Priority::kB ? margin : 0.0;
-    const double a_margin = c.priority == road::Priority::kA ? margin : 0.0;
+    const double b_margin =
+        c.priority == road::Priority::kB ? priority_margin(c.b, c.b_from_m) : 0.0;
+    const double a_margin =
+        c.priority == road::Priority::kA ? priority_margin(c.a, c.a_from_m) : 0.0;
     buckets[static_cast<std::size_t>(c.a * m + c.b)].push_back({c.kind, c.a_from_m, c.a_to_m,
                                                                 c.b_from_m, c.b_to_m, b_margin,
                                                                 c.priority == road::Priority::kA});

@@ -16,6 +16,7 @@ ModelConfig quiet(int commit = 1) {
   ModelConfig c;
   c.sigma_omega_mps2 = 0.0;
   c.commit_to_crossings = commit;
+  c.commit_stop_margin_m = 0.0;  // the closed forms below; ZonesStartAtTheJunctionEntry: 1 m
   return c;
 }
 
@@ -77,6 +78,11 @@ TEST(Commitment, ZonesStartAtTheJunctionEntry) {
   EXPECT_EQ(legal_actions(model, s), (std::vector<bool>{true, true, false, false}));
   s.others[0].p_m = 98.4 - 52.7 - 2.5;
   EXPECT_EQ(legal_actions(model, s), (std::vector<bool>{true, true, false, true}));
+  // With commit_stop_margin_m the zone begins that much earlier.
+  ModelConfig margin = quiet();
+  margin.commit_stop_margin_m = 1.0;
+  EXPECT_NEAR(IntersectionModel(crossing_paths_with_lanes(), 0, margin).commit_zones()[0].from_m,
+              91.0, 1e-9);
 }
 
 TEST(Commitment, LegalActionsMatchTheClosedForm) {

@@ -84,5 +84,31 @@ TEST(Courtesy, FollowerForcedToBrakeHardCostsReward) {
   EXPECT_EQ(model.step(s, 2, rng).next_state.courtesy_excess2, 0.0);
 }
 
+// SUMO's drivers wait for a foe already on the junction: with the priority path's lanes known
+// (path 1 "S>N" enters junction C at 92 m, 6.4 m before the lanes overlap at 98.4 m), a yielding
+// vehicle waits for a priority ego standing with its front 1 m into the junction, beyond
+// priority_margin_m (3 m) before the zone.
+TEST(RightOfWay, YieldingVehicleWaitsForAPriorityEgoOnTheJunction) {
+  road::PathSet paths = testing::crossing_paths();
+  paths.paths[1].lanes = {"S_0", ":C_1_0", "N_0"};
+  paths.paths[1].lane_start_m = {0.0, 92.0, 108.0};
+  State s = ego_in_the_crossing(0);
+  s.ego_p_m = 92.0 + 1.0 - 2.5;
+  s.ego_v_mps = 0.0;
+  const IntersectionModel model(paths, 1, quiet());
+  const auto lead = model.find_lead(s, 0);
+  EXPECT_EQ(lead.vehicle, IntersectionModel::kEgo);
+  EXPECT_TRUE(lead.yielding);
+  EXPECT_NEAR(lead.gap_m, 98.4 - 82.5, 1e-9);
+  // Its front still 0.5 m before the junction: not yet (nor with the old rule on the junction).
+  s.ego_p_m = 92.0 - 0.5 - 2.5;
+  EXPECT_EQ(model.find_lead(s, 0).vehicle, IntersectionModel::kNone);
+  s.ego_p_m = 92.0 + 1.0 - 2.5;
+  ModelConfig margin_only = quiet();
+  margin_only.priority_occupies_junction = 0;
+  EXPECT_EQ(IntersectionModel(paths, 1, margin_only).find_lead(s, 0).vehicle,
+            IntersectionModel::kNone);
+}
+
 }  // namespace
 }  // namespace crossplan::model

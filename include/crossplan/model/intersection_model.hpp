@@ -49,7 +49,8 @@
 // Commitment (is_legal; ModelConfig::commit_to_crossings, off by default): the ego's crossing zones
 // are the kCross zones of its path, each starting where the ego enters the SUMO junction the
 // crossing lies in (road::junction_entry_m: the start of its internal lanes; SUMO's drivers wait
-// for a vehicle whose front is on the junction) and ending where the lanes stop overlapping
+// for a vehicle whose front is on the junction), less commit_stop_margin_m, and ending where the
+// lanes stop overlapping
 // (commit_zones(): merged where they overlap or leave less than the ego's length between them, so
 // that it cannot stand between them). After one step with an
 // action the ego is committed to a zone it has not cleared (rear before the zone end) when it can
@@ -317,7 +318,7 @@ class IntersectionModel {
   std::vector<Zone> commit_zones_;
   bool leader_allows(const State& s, pomdp::Action a, const Lead& lead) const;
   static std::vector<Zone> crossing_zones(const road::PathSet& paths, int ego_path,
-                                          double ego_length_m);
+                                          double ego_length_m, double stop_margin_m);
   bool gap_accepted(const State& s, const Zone& zone, double ego_p_m, double ego_v_mps) const;
   double ego_v_lim_mps_ = 0.0;
   double grid_x0_m_ = 0.0;

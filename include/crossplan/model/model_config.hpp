@@ -42,6 +42,12 @@ struct ModelConfig {
   // for the yielding path's vehicles from this distance before it (m; 0 = only once inside, the
   // DESIGN's pure occupancy rule). See intersection_model.hpp.
   double priority_margin_m = 3.0;
+  // 1 = such a priority vehicle also occupies the zone once its front is on the SUMO junction the
+  // zone lies in (past road::junction_entry_m of its path, when that is earlier than the margin):
+  // SUMO's drivers wait for a foe already on the junction, whatever the priority; 0 = only the
+  // margin (an ego standing on a roundabout's ring junction, short of the margin, waited for
+  // entrants the model predicted to pull out while in SUMO they waited for it: a deadlock).
+  int priority_occupies_junction = 1;
   // Right of way towards the ego: 1 = a vehicle whose path has priority over the ego's in a
   // kCross zone does not yield to the ego there (it reacts to the ego only as a follower, once
   // the ego is ahead of it on its lane or merged lane); 0 = the old rule, every vehicle waits for
@@ -71,6 +77,10 @@ struct ModelConfig {
   // drivers waited for it (a standoff); the zone must start at the junction entry first.
   int commit_to_crossings = 0;
   double commit_min_speed_mps = 2.0;
+  // The crossing zones begin this far before the junction entry (m), so the ego that stops before
+  // one keeps its front that far from SUMO's stop line: standing right at it (0.3 mm before), the
+  // ego made SUMO's priority drivers stop too, and all waited (generated four-way net 1 seed 1).
+  double commit_stop_margin_m = 1.0;
   // Gap acceptance before committing (intersection_model.hpp § Commitment): a priority vehicle
   // must reach the crossing at least this long after the ego has cleared it (s; SUMO's
   // jmTimegapMinor default 1 s).
