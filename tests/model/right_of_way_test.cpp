@@ -95,18 +95,18 @@ TEST(RightOfWay, YieldingVehicleWaitsForAPriorityEgoOnTheJunction) {
   State s = ego_in_the_crossing(0);
   s.ego_p_m = 92.0 + 1.0 - 2.5;
   s.ego_v_mps = 0.0;
-  const IntersectionModel model(paths, 1, quiet());
+  ModelConfig config = quiet();
+  config.priority_occupies_junction = 1;
+  const IntersectionModel model(paths, 1, config);
   const auto lead = model.find_lead(s, 0);
   EXPECT_EQ(lead.vehicle, IntersectionModel::kEgo);
   EXPECT_TRUE(lead.yielding);
   EXPECT_NEAR(lead.gap_m, 98.4 - 82.5, 1e-9);
-  // Its front still 0.5 m before the junction: not yet (nor with the old rule on the junction).
+  // Its front still 0.5 m before the junction: not yet (nor with the margin alone, the default).
   s.ego_p_m = 92.0 - 0.5 - 2.5;
   EXPECT_EQ(model.find_lead(s, 0).vehicle, IntersectionModel::kNone);
   s.ego_p_m = 92.0 + 1.0 - 2.5;
-  ModelConfig margin_only = quiet();
-  margin_only.priority_occupies_junction = 0;
-  EXPECT_EQ(IntersectionModel(paths, 1, margin_only).find_lead(s, 0).vehicle,
+  EXPECT_EQ(IntersectionModel(paths, 1, quiet()).find_lead(s, 0).vehicle,
             IntersectionModel::kNone);
 }
 

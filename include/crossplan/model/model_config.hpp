@@ -45,9 +45,10 @@ struct ModelConfig {
   // 1 = such a priority vehicle also occupies the zone once its front is on the SUMO junction the
   // zone lies in (past road::junction_entry_m of its path, when that is earlier than the margin):
   // SUMO's drivers wait for a foe already on the junction, whatever the priority; 0 = only the
-  // margin (an ego standing on a roundabout's ring junction, short of the margin, waited for
-  // entrants the model predicted to pull out while in SUMO they waited for it: a deadlock).
-  int priority_occupies_junction = 1;
+  // margin. Default 0: on the generated junctions (commitment off) it gave 16/20 goals where the
+  // last recorded main had 17/20 (roundabout4 net 1 seed 1 ended ego_stuck in a ring gridlock of
+  // SUMO's drivers), not compared on one binary yet.
+  int priority_occupies_junction = 0;
   // Right of way towards the ego: 1 = a vehicle whose path has priority over the ego's in a
   // kCross zone does not yield to the ego there (it reacts to the ego only as a follower, once
   // the ego is ahead of it on its lane or merged lane); 0 = the old rule, every vehicle waits for
