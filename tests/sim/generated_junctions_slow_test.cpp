@@ -260,12 +260,13 @@ void check(const std::vector<JunctionRun>& runs, const Property& property) {
 // (roundabout3 net 2 seed 2, roundabout5 net 1 seed 1), and 3 of 20 miss the goal (ego_stuck /
 // timeout on the ring: roundabout4 net 1 seed 2, roundabout5 net 1 seeds 1 and 2, where SUMO's
 // own driver takes 22-31 s), so those and the time ratio are checked and listed, not enforced.
-// 18 Dec 01:00 UTC (main 551a0dd, same machine): 0 crashes; e-brake runs fourway net 2 seed 2 and
-// roundabout3 net 2 seed 2; 16/20 goals (roundabout3 net 2 seed 1 ego_stuck, roundabout4 net 1
-// seed 2 and roundabout5 net 1 seeds 1-2 time out). With model.commit_to_crossings=1 (zones from
-// the junction entry): 0 crashes, 3 e-brake runs (+ fourway net 1 seed 1, 9 m/s²), 16/20 goals
-// (roundabout3 net 2 seed 1 reaches it, roundabout4 net 1 seed 1 ends ego_stuck in a ring
-// gridlock of SUMO's drivers behind a ring car that stopped in front of the ego).
+// 18 Dec 00:55 UTC, main's binary on the fourway and roundabout3-5 nets that fail anywhere (10
+// runs): 0 crashes; e-brake runs fourway net 2 seed 2 and roundabout3 net 2 seed 2; goal missed by
+// roundabout3 net 2 seed 1 (ego_stuck), roundabout4 net 1 seed 2 and roundabout5 net 1 seeds 1-2
+// (timeout). With model.commit_to_crossings=1 (zones from the junction entry), all 20 runs: 0
+// crashes, 3 e-brake runs (+ fourway net 1 seed 1, 9 m/s²), 16/20 goals (roundabout3 net 2 seed 1
+// reaches it; roundabout4 net 1 seed 1 ends ego_stuck behind a ring car that stopped in front of
+// the ego, in a gridlock of SUMO's drivers).
 constexpr bool kEnforceNoCrash = true;
 constexpr bool kEnforceNoFoeEmergencyBrake = false;
 constexpr bool kEnforceGoal = false;
