@@ -106,8 +106,7 @@ TEST(RightOfWay, YieldingVehicleWaitsForAPriorityEgoOnTheJunction) {
   s.ego_p_m = 92.0 - 0.5 - 2.5;
   EXPECT_EQ(model.find_lead(s, 0).vehicle, IntersectionModel::kNone);
   s.ego_p_m = 92.0 + 1.0 - 2.5;
-  EXPECT_EQ(IntersectionModel(paths, 1, quiet()).find_lead(s, 0).vehicle,
-            IntersectionModel::kNone);
+  EXPECT_EQ(IntersectionModel(paths, 1, quiet()).find_lead(s, 0).vehicle, IntersectionModel::kNone);
 }
 
 }  // namespace
