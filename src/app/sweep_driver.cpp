@@ -237,6 +237,7 @@ int run_sweep_plan(const SweepOptions& o) {
     plan = sim::select_shard(plan, o.shard);
   }
   fs::create_directories(o.out);
+  const auto lock = sim::lock_results(results_path(o));  // before the plan: one writer at a time
   sim::check_or_record_plan(o.out, o.spec, o.sharded ? o.shard.count : 0);
   sim::SweepResults results(results_path(o), o.spec.key_columns());
   std::vector<sim::SweepRun> pending;

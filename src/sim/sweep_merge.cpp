@@ -116,6 +116,7 @@ MergeReport merge_shards(const fs::path& dir) {
   Rows rows(plan, plan_path(dir));
   MergeReport report;
   report.results = dir / "results.csv";
+  const auto lock = lock_results(report.results);
   report.shards = plan.shards;
   report.planned = rows.runs().size();
   if (fs::exists(report.results)) {

@@ -145,4 +145,13 @@ void SweepResults::append(const SweepRun& run, int exit_code, std::string_view e
   done_.insert(run.id);
 }
 
+std::unique_ptr<FileLock> lock_results(const std::filesystem::path& path) {
+  std::string lock_name = ".";  // appended piecewise: GCC 12's -Wrestrict misfires on a + chain
+  lock_name += path.filename().string();
+  lock_name += ".lock";
+  std::string what = "sweep results file ";
+  what += path.string();
+  return std::make_unique<FileLock>(path.parent_path() / lock_name, what, "sweep");
+}
+
 }  // namespace crossplan::sim

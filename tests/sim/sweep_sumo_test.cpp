@@ -8,6 +8,7 @@
 #include <set>
 #include <thread>
 
+#include "crossplan/sim/sweep_results.hpp"
 #include "sim/support/run_binary.hpp"
 
 namespace crossplan::sim {
@@ -87,6 +88,30 @@ TEST(SweepCommand, RecordsFailuresAndResumesWithoutDuplicates) {
                        "model.r_crash=1", "--out", out.string()});
   EXPECT_EQ(bad.exit_status, 2);  // another sweep's results.csv
   EXPECT_NE(bad.err.find("another sweep"), std::string::npos) << bad.err;
+}
+
+// Two sweeps into one DIR at once: the second used to fail each run ("output directory in use"),
+// record it as failed beside the first one's rows, and a resume then skipped it. Now the results
+// file is locked by its writer (here this test process stands for a running sweep) and a second
+// sweep is refused before it runs or writes anything; once the lock is free it runs.
+TEST(SweepCommand, ASecondSweepIntoTheSameResultsFileIsRefusedWhileTheFirstHoldsIt) {
+  const fs::path out = testing::fresh_dir("SweepCommand_Locked");
+  const std::vector<std::string> args = {"sweep",   testing::scenario_dir("threeway").string(),
+                                         "--grid",  "planner.horizon=3",
+                                         "--seeds", "1",
+                                         "--out",   out.string()};
+  auto running = lock_results(out / "results.csv");
+  const auto refused = run_crossplan(args);
+  EXPECT_EQ(refused.exit_status, 2) << refused.err;
+  EXPECT_NE(refused.err.find("is in use by another sweep"), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("crossplan pid"), std::string::npos) << refused.err;
+  EXPECT_FALSE(fs::exists(out / "results.csv"));
+  EXPECT_FALSE(fs::exists(out / "runs"));
+  running.reset();
+  const auto second = run_crossplan(args);
+  ASSERT_EQ(second.exit_status, 0) << second.err;
+  EXPECT_EQ(ids_of(out / "results.csv").size(), 1u);
+  EXPECT_FALSE(fs::exists(out / ".results.csv.lock"));  // removed by the sweep that held it
 }
 
 TEST(SweepCommand, ResumesAfterSigtermWithNoDuplicateAndNoLostRow) {

@@ -15,7 +15,10 @@
 //     (a rename keeps open descriptors).
 
 #include <filesystem>
+#include <memory>
 #include <string>
+
+#include "crossplan/sim/file_lock.hpp"
 
 namespace crossplan::sim {
 
@@ -41,8 +44,7 @@ class RunDirectory {
  private:
   std::filesystem::path target_;
   std::filesystem::path current_;
-  std::filesystem::path lock_file_;
-  int lock_fd_ = -1;
+  std::unique_ptr<FileLock> lock_;  // released after the destructor has removed the temporary
   bool committed_ = false;
 };
 

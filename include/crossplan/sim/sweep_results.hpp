@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <set>
 #include <string>
 #include <string_view>
@@ -22,9 +23,16 @@
 #include <nlohmann/json.hpp>
 
 #include "crossplan/sim/csv.hpp"
+#include "crossplan/sim/file_lock.hpp"
 #include "crossplan/sim/sweep.hpp"
 
 namespace crossplan::sim {
+
+// The lock of one process writing the results table `path` (a sweep or a shard of one, or
+// `crossplan merge`), held while it writes: `<dir>/.<file name>.lock` (sim/file_lock.hpp). A
+// second writer is refused (core::Error naming the holder) instead of recording its runs as
+// failed ("output directory in use") and appending to the same file.
+std::unique_ptr<FileLock> lock_results(const std::filesystem::path& path);
 
 // The summary.json keys that become columns, in to_json's order.
 std::vector<std::string> summary_columns();
