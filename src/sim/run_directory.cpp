@@ -1,19 +1,15 @@
 #include "crossplan/sim/run_directory.hpp"
 
 #include <fcntl.h>
-#include <sys/file.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <ctime>
 #include <system_error>
 
 #include "crossplan/core/error.hpp"
-#include "crossplan/sim/file_lock.hpp"
 
 namespace crossplan::sim {
 namespace {
