@@ -1,7 +1,9 @@
 // `crossplan study paper SCENARIO_DIR --out DIR [--seeds N] [-j JOBS] [--set key=value ...]`
 // (issue 10; README § Sweeps): the paper's parameter study — one parameter varied at a time
 // around Table 1, each at Δt = 1, 0.5 and 0.25 s — as one sweep per parameter in DIR/<name>/,
-// each followed by its report (DIR/<name>/summary.csv). Rerunning resumes.
+// each followed by its report (DIR/<name>/summary.csv). Rerunning resumes. A run whose effective
+// configuration an earlier part has run (Table 1's) is reused, not run again; the parts share one
+// replay cache (DIR/replay_cache).
 #include <boost/program_options.hpp>
 #include <filesystem>
 #include <iostream>
@@ -81,6 +83,11 @@ int run_study(const std::vector<std::string>& args) {
   // compared in the same simulated traffic; a --set run.sumo_step_s=... replaces it.
   base.spec.fixed_sets = {"run.sumo_step_s=0.05"};
   base.spec.fixed_sets.insert(base.spec.fixed_sets.end(), sets.begin(), sets.end());
+  // Shared by the parts: the Table 1 configuration is in every part and runs once per seed and
+  // Δt (the other parts reuse it), and replay traffic is recorded once per seed, Δt and N.
+  FinishedRuns finished;
+  base.finished = &finished;
+  base.replay_cache = fs::path(out) / "replay_cache";
   int failed = 0;
   for (const StudyPart& part : kPaperStudy) {
     SweepOptions o = base;

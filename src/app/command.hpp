@@ -21,6 +21,14 @@ struct Command {
 // All registered commands, sorted by name.
 const std::vector<Command>& commands();
 
+// The registered command called `name`, or nullptr.
+const Command* find_command(const std::string& name);
+
+// Runs the command and returns its exit status; an exception it throws is printed to stderr
+// ("crossplan NAME: error: ...") and mapped to the status: 128 + the signal for
+// sim::Interrupted, 2 for core::Error and bad options, 3 for anything else (an internal error).
+int run_command(const Command& command, const std::vector<std::string>& args);
+
 struct CommandRegistration {
   CommandRegistration(std::string name, std::string summary, CommandFunction run);
 };

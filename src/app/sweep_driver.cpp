@@ -9,6 +9,8 @@
 #include <cerrno>
 #include <chrono>
 #include <csignal>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -18,12 +20,14 @@
 #include <thread>
 #include <vector>
 
+#include "command.hpp"
 #include "crossplan/core/error.hpp"
 #include "crossplan/core/text.hpp"
 #include "crossplan/sim/interrupt.hpp"
 #include "crossplan/sim/sweep.hpp"
 #include "crossplan/sim/sweep_plan.hpp"
 #include "crossplan/sim/sweep_results.hpp"
+#include "run_settings.hpp"
 
 extern char** environ;
 
@@ -33,6 +37,15 @@ namespace {
 namespace fs = std::filesystem;
 
 }  // namespace
+
+std::optional<fs::path> FinishedRuns::find(const Settings& settings) const {
+  const auto it = runs_.find(settings);
+  return it == runs_.end() ? std::nullopt : std::optional<fs::path>(it->second);
+}
+
+void FinishedRuns::add(Settings settings, fs::path run_dir) {
+  runs_.emplace(std::move(settings), std::move(run_dir));
+}
 
 fs::path results_path(const SweepOptions& o) {
   if (!o.sharded) {
@@ -64,11 +77,26 @@ std::vector<std::string> run_arguments(const SweepOptions& o, const sim::SweepRu
   }
   const fs::path dir = o.out / "runs" / run.id;
   argv.insert(argv.end(), {"--out", dir.string(), "--quiet", "--overwrite"});
+  if (!o.replay_cache.empty()) {
+    argv.insert(argv.end(), {"--replay-cache", o.replay_cache.string()});
+  }
   return argv;
 }
 
-// Starts one run in its own process group (terminal signals reach only the sweep, which
-// forwards them once), stdout and stderr to `log`. Returns its pid.
+// Whether this process has exactly one thread (/proc/self/status): only then may a forked child
+// go on running ordinary code.
+bool single_threaded() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("Threads:", 0) == 0) {
+      return core::trim(line.substr(8)) == "1";
+    }
+  }
+  return false;
+}
+
+// Starts one run by exec'ing this binary again (`args` is its argv). Returns its pid.
 pid_t spawn_run(const std::vector<std::string>& args, const fs::path& log) {
   std::vector<char*> argv;
   for (const auto& a : args) {
@@ -91,6 +119,62 @@ pid_t spawn_run(const std::vector<std::string>& args, const fs::path& log) {
   if (rc != 0) {
     throw core::Error("sweep: cannot start crossplan run: " + std::string(std::strerror(rc)));
   }
+  return pid;
+}
+
+// The forked child of fork_run: its own process group, default SIGINT/SIGTERM actions (a signal
+// that was blocked over the fork is delivered now), stdout and stderr to `log`, then the `run`
+// command of this binary. Never returns.
+[[noreturn]] void run_in_child(const std::vector<std::string>& args, const fs::path& log,
+                               const sigset_t& parent_mask) {
+  setpgid(0, 0);
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  sigprocmask(SIG_SETMASK, &parent_mask, nullptr);
+  const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0 || dup2(fd, STDOUT_FILENO) < 0 || dup2(fd, STDERR_FILENO) < 0) {
+    _exit(127);
+  }
+  close(fd);
+  const Command* run = find_command("run");
+  const int code = run == nullptr ? 3 : run_command(*run, {args.begin() + 2, args.end()});
+  std::cout.flush();
+  std::cerr.flush();
+  std::exit(code);
+}
+
+// Starts one run in its own process group (terminal signals reach only the sweep, which
+// forwards them once), stdout and stderr to `log`; `args` is the argv of `crossplan run ...`.
+// Returns its pid. The run is forked, not exec'd, and calls the `run` command of this very
+// process: the ~225 shared libraries libsumo pulls in are then loaded and relocated once per
+// sweep instead of once per run (about 0.3 s of CPU per run, docs/results.md). libsumo's rule of
+// one simulation per process still holds, since the sweep never starts one. A process with
+// other threads cannot fork safely: then the run is exec'd as before.
+pid_t start_run(const std::vector<std::string>& args, const fs::path& log) {
+  if (!single_threaded()) {
+    return spawn_run(args, log);
+  }
+  std::cout.flush();  // nothing buffered may be written twice, by the child too
+  std::cerr.flush();
+  std::fflush(nullptr);
+  sigset_t interrupts;
+  sigemptyset(&interrupts);
+  sigaddset(&interrupts, SIGINT);
+  sigaddset(&interrupts, SIGTERM);
+  sigset_t parent_mask;
+  sigprocmask(SIG_BLOCK, &interrupts, &parent_mask);  // no signal between fork and the child's
+                                                      // handlers: it would be lost
+  const pid_t pid = fork();
+  if (pid == 0) {
+    run_in_child(args, log, parent_mask);
+  }
+  const int fork_errno = errno;
+  sigprocmask(SIG_SETMASK, &parent_mask, nullptr);
+  if (pid < 0) {
+    throw core::Error("sweep: cannot start crossplan run: " +
+                      std::string(std::strerror(fork_errno)));
+  }
+  setpgid(pid, pid);  // also here, so that a signal forwarded at once reaches the group
   return pid;
 }
 
@@ -166,6 +250,58 @@ class Progress {
   clock::time_point start_ = clock::now();
 };
 
+fs::path run_dir(const SweepOptions& o, const sim::SweepRun& run) {
+  return o.out / "runs" / run.id;
+}
+
+fs::path log_path(const SweepOptions& o, const sim::SweepRun& run) {
+  return o.out / "logs" / (run.id + ".log");
+}
+
+FinishedRuns::Settings settings_of(const SweepOptions& o, const sim::SweepRun& run) {
+  const std::vector<std::string> argv = run_arguments(o, run);
+  return effective_run_settings({argv.begin() + 2, argv.end()});
+}
+
+// Records a run that ended with exit status `code` (its row; its settings in o.finished when it
+// succeeded); returns whether it failed.
+bool record(const SweepOptions& o, const sim::SweepRun& run, int code, sim::SweepResults& results,
+            Progress& progress, const std::string& how) {
+  const nlohmann::json summary =
+      code == 0 ? read_summary(run_dir(o, run) / "summary.json") : nullptr;
+  const bool ok = code == 0 && summary.is_object();
+  const std::string error = ok ? "" : (code == 0 ? "no summary.json" : error_of(log_path(o, run)));
+  results.append(run, code, error, summary);
+  if (ok && o.finished != nullptr && how.empty()) {
+    o.finished->add(settings_of(o, run), run_dir(o, run));
+  }
+  progress.finished(
+      run, !ok,
+      ok ? summary.value("outcome", "?") + how : "failed (exit " + std::to_string(code) + ")");
+  return !ok;
+}
+
+// If o.finished holds a run of the same effective configuration: runs/<id> becomes a relative
+// symbolic link to it, its log says so, and its row is recorded. Returns whether it did.
+bool reuse(const SweepOptions& o, const sim::SweepRun& run, sim::SweepResults& results,
+           Progress& progress, int& failed) {
+  if (o.finished == nullptr) {
+    return false;
+  }
+  const auto earlier = o.finished->find(settings_of(o, run));
+  if (!earlier) {
+    return false;
+  }
+  const fs::path link = run_dir(o, run);
+  fs::remove_all(link);  // an earlier attempt's directory, or link (not followed)
+  fs::create_directory_symlink(
+      fs::relative(fs::absolute(*earlier), fs::absolute(link.parent_path())), link);
+  std::ofstream(log_path(o, run)) << "crossplan sweep: reused the run " << earlier->string()
+                                  << " (the same effective configuration and seed)\n";
+  failed += record(o, run, 0, results, progress, " (reused)") ? 1 : 0;
+  return true;
+}
+
 // Runs the plan's pending runs, at most o.jobs at once; returns the number that failed. On
 // SIGINT/SIGTERM starts nothing new, forwards the signal to the running ones, waits for them
 // and does not record them (a rerun does them again), then throws sim::Interrupted.
@@ -188,7 +324,9 @@ int execute(const SweepOptions& o, const std::vector<sim::SweepRun>& pending,
     }
     while (signal == 0 && next < pending.size() && static_cast<int>(running.size()) < o.jobs) {
       const sim::SweepRun& run = pending[next++];
-      running[spawn_run(run_arguments(o, run), o.out / "logs" / (run.id + ".log"))] = &run;
+      if (!reuse(o, run, results, progress, failed)) {
+        running[start_run(run_arguments(o, run), log_path(o, run))] = &run;
+      }
     }
     if (running.empty()) {
       break;
@@ -207,20 +345,10 @@ int execute(const SweepOptions& o, const std::vector<sim::SweepRun>& pending,
     }
     const sim::SweepRun& run = *it->second;
     running.erase(it);
-    if (forwarded != 0) {
-      continue;  // stopped by the sweep's signal: not recorded, done again on resume
+    if (forwarded == 0) {  // else stopped by the sweep's signal: not recorded, done on resume
+      const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      failed += record(o, run, code, results, progress, "") ? 1 : 0;
     }
-    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    const nlohmann::json summary =
-        code == 0 ? read_summary(o.out / "runs" / run.id / "summary.json") : nullptr;
-    const bool ok = code == 0 && summary.is_object();
-    const std::string error =
-        ok ? "" : (code == 0 ? "no summary.json" : error_of(o.out / "logs" / (run.id + ".log")));
-    results.append(run, code, error, summary);
-    failed += ok ? 0 : 1;
-    progress.finished(
-        run, !ok,
-        ok ? summary.value("outcome", "?") : "failed (exit " + std::to_string(code) + ")");
   }
   if (forwarded != 0) {
     progress.end();
@@ -244,6 +372,9 @@ int run_sweep_plan(const SweepOptions& o) {
   for (const auto& run : plan) {
     if (!results.done(run.id)) {
       pending.push_back(run);
+    } else if (o.finished != nullptr && !fs::is_symlink(run_dir(o, run)) &&
+               fs::is_regular_file(run_dir(o, run) / "summary.json")) {
+      o.finished->add(settings_of(o, run), run_dir(o, run));  // done by an earlier invocation
     }
   }
   std::cerr << "sweep: " << plan.size() << " runs (" << plan.size() - pending.size()

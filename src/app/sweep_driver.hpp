@@ -6,15 +6,37 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "crossplan/sim/sweep.hpp"
 
 namespace crossplan::app {
 
+// Finished runs by their effective configuration (effective_run_settings), so that a run that
+// another sweep has already done is reused instead of run again. `crossplan study` shares one
+// between its parts: the Table 1 configuration is in every part.
+class FinishedRuns {
+ public:
+  using Settings = std::vector<std::pair<std::string, std::string>>;
+  // The directory of a finished run (with its summary.json) of these settings, if any.
+  std::optional<std::filesystem::path> find(const Settings& settings) const;
+  void add(Settings settings, std::filesystem::path run_dir);
+
+ private:
+  std::map<Settings, std::filesystem::path> runs_;
+};
+
 struct SweepOptions {
   sim::SweepSpec spec;
+  // If set: runs done before (of this sweep or another) are looked up here, reused (runs/<id> a
+  // symbolic link to the earlier run, its row copied) and every run this sweep finishes is added.
+  FinishedRuns* finished = nullptr;
+  // Passed to every run as --replay-cache (empty: the run's default, DIR/runs/replay_cache).
+  std::filesystem::path replay_cache;
   int jobs = 1;
   std::filesystem::path out;
   sim::Shard shard;
