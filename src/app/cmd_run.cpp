@@ -143,13 +143,14 @@ std::pair<sim::ScenarioSpec, sim::RunConfig> resolve_run(const RunCommandLine& c
   std::vector<std::pair<std::string, std::string>> overrides;
   for (const auto& text : c.sets) {
     auto [key, value] = split_assignment(text);
-    // The traffic mode is a [scenario] key, but --set takes it too, so that a sweep can set or
-    // sweep it (`--grid scenario.traffic=interactive,replay`, also with --ego-list).
-    if (core::trim(key) == "scenario.traffic") {
-      if (c.vm.count("traffic")) {
+    // The traffic mode, end_s and ego_speed_mps are [scenario] keys, but --set takes them too, so
+    // that a sweep can set or sweep them (`--grid scenario.traffic=interactive,replay`, also with
+    // --ego-list, which has no scenario.ini).
+    if (key.rfind("scenario.", 0) == 0) {
+      if (key == "scenario.traffic" && c.vm.count("traffic")) {
         throw core::Error("give --traffic or --set scenario.traffic, not both");
       }
-      spec.traffic = sim::parse_traffic(core::trim(value), "--set scenario.traffic");
+      sim::apply_scenario_setting(spec, key.substr(9), value, "--set " + key);
       continue;
     }
     overrides.emplace_back(std::move(key), std::move(value));

@@ -35,11 +35,6 @@ std::vector<std::string> split_list(const std::string& text, const std::string& 
   return items;
 }
 
-double parse_number(const std::string& text, const fs::path& file, const std::string& key,
-                    double min, double max) {
-  return core::parse_double(text, file.string() + ": [scenario] " + key, min, max);
-}
-
 fs::path existing_file(const fs::path& path, const std::string& what) {
   core::require_readable_file(path, what);
   return fs::absolute(path).lexically_normal();
@@ -144,12 +139,8 @@ void read_scenario_key(ScenarioSpec& spec, const std::string& key, const std::st
     spec.ego = value;
   } else if (key == "junctions") {
     spec.junctions = split_list(value, ", ");
-  } else if (key == "ego_speed_mps" || key == "end_s") {
-    const core::SettingBounds& b = scenario_setting_bounds()[key == "end_s" ? 1 : 0];
-    (key == "end_s" ? spec.end_s : spec.ego_speed_mps) =
-        parse_number(value, spec.ini_file, key, b.min, b.max);
-  } else if (key == "traffic") {
-    spec.traffic = parse_traffic(value, file + ": [scenario] traffic");
+  } else if (key == "ego_speed_mps" || key == "end_s" || key == "traffic") {
+    apply_scenario_setting(spec, key, value, file + ": [scenario] " + key);
   } else {
     throw core::Error(file + ": unknown key '" + key +
                       "' in [scenario] (known: sumocfg, ego, junctions, ego_speed_mps, end_s, "
@@ -158,6 +149,21 @@ void read_scenario_key(ScenarioSpec& spec, const std::string& key, const std::st
 }
 
 }  // namespace
+
+void apply_scenario_setting(ScenarioSpec& spec, const std::string& key, const std::string& value,
+                            const std::string& context) {
+  if (key == "ego_speed_mps" || key == "end_s") {
+    const core::SettingBounds& b = scenario_setting_bounds()[key == "end_s" ? 1 : 0];
+    (key == "end_s" ? spec.end_s : spec.ego_speed_mps) =
+        core::parse_double(value, context, b.min, b.max);
+  } else if (key == "traffic") {
+    spec.traffic = parse_traffic(value, context);
+  } else {
+    throw core::Error(context + ": scenario." + key +
+                      " cannot be set here (settable: scenario.end_s, scenario.ego_speed_mps, "
+                      "scenario.traffic)");
+  }
+}
 
 const std::vector<core::SettingBounds>& scenario_setting_bounds() {
   static const std::vector<core::SettingBounds> bounds = {

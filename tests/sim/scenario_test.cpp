@@ -132,6 +132,32 @@ TEST_F(ScenarioTest, ErrorsNameTheCulprit) {
   EXPECT_NE(error_of(dir_).find("gone.rou.xml"), std::string::npos);
 }
 
+// `--set scenario.end_s=...` (issue 10: a sweep over real scenarios, which have no scenario.ini,
+// must be able to set the time limit) goes through the same bounds as the ini's key.
+TEST(ApplyScenarioSetting, SetsTheNumericAndTrafficKeysWithinTheirBounds) {
+  ScenarioSpec spec;
+  apply_scenario_setting(spec, "end_s", "90", "--set scenario.end_s");
+  apply_scenario_setting(spec, "ego_speed_mps", "5.5", "--set scenario.ego_speed_mps");
+  apply_scenario_setting(spec, "traffic", "replay", "--set scenario.traffic");
+  EXPECT_EQ(spec.end_s, 90.0);
+  EXPECT_EQ(spec.ego_speed_mps, 5.5);
+  EXPECT_EQ(spec.traffic, Traffic::kReplay);
+  const auto error = [&](const std::string& key, const std::string& value) {
+    try {
+      apply_scenario_setting(spec, key, value, "--set scenario." + key);
+    } catch (const core::Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error("end_s", "0").find("--set scenario.end_s"), std::string::npos);
+  EXPECT_NE(error("end_s", "soon").find("--set scenario.end_s"), std::string::npos);
+  EXPECT_NE(error("ego_speed_mps", "71").find("--set scenario.ego_speed_mps"), std::string::npos);
+  EXPECT_NE(error("ego", "x").find("scenario.ego cannot be set here"), std::string::npos)
+      << error("ego", "x");
+  EXPECT_EQ(spec.end_s, 90.0);  // unchanged by the refused values
+}
+
 // Issue 13 "Misleading": a BOM, ';' inside a value, and paths that are not readable files.
 TEST_F(ScenarioTest, BomSemicolonsAndNonFilesAreHandled) {
   write("scenario.ini", "\xEF\xBB\xBF[scenario]\nsumocfg = sumo/x.sumocfg\nego = e;go ; comment\n");

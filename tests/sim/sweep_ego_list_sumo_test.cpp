@@ -130,6 +130,33 @@ TEST(SweepEgoList, SweepsTheTrafficModeAsScenarioTraffic) {
   EXPECT_NE(both.err.find("not both"), std::string::npos) << both.err;
 }
 
+// A bare sumocfg has no scenario.ini for its time limit either: `--set scenario.end_s` (and
+// scenario.ego_speed_mps) are run settings too, so a sweep of an ego list can set or sweep them.
+TEST(SweepEgoList, SweepsTheTimeLimitAsScenarioEndS) {
+  const fs::path dir = testing::fresh_dir("SweepEgoList_end_s");
+  std::ofstream(dir / "egos.txt")
+      << (testing::scenario_dir("threeway") / "threeway.sumocfg").string() << " ego C\n";
+  const auto r = run_crossplan({"sweep", "--ego-list", (dir / "egos.txt").string(), "--grid",
+                                "scenario.end_s=1,60", "--set", "planner.episodes=300", "-j", "2",
+                                "--out", (dir / "out").string()});
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const auto rows = read_csv(dir / "out" / "results.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  for (const auto& row : rows) {
+    // 1 s after the handover the ego has not crossed the threeway yet; in 60 s it has.
+    EXPECT_EQ(row.at("outcome"), row.at("scenario.end_s") == "1" ? "timeout" : "goal")
+        << row.at("id");
+  }
+  const auto bad = run_crossplan({"run", testing::scenario_dir("threeway").string(), "--set",
+                                  "scenario.end_s=0", "--out", (dir / "bad").string()});
+  EXPECT_EQ(bad.exit_status, 2);
+  EXPECT_NE(bad.err.find("--set scenario.end_s"), std::string::npos) << bad.err;
+  const auto ego = run_crossplan({"run", testing::scenario_dir("threeway").string(), "--set",
+                                  "scenario.ego=foe1", "--out", (dir / "ego").string()});
+  EXPECT_EQ(ego.exit_status, 2);
+  EXPECT_NE(ego.err.find("scenario.ego cannot be set here"), std::string::npos) << ego.err;
+}
+
 TEST(SweepEgoList, ABadListIsRefusedNamingFileAndLine) {
   const fs::path dir = testing::fresh_dir("SweepEgoList_bad");
   std::ofstream(dir / "egos.txt") << "# comment\nmissing.sumocfg ego\n";

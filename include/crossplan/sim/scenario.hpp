@@ -57,6 +57,13 @@ struct ScenarioSpec {
   std::map<std::string, std::string> settings;
 };
 
+// Sets one of the [scenario] keys that are not files or ids — "end_s", "ego_speed_mps" (bounded
+// by scenario_setting_bounds()) or "traffic" — from text (`crossplan run --set scenario.end_s=90`
+// and the ini file both use this). core::Error starting with `context` for a bad value or
+// another key.
+void apply_scenario_setting(ScenarioSpec& spec, const std::string& key, const std::string& value,
+                            const std::string& context);
+
 // The bounds table of the numeric [scenario] keys: ego_speed_mps, then end_s.
 const std::vector<core::SettingBounds>& scenario_setting_bounds();
 
