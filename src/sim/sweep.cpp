@@ -107,6 +107,51 @@ std::string ego_case_label(const EgoCase& c) {
   return label;
 }
 
+namespace {
+
+// The name components of a target, innermost first: a scenario directory's name, then its parent
+// directories' names; an ego case's label, then its sumocfg's directories'.
+std::vector<std::string> name_components(const std::filesystem::path& path, std::string inner) {
+  std::vector<std::string> out = {std::move(inner)};
+  for (std::filesystem::path p = path.parent_path(); !p.empty() && p.has_filename();
+       p = p.parent_path()) {
+    out.push_back(p.filename().string());
+  }
+  return out;
+}
+
+// A scenario directory without a trailing '/'.
+std::filesystem::path scenario_path(const std::string& scenario) {
+  const std::filesystem::path p = std::filesystem::path(scenario).lexically_normal();
+  return p.has_filename() ? p : p.parent_path();
+}
+
+// One name per target for the run ids: the innermost component, or, as long as two targets'
+// names are equal, that many more parent directories ("b_roundabout" beside "a_roundabout").
+std::vector<std::string> distinct_names(const std::vector<std::vector<std::string>>& components) {
+  std::size_t deepest = 0;
+  for (const auto& c : components) {
+    deepest = std::max(deepest, c.size());
+  }
+  std::vector<std::string> names;
+  for (std::size_t depth = 1; depth <= deepest; ++depth) {
+    names.clear();
+    for (const auto& c : components) {
+      std::string name;
+      for (std::size_t k = std::min(depth, c.size()); k-- > 0;) {
+        name += c[k] + (k == 0 ? "" : "_");
+      }
+      names.push_back(name);
+    }
+    if (std::set<std::string>(names.begin(), names.end()).size() == names.size()) {
+      break;
+    }
+  }
+  return names;  // still equal at full depth: expand_sweep reports the shared id
+}
+
+}  // namespace
+
 const std::vector<std::string>& ego_case_columns() {
   static const std::vector<std::string> columns = {"sumocfg", "ego", "junctions"};
   return columns;
@@ -124,11 +169,18 @@ std::vector<SweepRun> expand_sweep(const std::vector<std::string>& scenarios,
   }
   // One entry per scenario: its name in the table and, for an ego case, the case.
   std::vector<std::pair<std::string, std::optional<EgoCase>>> targets;
+  std::vector<std::vector<std::string>> components;
   for (const auto& s : scenarios) {
     targets.emplace_back(s, std::nullopt);
+    components.push_back(name_components(scenario_path(s), scenario_path(s).filename().string()));
   }
   for (const auto& c : egos) {
-    targets.emplace_back(ego_case_label(c), c);
+    components.push_back(name_components(c.sumocfg, ego_case_label(c)));
+    targets.emplace_back("", c);
+  }
+  const std::vector<std::string> names = distinct_names(components);
+  for (std::size_t t = scenarios.size(); t < targets.size(); ++t) {
+    targets[t].first = names[t];  // an ego case's scenario column is its (distinct) name
   }
   if (seeds.empty()) {
     throw core::Error("sweep: no seed");
@@ -142,7 +194,8 @@ std::vector<SweepRun> expand_sweep(const std::vector<std::string>& scenarios,
   std::vector<SweepRun> runs;
   std::set<std::string> ids;
   std::vector<std::size_t> digit(axes.size(), 0);  // mixed-radix counter over the axes
-  for (const auto& [scenario, ego_case] : targets) {
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    const auto& [scenario, ego_case] = targets[t];
     std::fill(digit.begin(), digit.end(), 0);
     while (true) {
       std::vector<std::pair<std::string, std::string>> settings;
@@ -150,7 +203,7 @@ std::vector<SweepRun> expand_sweep(const std::vector<std::string>& scenarios,
         settings.emplace_back(axes[a].key, axes[a].values[digit[a]]);
       }
       for (const std::uint64_t seed : seeds) {
-        SweepRun run{run_id(scenario, settings, seed), scenario, settings, seed, ego_case};
+        SweepRun run{run_id(names[t], settings, seed), scenario, settings, seed, ego_case};
         if (!ids.insert(run.id).second) {
           throw core::Error("sweep: two runs would share the id " + run.id +
                             " (values or scenario names that differ only in characters other "

@@ -2,7 +2,6 @@
 #include "crossplan/sim/sweep_ego_list.hpp"
 
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include "crossplan/core/error.hpp"
@@ -20,6 +19,34 @@ std::string joined(const std::vector<std::string>& items) {
   return out;
 }
 
+// The fields of one line: separated by blanks; a field in double quotes may hold blanks and '#'
+// ("my dir/run.sumocfg"); '#' outside quotes starts a comment. core::Error naming `where` for an
+// unterminated quote.
+std::vector<std::string> fields_of(const std::string& line, const std::string& where) {
+  std::vector<std::string> fields;
+  std::size_t i = 0;
+  while (i < line.size()) {
+    const char c = line[i];
+    if (c == ' ' || c == '\t' || c == '\r') {
+      ++i;
+    } else if (c == '#') {
+      break;
+    } else if (c == '"') {
+      const std::size_t end = line.find('"', i + 1);
+      if (end == std::string::npos) {
+        throw core::Error(where + ": a '\"' without its closing '\"'");
+      }
+      fields.push_back(line.substr(i + 1, end - i - 1));
+      i = end + 1;
+    } else {
+      const std::size_t end = line.find_first_of(" \t\r#", i);
+      fields.push_back(line.substr(i, end == std::string::npos ? std::string::npos : end - i));
+      i = end == std::string::npos ? line.size() : end;
+    }
+  }
+  return fields;
+}
+
 }  // namespace
 
 std::vector<EgoCase> read_ego_list(const fs::path& file) {
@@ -34,18 +61,14 @@ std::vector<EgoCase> read_ego_list(const fs::path& file) {
   for (std::string line; std::getline(in, line);) {
     ++number;
     const std::string where = file.string() + ":" + std::to_string(number);
-    std::istringstream words(line.substr(0, line.find('#')));
-    std::vector<std::string> fields;
-    for (std::string w; words >> w;) {
-      fields.push_back(w);
-    }
+    const std::vector<std::string> fields = fields_of(line, where);
     if (fields.empty()) {
       continue;
     }
     if (fields.size() > 3 || fields.size() < 2) {
       throw core::Error(where + ": expected SUMOCFG EGO [JUNCTIONS], got " +
                         std::to_string(fields.size()) +
-                        " fields (blanks separate them; a path with blanks is not supported)");
+                        " fields (blanks separate them; put a path with blanks in double quotes)");
     }
     EgoCase c;
     const fs::path sumocfg =

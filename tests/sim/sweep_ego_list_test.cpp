@@ -27,6 +27,8 @@ fs::path list_dir(const std::string& name, const std::string& list) {
   fs::create_directories(dir / "b");
   std::ofstream(dir / "a" / "x.sumocfg") << "<configuration/>\n";
   std::ofstream(dir / "b" / "y.sumocfg") << "<configuration/>\n";
+  fs::create_directories(dir / "my runs" / "#1");
+  std::ofstream(dir / "my runs" / "#1" / "z.sumocfg") << "<configuration/>\n";
   std::ofstream(dir / "egos.txt") << list;
   return dir;
 }
@@ -36,9 +38,11 @@ TEST(EgoList, ReadsCasesWithCommentsAndPathsRelativeToTheFile) {
                                 "# candidates\n"
                                 "\n"
                                 "a/x.sumocfg   car_1\n"
-                                "  b/../b/y.sumocfg\tcar_2 J1,J2   # two junctions\n");
+                                "  b/../b/y.sumocfg\tcar_2 J1,J2   # two junctions\n"
+                                "\"my runs/#1/z.sumocfg\" \"car 3\"  # quoted: blanks and #\n");
   const auto cases = read_ego_list(dir / "egos.txt");
-  ASSERT_EQ(cases.size(), 2u);
+  ASSERT_EQ(cases.size(), 3u);
+  EXPECT_EQ(cases[2], (EgoCase{(dir / "my runs" / "#1" / "z.sumocfg").string(), "car 3", ""}));
   EXPECT_EQ(cases[0], (EgoCase{(dir / "a" / "x.sumocfg").string(), "car_1", ""}));
   EXPECT_EQ(cases[1], (EgoCase{(dir / "b" / "y.sumocfg").string(), "car_2", "J1,J2"}));
   EXPECT_TRUE(fs::path(cases[0].sumocfg).is_absolute());
@@ -64,6 +68,8 @@ TEST(EgoList, BadLinesAreRefusedNamingFileAndLine) {
   EXPECT_NE(error("a/x.sumocfg e J1,\n").find("egos.txt:1: junctions J1,: an empty item"),
             std::string::npos);
   EXPECT_NE(error("# nothing\n\n").find("egos.txt: no case"), std::string::npos);
+  EXPECT_NE(error("\"a/x.sumocfg e\n").find("egos.txt:1: a '\"' without its closing '\"'"),
+            std::string::npos);
   EXPECT_NE(thrown_message([] {
               read_ego_list("/nonexistent/egos.txt");
             }).find("--ego-list /nonexistent/egos.txt: cannot read"),
@@ -105,9 +111,31 @@ TEST(EgoList, CasesTakeTheScenariosPlaceInThePlanAndTheResultsColumns) {
   SweepSpec both = spec;
   both.scenarios = {"/s/dir"};
   EXPECT_NE(thrown_message([&] { both.runs(); }).find("not both"), std::string::npos);
-  SweepSpec clash = spec;
-  clash.egos = {{"/s/run.sumocfg", "car_1", ""}, {"/t/run.sumocfg", "car_1", ""}};
-  EXPECT_NE(thrown_message([&] { clash.runs(); }).find("share the id"), std::string::npos);
+  // Two cases with one label (the same stem and ego in other directories) are told apart by
+  // their directories' names; the others keep their short names.
+  SweepSpec same_label = spec;
+  same_label.egos = {{"/m/s/run.sumocfg", "car_1", ""},
+                     {"/m/t/run.sumocfg", "car_1", ""},
+                     {"/m/t/run.sumocfg", "car_2", ""}};
+  const auto distinct = same_label.runs();
+  ASSERT_EQ(distinct.size(), 12u);
+  EXPECT_EQ(distinct[0].id, "s_run-car_1__planner.kind=abt__seed1");
+  EXPECT_EQ(distinct[0].scenario, "s_run-car_1");
+  EXPECT_EQ(distinct[4].id, "t_run-car_1__planner.kind=abt__seed1");
+  EXPECT_EQ(distinct[8].scenario, "t_run-car_2");  // one depth for all, so names line up
+  // Scenario directories of one name likewise.
+  SweepSpec dirs;
+  dirs.scenarios = {"x/a/roundabout", "x/b/roundabout/", "threeway"};
+  dirs.seeds = {1};
+  const auto dir_runs = dirs.runs();
+  ASSERT_EQ(dir_runs.size(), 3u);
+  EXPECT_EQ(dir_runs[0].id, "a_roundabout__seed1");
+  EXPECT_EQ(dir_runs[1].id, "b_roundabout__seed1");
+  EXPECT_EQ(dir_runs[2].id, "threeway__seed1");
+  EXPECT_EQ(dir_runs[0].scenario, "x/a/roundabout");  // the column keeps the path as given
+  // Only the same directory twice still clashes.
+  dirs.scenarios = {"x/a/roundabout", "x/a/roundabout"};
+  EXPECT_NE(thrown_message([&] { dirs.runs(); }).find("share the id"), std::string::npos);
 
   // sweep-plan.json keeps the cases; a changed list is another sweep.
   const SweepPlan plan{spec, 2};

@@ -40,7 +40,9 @@ struct EgoCase {
 };
 
 // What names the case in results.csv's `scenario` column and in run ids: "<sumocfg stem>-<ego>"
-// (and "-<junctions>" when given), '/' replaced by '_'.
+// (and "-<junctions>" when given), '/' replaced by '_'. Where two cases of a sweep have the same
+// label (the same stem and ego in other directories), expand_sweep prefixes the sumocfg's
+// directory names, as many as it takes: "acosta_run-ego1" beside "wildau_run-ego1".
 std::string ego_case_label(const EgoCase& c);
 
 // The results.csv columns of an ego case, after `scenario` (their values: sumocfg, ego, junctions).
@@ -55,7 +57,9 @@ struct SweepRun {
   std::optional<EgoCase> ego_case;  // set for the runs of an --ego-list sweep
 };
 
-// "<scenario name>__<key>=<value>__...__seed<S>", every character outside [A-Za-z0-9._=+-]
+// "<scenario name>__<key>=<value>__...__seed<S>" (the scenario name: the directory's name; where
+// two scenarios of a sweep share it, expand_sweep prefixes their parent directories' names, as
+// in "a_roundabout"), every character outside [A-Za-z0-9._=+-]
 // replaced by '_' (so the id never needs quoting in CSV and is a valid file name).
 std::string run_id(const std::string& scenario,
                    const std::vector<std::pair<std::string, std::string>>& settings,

@@ -2,7 +2,8 @@
 // `crossplan sweep --ego-list FILE` (issue 10; README § Sweeps): a sweep over SUMO configurations
 // and their egos instead of scenario directories. One case per line, `SUMOCFG EGO [JUNCTIONS]`
 // separated by blanks (JUNCTIONS comma-separated, as `crossplan run --junctions` takes them); a
-// relative SUMOCFG is relative to FILE's directory; '#' starts a comment; blank lines are skipped.
+// field in double quotes may hold blanks ("my runs/run.sumocfg"); a relative SUMOCFG is relative
+// to FILE's directory; '#' outside quotes starts a comment; blank lines are skipped.
 
 #include <filesystem>
 #include <vector>
