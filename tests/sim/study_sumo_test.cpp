@@ -3,6 +3,7 @@
 // And `crossplan run --replay-cache DIR`, which the study's parts share.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <map>
 #include <set>
 
@@ -66,6 +67,19 @@ TEST(StudyCommand, RunsTheTable1ConfigurationOncePerSeedAndTimestep) {
   }
   EXPECT_EQ(reused, 9);  // 3 parts × 3 Δt
   EXPECT_EQ(ran, 54);
+  // tools/study_tables prints one Markdown table per part, a row per value, a column per Δt.
+  const fs::path tables = out / "tables.md";
+  const std::string command =
+      "/usr/bin/python3 " +
+      testing::shell_quoted(std::string(CROSSPLAN_SOURCE_DIR) + "/tools/study_tables") + " " +
+      testing::shell_quoted(out.string()) + " > " + testing::shell_quoted(tables.string());
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  const std::string text = testing::read_text(tables);
+  for (const char* expected :
+       {"**horizon**", "**ucb_c**", "**particles**", "**episodes**",
+        "| planner.ucb_c | Δt = 1 s | Δt = 0.5 s | Δt = 0.25 s |", "| 50000 | "}) {
+    EXPECT_NE(text.find(expected), std::string::npos) << expected << "\n" << text;
+  }
   // Rerunning resumes: nothing runs again, nothing is added.
   const auto again = run_crossplan({"study", "paper", testing::scenario_dir("threeway").string(),
                                     "--seeds", "1", "-j", "2", "--out", out.string()});
