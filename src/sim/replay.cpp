@@ -12,12 +12,13 @@
 #include "crossplan/core/file.hpp"
 #include "crossplan/core/text.hpp"
 #include "crossplan/sim/interrupt.hpp"
+#include "crossplan/sim/replay_release.hpp"
 #include "crossplan/sim/run_output.hpp"
 
 namespace crossplan::sim {
 namespace {
 
-constexpr const char* kMagic = "# crossplan replay recording v2";
+constexpr const char* kMagic = "# crossplan replay recording v3";
 constexpr const char* kHeader = "time_s,id,x_m,y_m,heading_rad,speed_mps,lane,event";
 
 // Splits a CSV row (no quoting: SUMO ids hold no commas in our scenarios; checked on write).
@@ -39,8 +40,11 @@ RecordedStep record_step(const sumo::World& world, const std::string& ego,
   RecordedStep step;
   step.time_s = world.time_s();
   for (const auto& v : world.vehicles()) {
+    const RecordedVehicle pose{v.id, v.centre_m, v.heading_rad, v.speed_mps, v.lane_id};
     if (v.id != ego) {
-      step.vehicles.push_back({v.id, v.centre_m, v.heading_rad, v.speed_mps, v.lane_id});
+      step.vehicles.push_back(pose);
+    } else {
+      step.ego = pose;
     }
   }
   for (const auto& id : world.arrived()) {
@@ -49,6 +53,16 @@ RecordedStep record_step(const sumo::World& world, const std::string& ego,
     }
   }
   return step;
+}
+
+// `actual` (its size and vType) at a recorded pose.
+sumo::VehicleSnapshot recorded_pose(const sumo::VehicleSnapshot& actual, const RecordedVehicle& r) {
+  sumo::VehicleSnapshot at = actual;
+  at.centre_m = r.centre_m;
+  at.heading_rad = r.heading_rad;
+  at.speed_mps = r.speed_mps;
+  at.lane_id = r.lane_id;
+  return at;
 }
 
 }  // namespace
@@ -129,7 +143,13 @@ void write_recording(const std::filesystem::path& path, const Recording& recordi
     for (const auto& id : step.arrived) {
       out << t << ',' << id << ",,,,,,arrived\n";
     }
-    if (step.vehicles.empty() && step.arrived.empty()) {
+    if (step.ego) {
+      const RecordedVehicle& e = *step.ego;
+      out << t << ',' << e.id << ',' << format_double(e.centre_m.x()) << ','
+          << format_double(e.centre_m.y()) << ',' << format_double(e.heading_rad) << ','
+          << format_double(e.speed_mps) << ',' << e.lane_id << ",ego\n";
+    }
+    if (step.vehicles.empty() && step.arrived.empty() && !step.ego) {
       out << t << ",,,,,,,empty\n";  // keeps one step per SUMO step
     }
   }
@@ -176,13 +196,18 @@ Recording read_recording(const std::filesystem::path& path) {
     }
     const double t = number(f[0]);
     if (recording.steps.empty() || std::abs(recording.steps.back().time_s - t) > 1e-9) {
-      recording.steps.push_back(RecordedStep{t, {}, {}});
+      recording.steps.push_back(RecordedStep{t, {}, {}, std::nullopt});
     }
     if (f[7] == "arrived") {
       recording.steps.back().arrived.push_back(f[1]);
-    } else if (f[7].empty()) {
-      recording.steps.back().vehicles.push_back(RecordedVehicle{
-          f[1], core::Vec2(number(f[2]), number(f[3])), number(f[4]), number(f[5]), f[6]});
+    } else if (f[7].empty() || f[7] == "ego") {
+      const RecordedVehicle pose{f[1], core::Vec2(number(f[2]), number(f[3])), number(f[4]),
+                                 number(f[5]), f[6]};
+      if (f[7] == "ego") {
+        recording.steps.back().ego = pose;
+      } else {
+        recording.steps.back().vehicles.push_back(pose);
+      }
     } else if (f[7] != "empty") {
       fail("unknown event '" + f[7] + "'");
     }
@@ -242,7 +267,9 @@ void ReplayWorld::apply(const RecordedStep& next) {
     if (!actual || released_.count(v.id) > 0) {
       continue;
     }
-    if (ego && runs_into_from_behind(*actual, v, *ego)) {
+    if (ego && must_release(recorded_pose(*actual, v), *ego,
+                            now && now->ego ? std::optional(recorded_pose(*ego, *now->ego))
+                                            : std::nullopt)) {
       released_.insert(v.id);  // SUMO's driver from now on (handed back below if it was replayed)
       continue;
     }
@@ -291,27 +318,6 @@ bool ReplayWorld::on_track(const sumo::VehicleSnapshot& actual, const RecordedVe
   const auto links = links_.find(actual.lane_id);
   return internal && links != links_.end() &&
          std::find(links->second.begin(), links->second.end(), next.lane_id) != links->second.end();
-}
-
-bool ReplayWorld::runs_into_from_behind(const sumo::VehicleSnapshot& actual,
-                                        const RecordedVehicle& next,
-                                        const sumo::VehicleSnapshot& ego) {
-  constexpr double kHeadway_s = 0.5;      // half SUMO's default tau
-  constexpr double kMinGap_m = 1.0;       // below SUMO's default minGap (2.5 m)
-  constexpr double kSameDirection = 0.7;  // cos of the largest heading difference (about 45°)
-  const core::Vec2 h = core::unit_from_heading(ego.heading_rad);
-  const core::Vec2 d = ego.centre_m - next.centre_m;  // from the vehicle's recorded pose to the ego
-  const double along = d.dot(h);
-  const double lateral = std::abs(d.x() * h.y() - d.y() * h.x());
-  if (along <= 0.0 || lateral >= 0.5 * (ego.width_m + actual.width_m) ||
-      core::unit_from_heading(next.heading_rad).dot(h) < kSameDirection) {
-    return false;  // not behind the ego in its lane
-  }
-  const double gap_m = along - 0.5 * (ego.length_m + actual.length_m);
-  const double v = next.speed_mps;
-  const double decel = actual.decel_mps2 > 0.0 ? actual.decel_mps2 : 4.5;
-  const double braking_m = std::max(0.0, (v * v - ego.speed_mps * ego.speed_mps) / (2.0 * decel));
-  return gap_m < braking_m + kHeadway_s * v + kMinGap_m;
 }
 
 void ReplayWorld::measure(const RecordedStep& expected) {

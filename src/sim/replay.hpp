@@ -13,8 +13,9 @@
 //      every step aborts SUMO 1.15 in Bologna (an assertion in MSVehicle::getBackPositionOnLane
 //      when a vehicle placed on a junction's internal lane is a leader). A recorded vehicle that
 //      arrived is removed, one that left the view is given back to SUMO's driver, and so is one
-//      about to run into the ego from behind (runs_into_from_behind: it cannot react to the ego
-//      while replayed; SUMO's driver does, from then on). Only vehicles in
+//      about to run into the ego from behind, closer than it was behind the recorded ego
+//      (sim/replay_release.hpp: it cannot react to the ego while replayed; SUMO's driver does,
+//      from then on). Only vehicles in
 //      the net are placed: in the step where the recording first has a vehicle, SUMO inserts it
 //      itself, as it did then. Before the handover it only steps: both runs are the same SUMO run
 //      (same seed, same calls) up to there.
@@ -50,6 +51,7 @@ struct RecordedStep {
   double time_s = 0.0;
   std::vector<RecordedVehicle> vehicles;  // in view, the ego excluded
   std::vector<std::string> arrived;       // recorded before, left the net in this step
+  std::optional<RecordedVehicle> ego;     // SUMO's driver of the ego, if it is in the net
 };
 
 struct Recording {
@@ -73,7 +75,8 @@ Recording record_traffic(sumo::World& world, const std::string& ego, double end_
 std::string recording_key(const std::vector<std::string>& parts);
 
 // Text form: '#' header lines (key, handover_s, sumo_goal_s), then one row per vehicle and step:
-// time_s,id,x_m,y_m,heading_rad,speed_mps,lane,event (event "arrived": no pose). Numbers round-trip
+// time_s,id,x_m,y_m,heading_rad,speed_mps,lane,event (event "arrived": no pose; "ego": the
+// ego's pose). Numbers round-trip
 // exactly. write_recording writes atomically; read_recording throws core::Error naming the file
 // and line when it is malformed.
 void write_recording(const std::filesystem::path& path, const Recording& recording);
@@ -103,7 +106,7 @@ class ReplayWorld final : public sumo::World {
   int missing() const { return missing_; }
   int replayed_vehicles() const { return static_cast<int>(replayed_.size()); }
   // Replayed vehicles handed to SUMO's driver because they were about to run into the ego from
-  // behind (runs_into_from_behind).
+  // behind (sim/replay_release.hpp).
   int released() const { return static_cast<int>(released_.size()); }
   int placements() const { return placements_; }  // moveToXY calls
 
@@ -171,14 +174,6 @@ class ReplayWorld final : public sumo::World {
   // the neighbouring lane of a multi-lane internal edge, is not: Bologna, Costa_1_231 seed 2).
   bool on_track(const sumo::VehicleSnapshot& actual, const RecordedVehicle* was,
                 const RecordedVehicle& next) const;
-  // Whether the vehicle's recorded pose after the step is behind the ego in its lane (heading
-  // within about 45° of the ego's, laterally within their half widths) with a gap below what its
-  // driver needs to stay behind the ego: the braking distance from its recorded speed down to the
-  // ego's at its decel, plus 0.5 s at its speed, plus 1 m. Such a vehicle, which a replay cannot
-  // make react, is handed to SUMO's driver for the rest of the run (it reacts to the ego from
-  // then on, and is no longer counted in the fidelity).
-  static bool runs_into_from_behind(const sumo::VehicleSnapshot& actual,
-                                    const RecordedVehicle& next, const sumo::VehicleSnapshot& ego);
   void measure(const RecordedStep& expected);
 
   sumo::World& inner_;
@@ -187,7 +182,7 @@ class ReplayWorld final : public sumo::World {
   const LaneLinks& links_;
   std::set<std::string> placed_;    // replayed in the coming step
   std::set<std::string> replayed_;  // ever placed
-  std::set<std::string> released_;  // handed to SUMO's driver (runs_into_from_behind)
+  std::set<std::string> released_;  // handed to SUMO's driver (sim/replay_release.hpp)
   double max_error_m_ = 0.0;
   int missing_ = 0;
   int placements_ = 0;
