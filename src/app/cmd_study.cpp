@@ -106,7 +106,7 @@ int run_study(const std::vector<std::string>& args) {
 
 const CommandRegistration registration(
     "study", "the paper's parameter study (one parameter at a time, 3 time steps) as sweeps",
-    run_study);
+    run_study, /*forks_runs=*/true);
 
 }  // namespace
 }  // namespace crossplan::app

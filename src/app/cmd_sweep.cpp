@@ -213,8 +213,8 @@ int run_sweep(const std::vector<std::string>& args) {
 }
 
 const CommandRegistration registration(
-    "sweep", "run a grid of settings times seeds, one process per run, into results.csv",
-    run_sweep);
+    "sweep", "run a grid of settings times seeds, one process per run, into results.csv", run_sweep,
+    /*forks_runs=*/true);
 
 }  // namespace
 }  // namespace crossplan::app

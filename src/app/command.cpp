@@ -34,9 +34,9 @@ const Command* find_command(const std::string& name) {
   return it == all.end() ? nullptr : &*it;
 }
 
-CommandRegistration::CommandRegistration(std::string name, std::string summary,
-                                         CommandFunction run) {
-  registry().push_back({std::move(name), std::move(summary), std::move(run)});
+CommandRegistration::CommandRegistration(std::string name, std::string summary, CommandFunction run,
+                                         bool forks_runs) {
+  registry().push_back({std::move(name), std::move(summary), std::move(run), forks_runs});
 }
 
 int run_command(const Command& command, const std::vector<std::string>& args) {

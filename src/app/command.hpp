@@ -16,6 +16,7 @@ struct Command {
   std::string name;
   std::string summary;  // one line, shown by `crossplan --help`
   CommandFunction run;
+  bool forks_runs = false;  // runs many `crossplan run`s in forked children (huge_page_heap.hpp)
 };
 
 // All registered commands, sorted by name.
@@ -30,7 +31,8 @@ const Command* find_command(const std::string& name);
 int run_command(const Command& command, const std::vector<std::string>& args);
 
 struct CommandRegistration {
-  CommandRegistration(std::string name, std::string summary, CommandFunction run);
+  CommandRegistration(std::string name, std::string summary, CommandFunction run,
+                      bool forks_runs = false);
 };
 
 }  // namespace crossplan::app

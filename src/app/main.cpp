@@ -6,6 +6,7 @@
 
 #include "command.hpp"
 #include "crossplan/core/error.hpp"
+#include "huge_page_heap.hpp"
 #include "sumo_convention.hpp"
 
 namespace crossplan::app {
@@ -52,6 +53,9 @@ int main(int argc, char** argv) {
     std::cerr << "crossplan: unknown command '" << name << "'\n\n";
     print_usage(std::cerr);
     return 2;
+  }
+  if (command->forks_runs) {
+    reexec_with_huge_page_heap(argv);
   }
   return run_command(*command, args);
 }

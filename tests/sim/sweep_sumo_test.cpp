@@ -5,6 +5,8 @@
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
+#include <fstream>
+#include <map>
 #include <set>
 #include <thread>
 
@@ -145,6 +147,59 @@ TEST(SweepCommand, ResumesAfterSigtermWithNoDuplicateAndNoLostRow) {
   }
   for (const auto& row : read_csv(out / "results.csv")) {
     EXPECT_EQ(row.at("exit_code"), "0") << row.at("id") << ": " << row.at("error");
+  }
+}
+
+}  // namespace
+}  // namespace crossplan::sim
+
+namespace crossplan::sim {
+namespace {
+
+// Whether /proc/<pid>/environ holds `entry` ("KEY=VALUE"); false once the process is gone.
+bool environment_has(int pid, const std::string& entry) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/environ", std::ios::binary);
+  for (std::string item; std::getline(in, item, '\0');) {
+    if (item.find(entry) != std::string::npos) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// The sweep re-executes itself once with glibc's malloc on transparent huge pages
+// (src/app/huge_page_heap.hpp), which its forked runs inherit; CROSSPLAN_NO_HUGE_PAGES=1 keeps
+// normal pages. Either way the runs are the same runs.
+TEST(SweepCommand, RunsItsRunsWithAHugePageHeapUnlessTurnedOff) {
+  std::map<std::string, std::vector<std::string>> outcomes;
+  for (const bool huge : {true, false}) {
+    const fs::path out =
+        testing::fresh_dir(std::string("SweepCommand_HugePages") + (huge ? "On" : "Off"));
+    if (!huge) {
+      setenv("CROSSPLAN_NO_HUGE_PAGES", "1", 1);
+    }
+    bool seen = false;
+    {
+      testing::BackgroundRun sweep({"sweep", testing::scenario_dir("threeway").string(), "--seeds",
+                                    "3", "-j", "1", "--out", out.string()});
+      // Until the last row is in (no time limit: ctest's timeout is the backstop).
+      while (!fs::exists(out / "results.csv") || read_csv(out / "results.csv").size() < 3) {
+        seen = seen || environment_has(sweep.pid(), "glibc.malloc.hugetlb=1");
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      }
+      EXPECT_EQ(sweep.wait(), 0);
+    }
+    unsetenv("CROSSPLAN_NO_HUGE_PAGES");
+    EXPECT_EQ(seen, huge);
+    for (const auto& row : read_csv(out / "results.csv")) {
+      outcomes[row.at("id")].push_back(row.at("outcome") + " " + row.at("normalized_reward") + " " +
+                                       row.at("planning_steps"));
+    }
+  }
+  ASSERT_EQ(outcomes.size(), 3u);
+  for (const auto& [id, both] : outcomes) {
+    ASSERT_EQ(both.size(), 2u) << id;
+    EXPECT_EQ(both[0], both[1]) << id;
   }
 }
 

@@ -39,6 +39,7 @@ class BackgroundRun {
   // ends first (false). Polls; no time limit of its own (ctest's timeout is the backstop).
   bool wait_for_planning_steps(const std::filesystem::path& dir, int steps);
   void signal(int signal) const;
+  int pid() const { return pid_; }
   // Waits for the process to end: its exit status, or 128 + the signal that killed it.
   int wait();
 
