@@ -41,7 +41,33 @@ std::vector<IntersectionModel::Zone> IntersectionModel::crossing_zones(const roa
       merged.push_back(std::move(z));
     }
   }
+  add_merging_foes(paths, ego_path, ego_length_m, merged);
   return merged;
+}
+
+void IntersectionModel::add_merging_foes(const road::PathSet& paths, int ego_path,
+                                         double ego_length_m, std::vector<Zone>& zones) {
+  for (const auto& c : paths.conflicts) {
+    if (c.kind != road::ConflictKind::kMerge || (c.a != ego_path && c.b != ego_path)) {
+      continue;
+    }
+    const bool ego_is_a = c.a == ego_path;
+    if (c.priority != (ego_is_a ? road::Priority::kB : road::Priority::kA)) {
+      continue;  // the ego's path has priority there, or neither has
+    }
+    const double ego_from = ego_is_a ? c.a_from_m : c.b_from_m;
+    const int foe = ego_is_a ? c.b : c.a;
+    const double foe_from = ego_is_a ? c.b_from_m : c.a_from_m;
+    for (Zone& z : zones) {
+      // A merge the ego reaches before it could stand clear of the crossing: committing to the
+      // crossing commits it to the merge too. The foe has passed once its rear is past the merge
+      // start (ahead of the ego on the common lane: a leader).
+      if (ego_from >= z.from_m && ego_from < z.to_m + ego_length_m) {
+        z.foes.push_back(Zone::Foe{foe, foe_from, foe_from});
+        break;
+      }
+    }
+  }
 }
 
 bool IntersectionModel::gap_accepted(const State& s, const Zone& zone, double ego_p_m,

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "crossplan/model/belief.hpp"
 #include "crossplan/pomdp/abt_solver.hpp"
@@ -159,6 +160,63 @@ TEST(Commitment, CommitsOnlyIntoAGapSumosDriversWouldAccept) {
   t.others[0].p_m = 98.4 - 20.0 - 2.5;
   t.others[0].v_mps = 10.0;
   EXPECT_TRUE(priority_ego.is_legal(t, 3));
+}
+
+// crossing_paths() where the ego's path 0 has priority at the crossing, plus path 2 "N>E" that
+// turns left from the north arm into the ego's exit lane with priority over it (a kMerge beginning
+// at 102.4 m on the ego's path, 0.8 m after the crossing zone; at 99.54 m on path 2). The
+// generated four-way net 1, seed 1: the ego's left turn crosses one direction of the major road
+// and merges with the other, whose priority car braked at 9 m/s² when the ego went.
+road::PathSet crossing_then_merge_paths() {
+  road::PathSet paths = testing::crossing_paths();
+  paths.conflicts[0].priority = road::Priority::kA;
+  auto turn = testing::straight({2.0, 100.0}, {2.0, 2.0});
+  testing::append_arc(turn, 2.0, 0.5 * std::numbers::pi);
+  testing::append_straight(turn, 96.0);
+  road::RoadPath foe = paths.paths[1];
+  foe.id = "N>E";
+  foe.centreline = geometry::Path(turn);
+  foe.area_exit_m = foe.centreline.length();
+  paths.paths.push_back(foe);
+  road::Conflict m;
+  m.a = 0;
+  m.b = 2;
+  m.kind = road::ConflictKind::kMerge;
+  m.a_from_m = 102.4;
+  m.a_to_m = 200.0;
+  m.b_to_m = paths.paths[2].centreline.length();
+  m.b_from_m = m.b_to_m - (m.a_to_m - m.a_from_m);
+  m.priority = road::Priority::kB;
+  paths.conflicts.push_back(m);
+  paths.overlap_coefficient = {1.0, 1.0, 1.0};
+  return paths;
+}
+
+TEST(Commitment, GapAcceptanceCountsPriorityVehiclesMergingAfterTheCrossing) {
+  const road::PathSet paths = crossing_then_merge_paths();
+  const IntersectionModel model(paths, 0, quiet());
+  ASSERT_EQ(model.commit_zones().size(), 1u);
+  ASSERT_EQ(model.commit_zones()[0].foes.size(), 1u);
+  EXPECT_EQ(model.commit_zones()[0].foes[0].path, 2);
+  const double merge_m = paths.conflicts[1].b_from_m;
+  // As in CommitsOnlyIntoAGapSumosDriversWouldAccept: +1 from front 97.5 m at 1.5 m/s commits and
+  // needs 0.5 + 2.522 + 1 s, so the merging car at 10 m/s must be 40.22 m or more before its
+  // merge start.
+  State s = ego_at(95.0, 1.5);
+  s.num_others = 1;
+  s.others[0].path = 2;
+  s.others[0].v_mps = 10.0;
+  s.others[0].p_m = merge_m - 30.0 - 2.5;
+  EXPECT_EQ(legal_actions(model, s), (std::vector<bool>{true, true, false, false}));
+  s.others[0].p_m = merge_m - 40.5 - 2.5;
+  EXPECT_EQ(legal_actions(model, s), (std::vector<bool>{true, true, false, true}));
+  // Its rear past the merge start, 60 m ahead: passed (a leader far ahead).
+  s.others[0].p_m = merge_m + 60.0;
+  EXPECT_EQ(legal_actions(model, s), (std::vector<bool>{true, true, false, true}));
+  // A merge 20 m after the zone is not part of it.
+  road::PathSet far = paths;
+  far.conflicts[1].a_from_m = 121.6;
+  EXPECT_TRUE(IntersectionModel(far, 0, quiet()).commit_zones()[0].foes.empty());
 }
 
 // The creeping standoff of the issue: the ego creeps at `ego_v` towards the stop line of a

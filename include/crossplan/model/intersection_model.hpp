@@ -66,7 +66,10 @@
 // path with priority over the ego's there has either passed its interval of the crossing (rear past
 // its end) or, at its current speed (floored at 0.1 m/s), reaches it no sooner than commit_gap_s
 // after the ego, accelerating at the action set's strongest acceleration from its state after the
-// action up to v_lim, has its rear past the zone.
+// action up to v_lim, has its rear past the zone. The same holds for a vehicle on a path with
+// priority that merges into the ego's path (kMerge) where the merge begins inside the zone or less
+// than the ego's length after it (a left turn into a major road crosses one direction and merges
+// with the other): it counts from its merge start and has passed once its rear is past it.
 //
 // Leaf heuristic: lookahead_steps (3) more steps with the ego at lookahead_accel_mps2 (0: hold
 // the current speed), summing the rewards undiscounted, stopping at a terminal state.
@@ -137,7 +140,8 @@ class IntersectionModel {
   struct Zone {
     double from_m = 0.0;
     double to_m = 0.0;
-    // The paths with priority over the ego's in it, each with its own interval of the crossing.
+    // The paths with priority over the ego's in it, each with its own interval of the crossing
+    // (a merging path: from = to = its merge start; add_merging_foes).
     struct Foe {
       int path = 0;
       double from_m = 0.0;
@@ -319,6 +323,10 @@ class IntersectionModel {
   bool leader_allows(const State& s, pomdp::Action a, const Lead& lead) const;
   static std::vector<Zone> crossing_zones(const road::PathSet& paths, int ego_path,
                                           double ego_length_m, double stop_margin_m);
+  // Adds to `zones` the priority paths of the ego's kMerge conflicts that begin inside a zone or
+  // less than the ego's length after it (see Commitment).
+  static void add_merging_foes(const road::PathSet& paths, int ego_path, double ego_length_m,
+                               std::vector<Zone>& zones);
   bool gap_accepted(const State& s, const Zone& zone, double ego_p_m, double ego_v_mps) const;
   double ego_v_lim_mps_ = 0.0;
   double grid_x0_m_ = 0.0;
