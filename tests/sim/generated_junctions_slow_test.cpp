@@ -9,7 +9,9 @@
 // CI runs kNetsPerLayout x kSeedsPerNet per layout (a few minutes on 2 cores). A bigger local
 // sweep: CROSSPLAN_GENERATED_NETS=5 CROSSPLAN_GENERATED_SEEDS=10; CROSSPLAN_GENERATED_SET=
 // "planner.dt_s=1;planner.episodes=1000" passes settings to every run; CROSSPLAN_GENERATED_KEEP=DIR
-// keeps every scenario and run there (default: only the table, in the test's output).
+// keeps every scenario and run there (default: only the table, in the test's output). The known
+// failures (below) name runs of the CI set at default settings; they are excepted whatever the
+// settings, every other run must have every property.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -189,12 +191,23 @@ void print_table(const std::vector<JunctionRun>& runs) {
   std::cout << out.str();
 }
 
-// Which properties fail the test. A property not (yet) enforced is still checked on every run;
-// its failures are listed and counted in the test's output (and as a test property).
+// A run of the CI set (default settings) on which a property is known to fail, with the reason.
+// The property stays enforced on every other run; a known failure is listed in the output, and a
+// known failure that no longer fails is reported so that it can be removed.
+struct KnownFailure {
+  const char* layout;  // JunctionLayout::name()
+  int net;
+  int seed;
+  const char* reason;
+  bool matches(const JunctionRun& r) const {
+    return r.layout.name() == layout && r.net == net && r.seed == seed;
+  }
+};
+
 struct Property {
   const char* name;
-  bool enforced;
   std::function<std::string(const JunctionRun&)> failure;  // empty when the run has the property
+  std::vector<KnownFailure> known_failures;
 };
 
 std::string crash(const JunctionRun& r) {
@@ -230,12 +243,20 @@ std::string slower_than_twice_sumo(const JunctionRun& r) {
 
 void check(const std::vector<JunctionRun>& runs, const Property& property) {
   std::vector<std::string> failures;
+  std::ostringstream known;
   for (const auto& run : runs) {
     const std::string why =
         run.ran()
             ? property.failure(run)
             : "crossplan exit " + std::to_string(run.process.exit_status) + ": " + run.process.err;
-    if (!why.empty()) {
+    const auto exception =
+        std::find_if(property.known_failures.begin(), property.known_failures.end(),
+                     [&](const KnownFailure& k) { return k.matches(run); });
+    if (exception != property.known_failures.end() && run.ran()) {
+      known << "  " << run.reproduce() << "  -> "
+            << (why.empty() ? "now passes: remove the known failure (" : "known failure (")
+            << exception->reason << ")\n";
+    } else if (!why.empty()) {
       failures.push_back(run.reproduce() + "  -> " + why);
     }
   }
@@ -244,33 +265,40 @@ void check(const std::vector<JunctionRun>& runs, const Property& property) {
     list << "  " << f << "\n";
   }
   ::testing::Test::RecordProperty(property.name, static_cast<int>(failures.size()));
-  if (property.enforced) {
-    EXPECT_TRUE(failures.empty()) << property.name << ": " << failures.size() << " of "
-                                  << runs.size() << " runs fail:\n"
-                                  << list.str();
-  } else {
-    std::cout << "NOT ENFORCED YET (issue 8 fixes pending) " << property.name << ": "
-              << failures.size() << " of " << runs.size() << " runs fail\n"
-              << list.str();
-  }
+  std::cout << property.name << ": " << failures.size() << " of " << runs.size()
+            << " runs fail, known failures:\n"
+            << known.str();
+  EXPECT_TRUE(failures.empty()) << property.name << ": " << failures.size() << " of " << runs.size()
+                                << " runs fail:\n"
+                                << list.str();
 }
 
-// Which properties are enforced: those that hold over CI's 20 runs on main. As of 2026-12-17
-// 19:05 UTC (leader safety landed) no run crashes; 2 of 20 make a foe brake harder than its decel
-// (roundabout3 net 2 seed 2, roundabout5 net 1 seed 1), and 3 of 20 miss the goal (ego_stuck /
-// timeout on the ring: roundabout4 net 1 seed 2, roundabout5 net 1 seeds 1 and 2, where SUMO's
-// own driver takes 22-31 s), so those and the time ratio are checked and listed, not enforced.
-// 18 Dec 00:55 UTC, main's binary on the fourway and roundabout3-5 nets that fail anywhere (10
-// runs): 0 crashes; e-brake runs fourway net 2 seed 2 and roundabout3 net 2 seed 2; goal missed by
-// roundabout3 net 2 seed 1 (ego_stuck), roundabout4 net 1 seed 2 and roundabout5 net 1 seeds 1-2
-// (timeout). With model.commit_to_crossings=1 (zones from the junction entry), all 20 runs: 0
-// crashes, 3 e-brake runs (+ fourway net 1 seed 1, 9 m/s²), 16/20 goals (roundabout3 net 2 seed 1
-// reaches it; roundabout4 net 1 seed 1 ends ego_stuck behind a ring car that stopped in front of
-// the ego, in a gridlock of SUMO's drivers).
-constexpr bool kEnforceNoCrash = true;
-constexpr bool kEnforceNoFoeEmergencyBrake = false;
-constexpr bool kEnforceGoal = false;
-constexpr bool kEnforceTimeRatio = false;
+// Every property is enforced on every run but the named known failures. Measured on main at
+// 21 Dec 23:00 UTC (commit_to_crossings = 0, CI's 20 runs): no crash; a foe brakes harder than its
+// decel in 2 runs, the goal (and so the time ratio) is missed in 4, all listed below with what
+// their trajectory.csv and sumo.log show. The same 20 runs with model.commit_to_crossings=1: the
+// same counts (0 crashes, the same 2 e-brake and 4 no-goal runs), and fourway net 1 seed 2 takes
+// 64.6 s (SUMO's driver 23.9 s).
+constexpr const char* kRingStandoff =
+    "ego_stuck/timeout: the ego stands on the ring, 10-11 m (centre to centre) from the first "
+    "car waiting at the next entry, and SUMO's entering cars wait for it (a standoff)";
+const std::vector<KnownFailure>& emergency_brake_failures() {
+  static const std::vector<KnownFailure> all = {
+      {"fourway", 2, 2,
+       "a foe braked at 4.505 m/s2, 0.005 over its decel (SUMO logged no emergency braking); "
+       "closest gap 0.09 m"},
+      {"roundabout3", 2, 2,
+       "the belief put ring car R1_to_R0.1 on the exit at the ego's arm (P = 1) while it stayed "
+       "on the ring; the ego entered ahead of it, which braked at 9 m/s2"}};
+  return all;
+}
+const std::vector<KnownFailure>& goal_failures() {
+  static const std::vector<KnownFailure> all = {{"roundabout3", 2, 1, kRingStandoff},
+                                                {"roundabout4", 1, 2, kRingStandoff},
+                                                {"roundabout5", 1, 1, kRingStandoff},
+                                                {"roundabout5", 1, 2, kRingStandoff}};
+  return all;
+}
 
 // One sweep (a few minutes), every property checked on every run.
 TEST(GeneratedJunctions, SafeDecisiveAndAtMostTwiceSumosOwnDriverTime) {
@@ -283,10 +311,11 @@ TEST(GeneratedJunctions, SafeDecisiveAndAtMostTwiceSumosOwnDriverTime) {
     EXPECT_TRUE(run.ran()) << run.reproduce() << ": exit " << run.process.exit_status << "\n"
                            << run.process.err;
   }
-  check(runs, {"no_crash", kEnforceNoCrash, crash});
-  check(runs, {"no_foe_emergency_brake", kEnforceNoFoeEmergencyBrake, emergency_brake});
-  check(runs, {"goal_reached", kEnforceGoal, no_goal});
-  check(runs, {"at_most_twice_sumo_driver_time", kEnforceTimeRatio, slower_than_twice_sumo});
+  check(runs, {"no_crash", crash, {}});
+  check(runs, {"no_foe_emergency_brake", emergency_brake, emergency_brake_failures()});
+  check(runs, {"goal_reached", no_goal, goal_failures()});
+  // A run that misses the goal has no time: the same known failures.
+  check(runs, {"at_most_twice_sumo_driver_time", slower_than_twice_sumo, goal_failures()});
 }
 
 }  // namespace
