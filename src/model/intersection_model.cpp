@@ -20,6 +20,8 @@ constexpr double kGridMargin_m = 200.0;   // keeps grid cells of the area non-ne
 constexpr std::uint32_t kCellMax = 4095;  // 12 bits per grid axis
 constexpr std::uint32_t kSpeedMax = 127;  // 7 bits of speed bin
 constexpr std::uint32_t kPresentBit = 1u << 31;
+constexpr int kCellYShift = 12;  // key cell: present bit | speed bin | grid y cell | grid x cell
+constexpr int kSpeedShift = 24;
 
 // v_des along a path on the grid p = i * step (i < count), see ModelConfig: the curve speed of
 // the mean |κ| over the window, capped at v_lim, then limited so that going from any point to
@@ -630,9 +632,35 @@ ObservationKey IntersectionModel::observation_key(const Observation& o) const {
     const double speed = std::sqrt(static_cast<double>(z.vx_mps) * z.vx_mps +
                                    static_cast<double>(z.vy_mps) * z.vy_mps);
     const std::uint32_t cs = cell(speed * inv_speed_bin_, kSpeedMax);
-    key.cells[static_cast<std::size_t>(i)] = kPresentBit | (cs << 24) | (cy << 12) | cx;
+    key.cells[static_cast<std::size_t>(i)] =
+        kPresentBit | (cs << kSpeedShift) | (cy << kCellYShift) | cx;
   }
   return key;
+}
+
+double IntersectionModel::key_distance(const ObservationKey& a, const ObservationKey& b) const {
+  if (a.num_others != b.num_others) {
+    return std::numeric_limits<double>::infinity();
+  }
+  std::uint32_t largest = 0;
+  for (std::size_t i = 0; i < static_cast<std::size_t>(a.num_others); ++i) {
+    const std::uint32_t ca = a.cells[i];
+    const std::uint32_t cb = b.cells[i];
+    if (ca == cb) {
+      continue;
+    }
+    if ((ca & kPresentBit) == 0 || (cb & kPresentBit) == 0) {
+      return std::numeric_limits<double>::infinity();
+    }
+    const auto apart = [&](int shift, std::uint32_t mask) {
+      const std::uint32_t x = (ca >> shift) & mask;
+      const std::uint32_t y = (cb >> shift) & mask;
+      return x > y ? x - y : y - x;
+    };
+    largest = std::max(
+        {largest, apart(0, kCellMax), apart(kCellYShift, kCellMax), apart(kSpeedShift, kSpeedMax)});
+  }
+  return static_cast<double>(largest);
 }
 
 double IntersectionModel::mahalanobis2(const VehicleMeasurement& z, const OtherVehicle& v) const {

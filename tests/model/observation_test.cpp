@@ -110,6 +110,37 @@ TEST(Observation, KeyBinsPositionAndSpeed) {
   EXPECT_LE(keys.size(), 8u);
 }
 
+// key_distance (approximate observation matching): the largest difference in cells over the
+// vehicles' x cell, y cell and speed bin; a vehicle present in one key only is incomparable.
+TEST(Observation, KeyDistanceIsTheLargestCellDifference) {
+  const auto paths = testing::crossing_paths();
+  const IntersectionModel model(paths, 0, ModelConfig{});  // 3 m cells, 2 m/s bins
+  Observation a;
+  a.num_others = 2;
+  a.others[0] = {0.25f, -50.25f, 0.0f, 5.1f, 0.0f, 1.0f, true};
+  a.others[1] = {20.5f, 10.5f, 3.1f, 0.0f, 1.0f, 0.0f, true};
+  const ObservationKey ka = model.observation_key(a);
+  EXPECT_EQ(model.key_distance(ka, ka), 0.0);
+  Observation b = a;
+  b.others[0].y_m = -53.25f;  // one y cell (3 m)
+  EXPECT_EQ(model.key_distance(ka, model.observation_key(b)), 1.0);
+  b.others[1].x_m = 11.5f;  // three x cells below, on the other vehicle: the largest counts
+  EXPECT_EQ(model.key_distance(ka, model.observation_key(b)), 3.0);
+  EXPECT_EQ(model.key_distance(model.observation_key(b), ka), 3.0);
+  b = a;
+  b.others[1].vx_mps = 7.1f;  // speed bin 1 -> 3
+  EXPECT_EQ(model.key_distance(ka, model.observation_key(b)), 2.0);
+  b = a;
+  b.others[1].present = false;
+  EXPECT_TRUE(std::isinf(model.key_distance(ka, model.observation_key(b))));
+  Observation fewer = a;
+  fewer.num_others = 1;
+  EXPECT_TRUE(std::isinf(model.key_distance(ka, model.observation_key(fewer))));
+  Observation c = b;  // both without vehicle 1: only vehicle 0's cells count
+  c.others[0].y_m = -53.25f;
+  EXPECT_EQ(model.key_distance(model.observation_key(b), model.observation_key(c)), 1.0);
+}
+
 // The one observation model (observation_model.hpp): z - E[z] under R is χ² with one degree of
 // freedom per measured component, and the noisy heading is a unit vector.
 TEST(ObservationModel, MahalanobisOfNoiseIsChiSquaredAndHeadingIsUnit) {

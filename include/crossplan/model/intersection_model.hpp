@@ -105,6 +105,10 @@ class IntersectionModel {
   int num_actions() const { return static_cast<int>(config_.actions_mps2.size()); }
   pomdp::StepResult<State, Observation> step(const State& s, pomdp::Action a, core::Rng& rng) const;
   ObservationKey observation_key(const Observation& o) const;
+  // Approximate observation matching (pomdp::SolverConfig::match_distance): the largest
+  // difference, over the slots and their grid x cell, grid y cell and speed bin, in cells; 0 for
+  // equal keys; +infinity if the slot counts differ or a vehicle is present in one key only.
+  double key_distance(const ObservationKey& a, const ObservationKey& b) const;
   // The initial belief when the solver has no particles from a Belief: the point mass
   // initial_state() (default: ego at p = 0, v = 0, no others).
   State sample_initial_state(core::Rng& rng) const;

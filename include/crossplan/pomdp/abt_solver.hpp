@@ -16,14 +16,16 @@
 // and one that ends there its leaf value; the max parts are kept exact under undo and redo.
 //
 // advance() makes the child of (action, observation key) the root and discards the rest of the
-// tree (tree reuse). The kept episodes (those through that child) lose their first step; those
-// that had stopped at the horizon are continued one step deeper (re-deciding there with the
-// current statistics), so that kept and new episodes cover the same horizon N from the new root
-// and the reused Q̂ are not biased (README § POMDP solver, "Tree reuse"). The new root's belief
-// is the kept episodes' states there (at most max_node_particles of them, the first ones); if
-// fewer than n_par, it is replenished with at most replenish_attempts attempts: through the
-// model's generate_particle if it has one, else by rejection (draw from the previous root's
-// particles, step with the action, keep the states whose observation key matches).
+// tree (tree reuse); with SolverConfig::match_distance > 0 and no child of that key, the child
+// whose key is nearest (model's key_distance) within that distance (TAPIR's approximate match). The
+// kept episodes (those through that child) lose their first step; those that had stopped at the
+// horizon are continued one step deeper (re-deciding there with the current statistics), so that
+// kept and new episodes cover the same horizon N from the new root and the reused Q̂ are not biased
+// (README § POMDP solver, "Tree reuse"). The new root's belief is the kept episodes' states there
+// (at most max_node_particles of them, the first ones); if fewer than n_par, it is replenished with
+// at most replenish_attempts attempts: through the model's generate_particle if it has one, else by
+// rejection (draw from the previous root's particles, step with the action, keep the states whose
+// observation key matches).
 //
 // revise() is ABT's answer to a model change (revision.hpp): every stored episode with an affected
 // state is undone, cut at its first affected entry, re-simulated from there with the changed
@@ -76,6 +78,10 @@ class AbtSolver {
       throw core::Error("AbtSolver: the model has num_actions() = " + std::to_string(num_actions_) +
                         ", needs >= 1");
     }
+    if (!HasKeyDistance<M> && config_.match_distance > 0.0) {
+      throw core::Error("SolverConfig.match_distance = " + std::to_string(config_.match_distance) +
+                        ": approximate observation matching needs a model with key_distance");
+    }
     untried_.resize(static_cast<std::size_t>(num_actions_));
     reset();
   }
@@ -95,6 +101,7 @@ class AbtSolver {
     tree_.clear(num_actions_, max_backup());
     episodes_.clear();
     root_particles_ = std::move(particles);
+    last_match_ = ObservationMatch{};
   }
 
   // Runs one step's budget of episodes (episodes_per_step and/or deadline_ms; at least one
@@ -171,6 +178,7 @@ class AbtSolver {
   RevisionResult advance_remapped(Action a, Match&& match, MapState&& map_state, MapKey&& map_key,
                                   Change&& change, std::vector<State> particles) {
     check_action(a, "advance_remapped");
+    last_match_ = ObservationMatch{};
     RevisionResult result;
     spare_.clear(num_actions_, max_backup());
     spare_episodes_.clear();
@@ -202,6 +210,8 @@ class AbtSolver {
   void set_root_particles(std::vector<State> particles) { root_particles_ = std::move(particles); }
 
   const std::vector<State>& root_particles() const { return root_particles_; }
+  // How the last advance() found the new root (found = false after reset and advance_remapped).
+  const ObservationMatch& last_match() const { return last_match_; }
   const SolverConfig& config() const { return config_; }
   const M& model() const { return model_; }
   std::size_t tree_size() const { return tree_.size(); }
@@ -331,9 +341,7 @@ class AbtSolver {
   // episodes through it, without their first step, brought to the full horizon (see the top);
   // with `take_particles`, their states at the new root are appended to root_particles_.
   void descend(Action a, const ObservationKey& key, bool take_particles) {
-    const NodeId first = tree_.belief(0).first_action;
-    const NodeId child =
-        first == Tree::kNone ? Tree::kNone : tree_.find_child(first + static_cast<NodeId>(a), key);
+    const NodeId child = matching_child(a, key);
     if (child == Tree::kNone) {
       tree_.clear(num_actions_, max_backup());
       episodes_.clear();
@@ -367,6 +375,48 @@ class AbtSolver {
       }
     }
     episodes_.swap(spare_episodes_);
+  }
+
+  // The child of (root, a) that advance() keeps for `key`, recorded in last_match_: the one with
+  // that key; else, with match_distance > 0, the nearest by the model's key_distance if at most
+  // match_distance away (ties: more visits, then the lower id); kNone if there is none.
+  NodeId matching_child(Action a, const ObservationKey& key) {
+    last_match_ = ObservationMatch{};
+    const NodeId first = tree_.belief(0).first_action;
+    if (first == Tree::kNone) {
+      return Tree::kNone;
+    }
+    const NodeId action_id = first + static_cast<NodeId>(a);
+    NodeId child = tree_.find_child(action_id, key);
+    if (child != Tree::kNone) {
+      last_match_ = ObservationMatch{true, true, 0.0};
+      return child;
+    }
+    if constexpr (HasKeyDistance<M>) {
+      double best = 0.0;
+      for (NodeId c = tree_.action(action_id).first_child;
+           config_.match_distance > 0.0 && c != Tree::kNone; c = tree_.belief(c).next_sibling) {
+        const double d = static_cast<double>(model_.key_distance(key, tree_.key(c)));
+        if (!(d <= config_.match_distance)) {
+          continue;  // too far, or not comparable (infinite or NaN)
+        }
+        if (child == Tree::kNone || d < best || (d == best && nearer_tie(c, child))) {
+          child = c;
+          best = d;
+        }
+      }
+      if (child != Tree::kNone) {
+        last_match_ = ObservationMatch{true, false, best};
+      }
+    }
+    return child;
+  }
+
+  // Of two children at the same key distance, whether `c` is preferred to `other`.
+  bool nearer_tie(NodeId c, NodeId other) const {
+    const std::uint32_t vc = tree_.belief(c).visits;
+    const std::uint32_t vo = tree_.belief(other).visits;
+    return vc > vo || (vc == vo && c < other);
   }
 
   bool legal(const State& s, Action a) const {
@@ -731,6 +781,7 @@ class AbtSolver {
   std::vector<std::pair<NodeId, NodeId>> copy_queue_;
   std::vector<NodeId> node_map_;
   std::vector<char> affected_;  // advance_remapped: per kept episode, re-simulate it
+  ObservationMatch last_match_;
 };
 
 }  // namespace crossplan::pomdp

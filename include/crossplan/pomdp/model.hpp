@@ -21,6 +21,13 @@
 //   std::optional<State> generate_particle(Action, const Observation&, core::Rng&) const;
 //                                                    [none] a state consistent with a real
 //                                                    observation, for replenishing a belief
+//   double key_distance(const ObservationKey&, const ObservationKey&) const;
+//                                                    [keys match only when equal] how far apart
+//                                                    two keys are in the key's own units (>= 0,
+//                                                    0 for equal keys, +infinity for keys that
+//                                                    cannot stand for each other): approximate
+//                                                    observation matching at advance()
+//                                                    (SolverConfig::match_distance)
 
 #include <concepts>
 #include <cstddef>
@@ -68,6 +75,11 @@ template <class M>
 concept HasParticleGenerator = requires(const M& m, Action a, const typename M::Observation& o,
                                         core::Rng& rng) {
   { m.generate_particle(a, o, rng) } -> std::same_as<std::optional<typename M::State>>;
+};
+
+template <class M>
+concept HasKeyDistance = requires(const M& m, const typename M::ObservationKey& k) {
+  { m.key_distance(k, k) } -> std::convertible_to<double>;
 };
 
 }  // namespace crossplan::pomdp

@@ -34,6 +34,13 @@ enum class BeliefStatus {
                  // caller supplies particles (set_root_particles or reset)
 };
 
+// How the last advance() found the new root among the children of (root, a).
+struct ObservationMatch {
+  bool found = false;     // a child was kept (else the tree restarted empty)
+  bool exact = false;     // it has the observation's key
+  double distance = 0.0;  // its key's distance from the observation's (0 if exact)
+};
+
 inline const char* to_string(BeliefStatus status) {
   switch (status) {
     case BeliefStatus::kOk:

@@ -36,6 +36,11 @@ struct SolverConfig {
   // States kept per non-root belief node (the first ones to arrive: an unbiased sample of the
   // node's belief); 0 = keep all. Bounds memory and the copy on advance().
   int max_node_particles = 0;
+  // Approximate observation matching at advance() (TAPIR's nearest observation within a
+  // threshold): if no child of (root, a) has the observation's key, the child whose key is
+  // nearest by the model's key_distance (model.hpp), if at most this far, becomes the root; 0 =
+  // exact matching only. Needs a model with key_distance when > 0.
+  double match_distance = 0.0;
   EpisodeMode mode = EpisodeMode::kFullDepth;
   ValueBackup backup = ValueBackup::kMean;
   std::uint64_t seed = 0;  // the solver's own Rng stream
@@ -92,6 +97,9 @@ inline void validate(const SolverConfig& config) {
   }
   if (config.max_node_particles < 0) {
     bad("max_node_particles", std::to_string(config.max_node_particles), "must be >= 0");
+  }
+  if (!std::isfinite(config.match_distance) || config.match_distance < 0.0) {
+    bad("match_distance", std::to_string(config.match_distance), "must be finite and >= 0");
   }
   if (config.mode != EpisodeMode::kFullDepth && config.mode != EpisodeMode::kNodeExpansion) {
     bad("mode", std::to_string(static_cast<int>(config.mode)), "unknown episode mode");
