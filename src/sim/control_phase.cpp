@@ -172,6 +172,7 @@ class ControlLoop {
     result_.plan_ms.push_back(decision.plan_ms);
     result_.tree_resets += decision.tree_reset ? 1 : 0;
     result_.tree_empty_starts += decision.tree_empty_start ? 1 : 0;
+    result_.tree_approximate_matches += decision.tree_approximate_match ? 1 : 0;
     if (in_.options.on_step) {
       in_.options.on_step({t_k - t_start_, ego_p_, ego_k.speed_mps, decision.accel_mps2,
                            decision.plan_ms,

@@ -49,6 +49,7 @@ struct ControlResult {
   std::vector<double> plan_ms;        // per decision
   int tree_resets = 0;                // decisions planned from an empty ABT tree
   int tree_empty_starts = 0;          // of those: reused trees that kept no stored episode
+  int tree_approximate_matches = 0;   // trees advanced to the nearest child (planner.match_cells)
   SafetyMetrics safety;
   int sumo_collisions = 0;  // distinct SUMO collision pairs involving the ego
   bool crashed = false;     // our box check

@@ -24,6 +24,7 @@ Decision Controller::decide(double ego_p_m, double ego_v_mps,
   decision.value = chosen.value;
   decision.tree_reset = chosen.tree_reset;
   decision.tree_empty_start = chosen.tree_empty_start;
+  decision.tree_approximate_match = chosen.tree_approximate_match;
   decision.plan_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   decision.tracked = static_cast<int>(belief_.tracked_ids().size());

@@ -46,6 +46,7 @@ constexpr DoubleKey kDoubleKeys[] = {
     {"discount", &PlannerConfig::discount, kMinDiscount, 1.0},
     {"deadline_ms", &PlannerConfig::deadline_ms, 0.0, kMaxDeadlineMs},
     {"critical_gap_s", &PlannerConfig::critical_gap_s, 0.0, kMaxCriticalGapS},
+    {"match_cells", &PlannerConfig::match_cells, 0.0, kMaxMatchCells},
 };
 constexpr IntKey kIntKeys[] = {
     {"horizon", &PlannerConfig::horizon, 1, kMaxHorizon},
@@ -100,7 +101,7 @@ void apply_planner_setting(PlannerConfig& target, const std::string& key,
   } else {
     throw core::Error("unknown setting '" + what +
                       "' (planner keys: dt_s, horizon, episodes, particles, ucb_c, discount, "
-                      "seed, kind, deadline_ms, backup, reuse, critical_gap_s)");
+                      "seed, kind, deadline_ms, backup, reuse, match_cells, critical_gap_s)");
   }
   validate(config, 0.0);
   target = config;
@@ -147,6 +148,7 @@ std::vector<std::pair<std::string, std::string>> settings_of(const PlannerConfig
       {"planner.critical_gap_s", format_double(config.critical_gap_s)},
       {"planner.backup", pomdp::to_string(config.backup)},
       {"planner.reuse", to_string(config.reuse)},
+      {"planner.match_cells", format_double(config.match_cells)},
   };
   if (config.seed) {
     out.emplace_back("planner.seed", std::to_string(*config.seed));

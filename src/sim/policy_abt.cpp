@@ -20,6 +20,7 @@ pomdp::SolverConfig solver_config(const PlannerConfig& planner, std::uint64_t se
   config.discount = planner.discount;
   config.particles = planner.particles;
   config.backup = planner.backup;
+  config.match_distance = planner.match_cells;
   config.seed = seed;
   return config;
 }
@@ -39,6 +40,7 @@ class AbtPolicy final : public Policy {
     const TreeStep step = advance_tree(solver_, reuse_, last_action_, last_tracked_, belief);
     decision.tree_reset = step.reset || step.empty_start;
     decision.tree_empty_start = step.empty_start;
+    decision.tree_approximate_match = step.approximate_match;
     const pomdp::PlanResult plan = solver_.plan();
     decision.action = plan.action;
     decision.accel_mps2 = model_.action_accel_mps2(plan.action);

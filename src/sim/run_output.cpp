@@ -70,6 +70,7 @@ nlohmann::ordered_json to_json(const RunSummary& s) {
   j["planning_steps"] = s.planning_steps;
   j["tree_resets"] = s.tree_resets;
   j["tree_empty_starts"] = s.tree_empty_starts;
+  j["tree_approximate_matches"] = s.tree_approximate_matches;
   j["planning_ms_median"] = s.planning_ms_median;
   j["planning_ms_p95"] = s.planning_ms_p95;
   j["planning_ms_max"] = s.planning_ms_max;

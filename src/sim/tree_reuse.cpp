@@ -39,6 +39,7 @@ TreeStep advance_tree(Solver& solver, TreeReuse reuse, std::optional<pomdp::Acti
     step.reset = true;
   } else if (belief.tracked_ids() == last_tracked) {
     solver.advance(*last_action, belief.observation(), belief.particles());
+    step.approximate_match = solver.last_match().found && !solver.last_match().exact;
     if (reuse == TreeReuse::kRevise) {
       const model::ImpossiblePaths impossible(solver.root_particles());
       step.episodes_deleted =

@@ -21,6 +21,7 @@ TEST(PlannerConfig, DefaultsAreTable1) {
   EXPECT_DOUBLE_EQ(config.dt_s, 0.5);
   EXPECT_EQ(config.kind, "abt");
   EXPECT_DOUBLE_EQ(config.critical_gap_s, 4.0);
+  EXPECT_DOUBLE_EQ(config.match_cells, 2.0);  // not Table 1: chosen by measurement
   EXPECT_NO_THROW(validate(config, 0.1));
 }
 
@@ -38,6 +39,7 @@ TEST(PlannerConfig, AppliesEveryKey) {
   apply_planner_setting(config, "critical_gap_s", "3.5");
   apply_planner_setting(config, "backup", "max");
   apply_planner_setting(config, "reuse", "rebuild");
+  apply_planner_setting(config, "match_cells", "1.5");
   EXPECT_DOUBLE_EQ(config.dt_s, 0.25);
   EXPECT_EQ(config.horizon, 7);
   EXPECT_EQ(config.episodes, 10000);
@@ -51,6 +53,7 @@ TEST(PlannerConfig, AppliesEveryKey) {
   EXPECT_DOUBLE_EQ(config.critical_gap_s, 3.5);
   EXPECT_EQ(config.backup, pomdp::ValueBackup::kMax);
   EXPECT_EQ(config.reuse, TreeReuse::kRebuild);
+  EXPECT_DOUBLE_EQ(config.match_cells, 1.5);
 }
 
 TEST(PlannerConfig, SettingsRoundTrip) {
@@ -60,6 +63,7 @@ TEST(PlannerConfig, SettingsRoundTrip) {
   apply_planner_setting(config, "kind", "constant");
   apply_planner_setting(config, "backup", "max");
   apply_planner_setting(config, "reuse", "rebuild");
+  apply_planner_setting(config, "match_cells", "2");
   PlannerConfig copy;
   for (const auto& [key, value] : settings_of(config)) {
     ASSERT_EQ(key.rfind("planner.", 0), 0u) << key;
@@ -112,7 +116,8 @@ TEST(PlannerConfig, MalformedAndImpossibleValuesAreNamed) {
                                                         {"reuse", "reset"},
                                                         {"seed", "-3"},
                                                         {"deadline_ms", "nan"},
-                                                        {"critical_gap_s", "-1"}}) {
+                                                        {"critical_gap_s", "-1"},
+                                                        {"match_cells", "-1"}}) {
     const std::string message = thrown_message([&] { apply_planner_setting(config, key, value); });
     EXPECT_NE(message.find("planner." + key), std::string::npos) << key << "=" << value;
   }
@@ -131,7 +136,8 @@ TEST(PlannerConfig, ValuesAreBounded) {
                                                         {"horizon", "1000"},
                                                         {"ucb_c", "1e300"},
                                                         {"deadline_ms", "1e300"},
-                                                        {"critical_gap_s", "61"}}) {
+                                                        {"critical_gap_s", "61"},
+                                                        {"match_cells", "4096"}}) {
     const std::string message = thrown_message([&] { apply_planner_setting(config, key, value); });
     EXPECT_NE(message.find("planner." + key + ": must be in ["), std::string::npos)
         << key << "=" << value << ": " << message;

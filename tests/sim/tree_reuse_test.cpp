@@ -18,8 +18,9 @@ using Solver = pomdp::AbtSolver<model::IntersectionModel>;
 
 using Fixture = testing::RoundaboutFixture;
 
-PlannerConfig small_planner(TreeReuse reuse) {
+PlannerConfig small_planner(TreeReuse reuse, double match_cells = 0.0) {
   PlannerConfig planner;
+  planner.match_cells = match_cells;
   planner.episodes = 400;
   planner.particles = 60;
   planner.reuse = reuse;
@@ -48,9 +49,9 @@ struct Loop {
   core::Rng rng{3};
   std::optional<pomdp::Action> last_action;
   std::vector<std::string> last_tracked;
-  Loop(const Fixture& fixture, TreeReuse reuse)
+  Loop(const Fixture& fixture, TreeReuse reuse, double match_cells = 0.0)
       : f(fixture),
-        planner(small_planner(reuse)),
+        planner(small_planner(reuse, match_cells)),
         belief(fixture.model, planner.particles),
         solver(fixture.model, solver_config(planner, 7)) {}
   TreeStep period(double ego_p, const std::vector<model::VehicleMeasurement>& z) {
@@ -137,6 +138,40 @@ TEST(TreeReuse, AnObservationNoChildPredictedIsAnEmptyStartNotASilentReuse) {
   EXPECT_FALSE(jumped.reset);
   EXPECT_EQ(root_episodes(twin.solver), 0u);
   EXPECT_TRUE(jumped.empty_start);
+  EXPECT_FALSE(jumped.approximate_match);
+}
+
+// planner.match_cells: the same jump (30 m, 10 cells) is within 20 cells of the children the
+// tree predicted, so the nearest one becomes the root with its episodes instead of nothing.
+TEST(TreeReuse, WithMatchCellsAnUnpredictedObservationKeepsTheNearestChild) {
+  const Fixture f = Fixture::make();
+  const std::size_t k = f.other_path();
+  for (const double cells : {20.0, 2.0}) {
+    Loop twin(f, TreeReuse::kRevise, cells);
+    twin.period(10.0, {f.on_path("a", k, 20.0, 6.0)});
+    const std::optional<pomdp::Action> applied = twin.last_action;
+    twin.belief.update(14.0, 8.0, f.model.action_accel_mps2(*applied),
+                       {f.on_path("a", k, 53.0, 6.0)}, twin.rng);
+    ASSERT_FALSE(twin.solver.child_statistics(*applied, twin.belief.observation()).has_value());
+    const TreeStep step =
+        advance_tree(twin.solver, TreeReuse::kRevise, applied, {"a"}, twin.belief);
+    EXPECT_FALSE(step.reset);
+    if (cells == 2.0) {  // beyond 2 cells of every child: an empty start as with exact matching
+      EXPECT_TRUE(step.empty_start);
+      EXPECT_FALSE(step.approximate_match);
+      continue;
+    }
+    EXPECT_TRUE(step.approximate_match);
+    EXPECT_FALSE(step.empty_start);
+    EXPECT_GT(root_episodes(twin.solver), 0u);
+    EXPECT_GT(twin.solver.last_match().distance, 2.0);
+    EXPECT_LE(twin.solver.last_match().distance, 20.0);
+    // The root belief is the filter's posterior; the kept episodes' statistics are consistent.
+    EXPECT_EQ(twin.solver.root_particles().size(), twin.belief.particles().size());
+    expect_statistics_match_episodes(twin.solver, twin.planner.discount);
+    twin.solver.plan();
+    expect_statistics_match_episodes(twin.solver, twin.planner.discount);
+  }
 }
 
 TEST(TreeReuse, ARevisionThatKeepsNoEpisodeIsAnEmptyStart) {

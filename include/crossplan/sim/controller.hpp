@@ -30,7 +30,9 @@ struct Decision {
   double value = 0.0;        // Q̂ of the chosen action (0 for baselines)
   bool tree_reset = false;   // ABT planned from an empty tree this period (new or nothing kept)
   bool tree_empty_start = false;  // of those: the tree was reused but kept no stored episode
-  int tracked = 0;                // vehicles the belief tracks after this period's update
+  bool tree_approximate_match =
+      false;        // the tree was advanced to the nearest child, not an equal key
+  int tracked = 0;  // vehicles the belief tracks after this period's update
 };
 
 class Controller {

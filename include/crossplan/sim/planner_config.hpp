@@ -30,6 +30,7 @@ inline constexpr double kMaxUcbC = 1e9;              // 50000x Table 1
 inline constexpr double kMinDiscount = 0.01;         // γ; (0, 1] in the theory
 inline constexpr double kMaxDeadlineMs = 3600000.0;  // one hour per decision
 inline constexpr double kMaxCriticalGapS = 60.0;     // a gap of a minute is no gap acceptance
+inline constexpr double kMaxMatchCells = 4095.0;     // the observation key's grid (12 bits)
 
 struct PlannerConfig {
   double dt_s = 0.5;                  // planning period Δt (s); a multiple of the SUMO step
@@ -44,6 +45,11 @@ struct PlannerConfig {
   double deadline_ms = 0.0;  // wall-time budget per planning step; 0 = episodes only
   pomdp::ValueBackup backup = pomdp::ValueBackup::kMean;  // Q̂: mean (the paper's) or max
   TreeReuse reuse = TreeReuse::kRevise;
+  // Approximate observation matching at the tree step (pomdp::SolverConfig::match_distance): if
+  // no child of the applied action has the observation's key, the nearest child at most this many
+  // key cells (grid cells, speed bins; IntersectionModel::key_distance) away is kept; 0 = exact.
+  // 2 by measurement (README § The ABT solver, docs/results.md § 6).
+  double match_cells = 2.0;
   // gap: a priority vehicle closer than this (s at its speed) to the ego's yield zones blocks it
   double critical_gap_s = 4.0;
 };

@@ -40,6 +40,8 @@ struct PolicyDecision {
   double value = 0.0;       // Q̂ of the chosen action (0 for baselines)
   bool tree_reset = false;  // ABT planned from an empty tree this period (new or nothing kept)
   bool tree_empty_start = false;  // of those: the tree was reused but kept no stored episode
+  bool tree_approximate_match =
+      false;  // the tree was advanced to the nearest child, not an equal key
 };
 
 class Policy {

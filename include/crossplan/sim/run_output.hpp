@@ -55,7 +55,8 @@ struct RunSummary {
   double min_ego_speed_mps = 0.0;
   int planning_steps = 0;
   int tree_resets = 0;  // planning steps that started from an empty ABT tree (new or nothing kept)
-  int tree_empty_starts = 0;  // of those: the tree was reused but kept no stored episode
+  int tree_empty_starts = 0;         // of those: the tree was reused but kept no stored episode
+  int tree_approximate_matches = 0;  // trees advanced to the nearest child (planner.match_cells)
   double planning_ms_median = 0.0;
   double planning_ms_p95 = 0.0;
   double planning_ms_max = 0.0;

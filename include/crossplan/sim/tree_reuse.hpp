@@ -28,10 +28,11 @@
 namespace crossplan::sim {
 
 struct TreeStep {
-  bool reset = false;             // a new tree (counted in tree_resets)
-  bool empty_start = false;       // reuse tried, but the new root holds no stored episode
-  bool revised = false;           // advance_remapped across a tracked-set change
-  std::size_t episodes_kept = 0;  // stored episodes through the new root (kept or deleted)
+  bool reset = false;              // a new tree (counted in tree_resets)
+  bool empty_start = false;        // reuse tried, but the new root holds no stored episode
+  bool approximate_match = false;  // advanced to the nearest child (no child had the key)
+  bool revised = false;            // advance_remapped across a tracked-set change
+  std::size_t episodes_kept = 0;   // stored episodes through the new root (kept or deleted)
   std::size_t episodes_revised = 0;
   std::size_t episodes_deleted = 0;
 };

@@ -171,6 +171,7 @@ const std::vector<std::string>& issue_summary_keys() {
                                                 "planning_steps",
                                                 "tree_resets",
                                                 "tree_empty_starts",
+                                                "tree_approximate_matches",
                                                 "planning_ms_median",
                                                 "planning_ms_p95",
                                                 "planning_ms_max",
