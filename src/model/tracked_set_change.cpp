@@ -48,14 +48,14 @@ TrackedSetChange::TrackedSetChange(const std::vector<std::string>& before,
   }
 }
 
-ObservationKey TrackedSetChange::kept_part(const ObservationKey& now) const {
-  ObservationKey key = now;
-  for (std::size_t k = 0; k < old_slot_.size() && k < key.cells.size(); ++k) {
-    if (old_slot_[k] < 0) {
-      key.cells[k] = 0u;
+bool TrackedSetChange::matches(const ObservationKey& old_key, const ObservationKey& now) const {
+  for (std::size_t k = 0; k < old_slot_.size(); ++k) {
+    if (old_slot_[k] >= 0 &&
+        old_key.cells[static_cast<std::size_t>(old_slot_[k])] != now.cells[k]) {
+      return false;
     }
   }
-  return key;
+  return true;
 }
 
 ObservationKey TrackedSetChange::map_key(const ObservationKey& old_key) const {

@@ -12,18 +12,10 @@ TreeStep across_change(Solver& solver, pomdp::Action last_action,
                        const std::vector<std::string>& last_tracked, const model::Belief& belief) {
   const model::TrackedSetChange change(last_tracked, belief.tracked_ids());
   std::vector<model::State> posterior = belief.particles();
-  // The children kept: those equal to the observation on the kept vehicles; if there is none,
-  // those nearest to it there, if within match_distance (approximate matching, as advance).
-  const model::ObservationKey now =
-      change.kept_part(solver.model().observation_key(belief.observation()));
-  const auto distance = [&](const model::ObservationKey& key) {
-    return solver.model().key_distance(change.map_key(key), now);
-  };
-  const double nearest = solver.nearest_child_distance(last_action, distance);
-  const double within = nearest <= solver.config().match_distance ? nearest : -1.0;
+  const model::ObservationKey now = solver.model().observation_key(belief.observation());
   std::size_t donor = 0;  // new vehicles' slots: the posterior's particles in turn
   const pomdp::RevisionResult r = solver.advance_remapped(
-      last_action, [&](const model::ObservationKey& key) { return distance(key) <= within; },
+      last_action, [&](const model::ObservationKey& key) { return change.matches(key, now); },
       [&](const model::State& s) {
         return change.map_state(s, posterior[donor++ % posterior.size()]);
       },
@@ -31,7 +23,6 @@ TreeStep across_change(Solver& solver, pomdp::Action last_action,
       [&](const model::State& s) { return change.change(s); }, posterior);
   TreeStep step;
   step.revised = true;
-  step.approximate_match = within > 0.0;
   step.episodes_kept = r.episodes_checked;
   step.episodes_revised = r.episodes_revised;
   step.episodes_deleted = r.episodes_deleted;

@@ -200,41 +200,6 @@ TEST(TreeReuse, ARevisionThatKeepsNoEpisodeIsAnEmptyStart) {
   }
 }
 
-// The same across a tracked-set change: with planner.match_cells = 20 the children nearest to
-// a's jumped observation (10 cells) are kept and revised; with 2 nothing is, as exact matching.
-TEST(TreeReuse, WithMatchCellsATrackedSetChangeKeepsTheNearestChildren) {
-  const Fixture f = Fixture::make();
-  const std::size_t k = f.other_path();
-  for (const double cells : {20.0, 2.0}) {
-    Loop loop(f, TreeReuse::kRevise, cells);
-    loop.period(10.0, {f.on_path("a", k, 20.0, 6.0)});
-    loop.period(14.0, {f.on_path("a", k, 23.0, 6.0)});
-    const std::optional<pomdp::Action> applied = loop.last_action;
-    const std::vector<std::string> before = loop.last_tracked;
-    loop.belief.update(18.0, 8.0, f.model.action_accel_mps2(*applied),
-                       {f.on_path("a", k, 56.0, 6.0), f.on_path("b", k, 5.0, 6.0)}, loop.rng);
-    ASSERT_EQ(loop.belief.tracked_ids().size(), 2u);
-    const TreeStep step =
-        advance_tree(loop.solver, TreeReuse::kRevise, applied, before, loop.belief);
-    EXPECT_TRUE(step.revised);
-    EXPECT_FALSE(step.reset);
-    if (cells == 2.0) {
-      EXPECT_TRUE(step.empty_start);
-      EXPECT_FALSE(step.approximate_match);
-      EXPECT_EQ(root_episodes(loop.solver), 0u);
-      continue;
-    }
-    EXPECT_TRUE(step.approximate_match);
-    EXPECT_FALSE(step.empty_start);
-    EXPECT_GT(root_episodes(loop.solver), 0u);
-    EXPECT_GT(step.episodes_revised, 0u);  // b is new: every kept episode re-simulated
-    expect_layout(loop.solver, 2);
-    expect_statistics_match_episodes(loop.solver, loop.planner.discount);
-    loop.solver.plan();
-    expect_statistics_match_episodes(loop.solver, loop.planner.discount);
-  }
-}
-
 TEST(TreeReuse, RebuildResetsOnEveryTrackedSetChange) {
   const Fixture f = Fixture::make();
   const std::size_t k = f.other_path();

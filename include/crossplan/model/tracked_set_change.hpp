@@ -32,10 +32,8 @@ class TrackedSetChange {
   // Per new slot: its old slot, or -1 for a new vehicle.
   const std::vector<int>& old_slots() const { return old_slot_; }
 
-  // The new observation's key `now` with the new vehicles' slots emptied (cell 0): an old edge
-  // key agrees with the observation on the kept vehicles iff map_key(old) == kept_part(now), and
-  // IntersectionModel::key_distance of the two is how far apart they are there.
-  ObservationKey kept_part(const ObservationKey& now) const;
+  // Whether an old edge key agrees with the new observation's key `now` on the kept vehicles.
+  bool matches(const ObservationKey& old_key, const ObservationKey& now) const;
   // An old key in the new layout (a new vehicle's cell 0: its steps are re-simulated anyway).
   ObservationKey map_key(const ObservationKey& old_key) const;
   // An old state in the new layout; new vehicles' slots are copied from `donor` (new layout).

@@ -206,23 +206,6 @@ class AbtSolver {
     return result;
   }
 
-  // The smallest distance(key) over the keys of the children of (root, a); +infinity if there
-  // is none (e.g. to choose advance_remapped's match with approximate matching).
-  template <class Distance>
-  double nearest_child_distance(Action a, Distance&& distance) const {
-    check_action(a, "nearest_child_distance");
-    double nearest = std::numeric_limits<double>::infinity();
-    const NodeId first = tree_.belief(0).first_action;
-    if (first == Tree::kNone) {
-      return nearest;
-    }
-    for (NodeId c = tree_.action(first + static_cast<NodeId>(a)).first_child; c != Tree::kNone;
-         c = tree_.belief(c).next_sibling) {
-      nearest = std::min(nearest, static_cast<double>(distance(tree_.key(c))));
-    }
-    return nearest;
-  }
-
   // Replaces the root belief (e.g. by a particle filter's posterior); the tree is kept.
   void set_root_particles(std::vector<State> particles) { root_particles_ = std::move(particles); }
 
