@@ -78,12 +78,8 @@ bool IntersectionModel::gap_accepted(const State& s, const Zone& zone, double eg
   // When the ego's rear leaves the zone: accelerating at a_max from (p, v) up to v_lim.
   const double a = std::max(strongest_accel_mps2_, 1e-3);
   const double v_top = std::max(ego_v_mps, ego_v_lim_mps_);
-  const double d = zone.to_m + 0.5 * config_.ego_length_m - ego_p_m;
-  const double d_accel = (v_top * v_top - ego_v_mps * ego_v_mps) / (2.0 * a);
-  const double clear_s = d <= 0.0 ? 0.0
-                         : d <= d_accel
-                             ? (std::sqrt(ego_v_mps * ego_v_mps + 2.0 * a * d) - ego_v_mps) / a
-                             : (v_top - ego_v_mps) / a + (d - d_accel) / v_top;
+  const double clear_s =
+      time_to_cover_s(zone.to_m + 0.5 * config_.ego_length_m - ego_p_m, ego_v_mps, a, v_top);
   // The foes' times are counted from s, the ego's from one step later.
   const double needed_s = config_.dt_s + clear_s + config_.commit_gap_s;
   for (int i = 0; i < s.num_others; ++i) {

@@ -193,12 +193,12 @@ IntersectionModel::IntersectionModel(const road::PathSet& paths, int ego_path, M
         c.priority == road::Priority::kB ? priority_margin(c.b, c.b_from_m) : 0.0;
     const double a_margin =
         c.priority == road::Priority::kA ? priority_margin(c.a, c.a_from_m) : 0.0;
-    buckets[static_cast<std::size_t>(c.a * m + c.b)].push_back({c.kind, c.a_from_m, c.a_to_m,
-                                                                c.b_from_m, c.b_to_m, b_margin,
-                                                                c.priority == road::Priority::kA});
-    buckets[static_cast<std::size_t>(c.b * m + c.a)].push_back({c.kind, c.b_from_m, c.b_to_m,
-                                                                c.a_from_m, c.a_to_m, a_margin,
-                                                                c.priority == road::Priority::kB});
+    const bool a_first = c.priority == road::Priority::kA;
+    const bool b_first = c.priority == road::Priority::kB;
+    buckets[static_cast<std::size_t>(c.a * m + c.b)].push_back(
+        {c.kind, c.a_from_m, c.a_to_m, c.b_from_m, c.b_to_m, b_margin, a_first, b_first});
+    buckets[static_cast<std::size_t>(c.b * m + c.a)].push_back(
+        {c.kind, c.b_from_m, c.b_to_m, c.a_from_m, c.a_to_m, a_margin, b_first, a_first});
   }
   relation_spans_.resize(buckets.size());
   for (std::size_t i = 0; i < buckets.size(); ++i) {
@@ -251,6 +251,13 @@ IntersectionModel::Lead IntersectionModel::find_lead(const Body* bodies, int cou
     }
   };
   const bool ignore_ego_in_crossings = config_.priority_ignores_ego == 1;
+  const bool yield_to_approaching = !following_only && config_.others_yield_to_approaching == 1;
+  // A priority vehicle approaching the zone of r, not yet within its margin, that `me` waits for.
+  const auto approaching_first = [&](const Body& o, const Relation& r) {
+    return yield_to_approaching && r.other_priority && front_m < r.own_from_m &&
+           o.p_m + o.half_length_m < r.other_from_m - r.other_margin_m &&
+           waits_for_approaching(me, o, r);
+  };
   for (int j = 0; j < count; ++j) {
     const Body& o = bodies[j];
     if (j == self || o.path < 0) {
@@ -291,6 +298,8 @@ IntersectionModel::Lead IntersectionModel::find_lead(const Body* bodies, int cou
               o.p_m + o.half_length_m >= r->other_from_m - r->other_margin_m &&
               o.p_m - o.half_length_m <= r->other_to_m) {
             consider(r->own_from_m - front_m, 0.0, who, true);
+          } else if (approaching_first(o, *r)) {
+            consider(r->own_from_m - front_m, 0.0, who, true);
           }
           break;
         }
@@ -302,6 +311,8 @@ IntersectionModel::Lead IntersectionModel::find_lead(const Body* bodies, int cou
               o.p_m + o.half_length_m >= r->other_from_m - r->other_margin_m &&
               o.p_m - o.half_length_m <= r->other_to_m) {
             consider(r->own_from_m - front_m, 0.0, who, true);
+          } else if (approaching_first(o, *r)) {
+            consider(r->own_from_m - front_m, 0.0, who, true);
           }
           break;
         }
@@ -309,6 +320,22 @@ IntersectionModel::Lead IntersectionModel::find_lead(const Body* bodies, int cou
     }
   }
   return best;
+}
+
+bool IntersectionModel::waits_for_approaching(const Body& me, const Body& o,
+                                              const Relation& r) const {
+  const double to_zone_m = r.own_from_m - (me.p_m + me.half_length_m);
+  if (me.v_mps * me.v_mps > 2.0 * std::abs(config_.others_a_min_mps2) * to_zone_m) {
+    return false;  // it cannot stop before the zone comfortably any more: it goes
+  }
+  const double a = config_.others_a_max_mps2;
+  const double arrival_s = time_to_cover_s(r.other_from_m - (o.p_m + o.half_length_m), o.v_mps, a,
+                                           std::max(o.v_mps, others_v_des(o.path, o.p_m)));
+  // Cleared: its rear past the crossing, or past the merge start (then it leads on the lane).
+  const double clear_to_m = r.kind == road::ConflictKind::kCross ? r.own_to_m : r.own_from_m;
+  const double clear_s = time_to_cover_s(clear_to_m - (me.p_m - me.half_length_m), me.v_mps, a,
+                                         std::max(me.v_mps, others_v_des(me.path, me.p_m)));
+  return arrival_s < clear_s + config_.others_yield_gap_s;
 }
 
 namespace {
@@ -422,7 +449,10 @@ State IntersectionModel::propagate(const State& s, double ego_accel_mps2, core::
                                lead.gap_m, lead.v_mps, idm_, idm_inv_two_sqrt_ab_);
     accel[i] = std::max(config_.others_a_max_mps2 * rho, -config_.others_emergency_decel_mps2);
     if (lead.vehicle == kEgo && !lead.yielding) {
-      const double excess = -accel[i] + config_.others_a_min_mps2;  // beyond |a_min|
+      // The deceleration it can apply: a standing car's IDM may ask for -9 m/s² behind an ego
+      // passing close ahead, but it only stays where it is (an entry car waiting at a merge).
+      const double decel = std::min(-accel[i], bodies[i].v_mps / config_.dt_s);
+      const double excess = decel + config_.others_a_min_mps2;  // beyond |a_min|
       if (excess > 0.0) {
         courtesy += excess * excess;
       }

@@ -100,7 +100,11 @@ TEST(LeadSearch, PriorityVehicleJustBeforeTheZoneIsWaitedFor) {
   s.ego_p_m = 94.4;  // front at 96.9: 1.5 m before the zone, standing
   s.num_others = 1;
   s.others[0] = other(0, 80.0, 5.0);  // on the yielding path, front at 82.5
-  const IntersectionModel with_margin(testing::crossing_paths(), 1, quiet_config());
+  // The margin alone, without the gap acceptance towards an approaching priority vehicle
+  // (ring_standoff_test.cpp), which would also wait for this standing ego.
+  ModelConfig margin_only = quiet_config();
+  margin_only.others_yield_to_approaching = 0;
+  const IntersectionModel with_margin(testing::crossing_paths(), 1, margin_only);
   const auto lead = with_margin.find_lead(s, 0);
   EXPECT_EQ(lead.vehicle, IntersectionModel::kEgo);
   EXPECT_NEAR(lead.gap_m, 98.4 - 82.5, 1e-12);
@@ -108,7 +112,7 @@ TEST(LeadSearch, PriorityVehicleJustBeforeTheZoneIsWaitedFor) {
   s.ego_p_m = 92.8;  // front 3.1 m before the zone: beyond the 3 m margin
   EXPECT_EQ(with_margin.find_lead(s, 0).vehicle, IntersectionModel::kNone);
   // Margin 0: the DESIGN's pure occupancy rule.
-  ModelConfig pure = quiet_config();
+  ModelConfig pure = margin_only;
   pure.priority_margin_m = 0.0;
   const IntersectionModel occupancy(testing::crossing_paths(), 1, pure);
   s.ego_p_m = 94.4;

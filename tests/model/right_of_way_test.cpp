@@ -87,7 +87,8 @@ TEST(Courtesy, FollowerForcedToBrakeHardCostsReward) {
 // SUMO's drivers wait for a foe already on the junction: with the priority path's lanes known
 // (path 1 "S>N" enters junction C at 92 m, 6.4 m before the lanes overlap at 98.4 m), a yielding
 // vehicle waits for a priority ego standing with its front 1 m into the junction, beyond
-// priority_margin_m (3 m) before the zone.
+// priority_margin_m (3 m) before the zone. (Without the gap acceptance towards an approaching
+// priority vehicle, others_yield_to_approaching, which would wait for this ego anyway.)
 TEST(RightOfWay, YieldingVehicleWaitsForAPriorityEgoOnTheJunction) {
   road::PathSet paths = testing::crossing_paths();
   paths.paths[1].lanes = {"S_0", ":C_1_0", "N_0"};
@@ -95,7 +96,9 @@ TEST(RightOfWay, YieldingVehicleWaitsForAPriorityEgoOnTheJunction) {
   State s = ego_in_the_crossing(0);
   s.ego_p_m = 92.0 + 1.0 - 2.5;
   s.ego_v_mps = 0.0;
-  ModelConfig config = quiet();
+  ModelConfig base = quiet();
+  base.others_yield_to_approaching = 0;
+  ModelConfig config = base;
   config.priority_occupies_junction = 1;
   const IntersectionModel model(paths, 1, config);
   const auto lead = model.find_lead(s, 0);
@@ -106,7 +109,7 @@ TEST(RightOfWay, YieldingVehicleWaitsForAPriorityEgoOnTheJunction) {
   s.ego_p_m = 92.0 - 0.5 - 2.5;
   EXPECT_EQ(model.find_lead(s, 0).vehicle, IntersectionModel::kNone);
   s.ego_p_m = 92.0 + 1.0 - 2.5;
-  EXPECT_EQ(IntersectionModel(paths, 1, quiet()).find_lead(s, 0).vehicle, IntersectionModel::kNone);
+  EXPECT_EQ(IntersectionModel(paths, 1, base).find_lead(s, 0).vehicle, IntersectionModel::kNone);
 }
 
 }  // namespace

@@ -279,9 +279,6 @@ void check(const std::vector<JunctionRun>& runs, const Property& property) {
 // their trajectory.csv and sumo.log show. The same 20 runs with model.commit_to_crossings=1: the
 // same counts (0 crashes, the same 2 e-brake and 4 no-goal runs), and fourway net 1 seed 2 takes
 // 64.6 s (SUMO's driver 23.9 s).
-constexpr const char* kRingStandoff =
-    "ego_stuck/timeout: the ego stands on the ring, 10-11 m (centre to centre) from the first "
-    "car waiting at the next entry, and SUMO's entering cars wait for it (a standoff)";
 const std::vector<KnownFailure>& emergency_brake_failures() {
   static const std::vector<KnownFailure> all = {
       {"fourway", 2, 2,
@@ -292,12 +289,11 @@ const std::vector<KnownFailure>& emergency_brake_failures() {
        "on the ring; the ego entered ahead of it, which braked at 9 m/s2"}};
   return all;
 }
+// The ring standoffs that missed the goal in 4 runs (the ego stood on the ring before an entry
+// whose SUMO cars waited for it) are fixed: ring_standoff_test.cpp.
 const std::vector<KnownFailure>& goal_failures() {
-  static const std::vector<KnownFailure> all = {{"roundabout3", 2, 1, kRingStandoff},
-                                                {"roundabout4", 1, 2, kRingStandoff},
-                                                {"roundabout5", 1, 1, kRingStandoff},
-                                                {"roundabout5", 1, 2, kRingStandoff}};
-  return all;
+  static const std::vector<KnownFailure> none;
+  return none;
 }
 
 // One sweep (a few minutes), every property checked on every run.

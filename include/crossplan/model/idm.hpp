@@ -45,4 +45,9 @@ inline double idm_rho(double v_mps, double v_des_mps, double gap_m, double v_lea
   return 1.0 - free_term - interaction * interaction;
 }
 
+// The time (s) to cover distance_m from v_mps accelerating at accel_mps2 (> 0) up to
+// top_speed_mps (>= v_mps), then at that speed; 0 for distance_m <= 0. Used for the arrival and
+// clearing times of gap acceptance (the ego's and the others').
+double time_to_cover_s(double distance_m, double v_mps, double accel_mps2, double top_speed_mps);
+
 }  // namespace crossplan::model

@@ -15,7 +15,13 @@
 //     the zone start): a standing lead (v = 0) at the zone start. A vehicle whose path has
 //     priority over μ_i in the zone occupies it already when its box is within
 //     priority_margin_m before it (ModelConfig; 0 = occupancy only); the same holds at a kMerge
-//     zone for a priority vehicle within that margin or in the zone but not ahead of i.
+//     zone for a priority vehicle within that margin or in the zone but not ahead of i;
+//   - gap acceptance (ModelConfig::others_yield_to_approaching): at a kCross or kMerge zone where
+//     the other path has priority, a priority vehicle still farther out that would reach the zone
+//     sooner than others_yield_gap_s after i has cleared it (both accelerating at
+//     others_a_max_mps2 from their speeds up to their desired speeds), while i can still stop
+//     before the zone at its comfortable |others_a_min_mps2|: a standing lead at the zone start
+//     (waits_for_approaching; SUMO's drivers at a minor link, jmTimegapMinor).
 // The ego takes part like any other vehicle, so others ignore the ego until its box is inside a
 // zone they are about to enter (they do not yield to an approaching ego), except that where the
 // ego has priority (e.g. it is on a roundabout's ring and they are entering) they also wait for
@@ -27,7 +33,8 @@
 // inactive. The others' IDM desired speed: others_v_des(path, p).
 //
 // Reward of a step (s, a) -> s': reward() = r_vel(v_des(p'_0), v'_0) + r_acc(a) + r_courtesy
-// term (followers of the ego braking beyond |others_a_min|) + r_crash(s'). Crash (the ego's box
+// term (followers of the ego braking beyond |others_a_min|, by the deceleration they can apply
+// within the step: down to a stop, not more) + r_crash(s'). Crash (the ego's box
 // overlaps an active other's, checked crash_checks_per_step times within the step) and goal
 // (at_goal) are terminal.
 //
@@ -273,7 +280,8 @@ class IntersectionModel {
     // How far before other_from_m a vehicle on the other path already counts as occupying the
     // zone for this one: priority_margin_m when the other path has priority here, else 0.
     double other_margin_m = 0.0;
-    bool own_priority = false;  // the own path has priority over the other here
+    bool own_priority = false;    // the own path has priority over the other here
+    bool other_priority = false;  // the other path has priority over the own here
   };
   struct Span {
     std::uint32_t begin = 0;
@@ -289,6 +297,11 @@ class IntersectionModel {
 
   // following_only: only vehicles ahead on the own, shared or merged lanes (no yielding leads).
   Lead find_lead(const Body* bodies, int count, int self, bool following_only = false) const;
+  // Gap acceptance of `me` towards `o`, approaching the zone of r (own = me's path) with priority
+  // and not yet within its margin (ModelConfig::others_yield_to_approaching): true when me, before
+  // the zone and able to stop before it comfortably, would not clear it others_yield_gap_s before
+  // o reaches it.
+  bool waits_for_approaching(const Body& me, const Body& o, const Relation& r) const;
   void integrate(double& p_m, double& v_mps, double accel_mps2) const;
   bool crashed_at(const State& s, double fraction, const State& next) const;
   bool boxes_overlap(const PathPose& a, double a_len, double a_wid, const PathPose& b, double b_len,

@@ -49,6 +49,20 @@ struct ModelConfig {
   // last recorded main had 17/20 (roundabout4 net 1 seed 1 ended ego_stuck in a ring gridlock of
   // SUMO's drivers), not compared on one binary yet.
   int priority_occupies_junction = 0;
+  // Gap acceptance of the others towards an approaching priority vehicle (issue 8 item 8): 1 = a
+  // vehicle before a kCross or kMerge zone where the other path has priority, and able to stop
+  // before it at its comfortable |others_a_min_mps2|, also waits at the zone start for a priority
+  // vehicle not yet within priority_margin_m of it that would reach the zone (accelerating at
+  // others_a_max_mps2 from its speed up to its desired speed) sooner than others_yield_gap_s after
+  // the waiting vehicle has cleared it (rear past the crossing's end, or past a merge's start),
+  // as SUMO's drivers at a minor link do (jmTimegapMinor); the ego counts like any priority
+  // vehicle. 0 = the old rule, only the zone occupancy and priority_margin_m: the model lets an
+  // entering car drive off in front of a ring ego standing 3.2 m before the merge, where SUMO's
+  // car waits for it. Default 0 for now: on the generated junctions (20 runs) 1 gave the same
+  // goals but a crash in roundabout4 net 1 seed 1, where the ring car that hit the entering ego
+  // dropped in and out of the tracked set every other step (belief, not this rule; not fixed yet).
+  int others_yield_to_approaching = 0;
+  double others_yield_gap_s = 1.0;
   // Right of way towards the ego: 1 = a vehicle whose path has priority over the ego's in a
   // kCross zone does not yield to the ego there (it reacts to the ego only as a follower, once
   // the ego is ahead of it on its lane or merged lane); 0 = the old rule, every vehicle waits for

@@ -1,0 +1,187 @@
+// The ring standoff (issue 8 item 8; generated roundabouts 4 net 1 seed 2, 5 net 1 seeds 1-2): the
+// ego on the ring, which has priority, stood 3.2 m before the merge of an entry where a car
+// waited at its stop line, and SUMO's entering cars waited for it for 100 s. Two defects of the
+// model made standing look best:
+// - the entering car yielded only to a priority vehicle inside the merge or within
+//   priority_margin_m (3 m) of it, so the model had it drive off in front of the ego; SUMO's
+//   drivers at a minor link wait for an approaching priority vehicle that would arrive before they
+//   have cleared the conflict plus a time gap (jmTimegapMinor), and so does the model with
+//   ModelConfig::others_yield_to_approaching = 1 (default 0 for now, see model_config.hpp);
+// - driving on past the waiting car made it the ego's follower on the merged lane, and its IDM,
+//   standing just behind the ego's projection, asked for the -9 m/s² floor: the courtesy cost
+//   counted 4.5 m/s² beyond comfort, about 2000 per step, although a standing car cannot brake.
+//   It now counts only the deceleration a vehicle can apply within the step (down to a stop).
+//   This fix alone ends the 3 closed-loop standoffs (the SUMO car waiting in the belief's
+//   particles that stayed is enough).
+#include <gtest/gtest.h>
+
+#include "crossplan/model/belief.hpp"
+#include "crossplan/model/intersection_model.hpp"
+#include "crossplan/pomdp/abt_solver.hpp"
+#include "model/support/synthetic_paths.hpp"
+
+namespace crossplan::model {
+namespace {
+
+// merge_paths with the through road (path 0 "W>E", the ring) having priority over the entry
+// (path 1 "S>E", a right turn on a 10 m radius from 90 m on), and the merge starting where the
+// lanes (3.2 m wide) begin to overlap, as road::find_conflicts puts it: 0.75 rad into the turn,
+// at 97.5 m on path 1, beside x = 2.7 on path 0 (102.7 m).
+road::PathSet ring_entry_paths() {
+  road::PathSet paths = testing::merge_paths();
+  paths.conflicts[0].priority = road::Priority::kA;
+  paths.conflicts[0].a_from_m = 102.7;
+  paths.conflicts[0].b_from_m = 97.5;
+  return paths;
+}
+
+constexpr double kRingMerge_m = 102.7;
+constexpr double kEntryMerge_m = 97.5;
+
+// Noise-free, with the gap acceptance towards approaching priority vehicles.
+ModelConfig quiet() {
+  ModelConfig c;
+  c.sigma_omega_mps2 = 0.0;
+  c.others_yield_to_approaching = 1;
+  return c;
+}
+
+// The closed-loop case: the ego stands with its front 3.2 m before the merge, the entering car
+// stands with its front 2.5 m before it (at its stop line).
+State standoff() {
+  State s;
+  s.ego_p_m = kRingMerge_m - 3.2 - 2.5;
+  s.ego_v_mps = 0.0;
+  s.num_others = 1;
+  s.others[0].path = 1;
+  s.others[0].p_m = kEntryMerge_m - 2.5 - 2.5;
+  s.others[0].v_mps = 0.0;
+  return s;
+}
+
+TEST(RingStandoff, StandingEntryCarBehindThePassingEgoCostsNoCourtesy) {
+  const auto paths = ring_entry_paths();
+  const IntersectionModel model(paths, 0, quiet());
+  State s = standoff();
+  // The ego's front 1 m into the merge: projected onto the entry path (aligned at the merge's
+  // end) it is 0.6 m "into" the entry car, which follows it.
+  s.ego_p_m = kRingMerge_m - 1.5;
+  s.ego_v_mps = 3.5;
+  const auto lead = model.find_lead(s, 0);
+  ASSERT_EQ(lead.vehicle, IntersectionModel::kEgo);
+  ASSERT_FALSE(lead.yielding);
+  ASSERT_LT(model.other_mean_accel_mps2(s, 0), -4.5);  // its IDM asks for hard braking ...
+  core::Rng rng(3);
+  const auto r = model.step(s, 3, rng);
+  EXPECT_EQ(r.next_state.courtesy_excess2, 0.0);  // ... but it stands: nothing to brake
+  EXPECT_EQ(r.next_state.others[0].v_mps, 0.0);
+  // Rolling at 1 m/s it can shed only 2 m/s² within the 0.5 s step: still within comfort.
+  s.others[0].v_mps = 1.0;
+  EXPECT_EQ(model.step(s, 3, rng).next_state.courtesy_excess2, 0.0);
+  // At 6 m/s it can brake at the full -9 m/s²: 4.5 beyond comfort, as before.
+  s.others[0].p_m = s.ego_p_m - 6.0 - 2.5 - 2.5;  // on the merged lane, 6 m behind
+  s.others[0].p_m = kEntryMerge_m + (s.others[0].p_m - kRingMerge_m);
+  s.others[0].v_mps = 6.0;
+  ASSERT_EQ(model.find_lead(s, 0).vehicle, IntersectionModel::kEgo);
+  ASSERT_EQ(model.other_mean_accel_mps2(s, 0), -9.0);
+  EXPECT_NEAR(model.step(s, 3, rng).next_state.courtesy_excess2, 4.5 * 4.5, 1e-9);
+}
+
+TEST(RingStandoff, EntryCarWaitsForAStandingPriorityEgoCloseToTheMerge) {
+  const auto paths = ring_entry_paths();
+  const IntersectionModel model(paths, 0, quiet());
+  const State s = standoff();
+  const auto lead = model.find_lead(s, 0);
+  EXPECT_EQ(lead.vehicle, IntersectionModel::kEgo);
+  EXPECT_TRUE(lead.yielding);
+  EXPECT_NEAR(lead.gap_m, 2.5, 1e-9);  // its front to the merge start
+  // While the ego stands there, the predicted entry car stays behind the merge start.
+  core::Rng rng(3);
+  State t = s;
+  for (int k = 0; k < 20; ++k) {
+    t = model.propagate(t, 0.0, rng);
+  }
+  EXPECT_LT(t.others[0].p_m + 2.5, kEntryMerge_m);
+  // The old rule (others_yield_to_approaching = 0): it drives off in front of the ego.
+  ModelConfig old = quiet();
+  old.others_yield_to_approaching = 0;
+  EXPECT_EQ(IntersectionModel(paths, 0, old).find_lead(s, 0).vehicle, IntersectionModel::kNone);
+}
+
+TEST(RingStandoff, EntryCarWaitsForAnApproachingPriorityEgoNotForAFarOne) {
+  const IntersectionModel model(ring_entry_paths(), 0, quiet());
+  State s = standoff();
+  // At 7 m/s, 13 m before the merge: it arrives in under 2 s, before the standing entry car could
+  // clear the merge (about 2.4 s) plus the 1 s gap.
+  s.ego_p_m = kRingMerge_m - 13.0 - 2.5;
+  s.ego_v_mps = 7.0;
+  EXPECT_EQ(model.find_lead(s, 0).vehicle, IntersectionModel::kEgo);
+  // 60 m before at 7 m/s (8.6 s): the entry car goes.
+  s.ego_p_m = kRingMerge_m - 60.0 - 2.5;
+  EXPECT_EQ(model.find_lead(s, 0).vehicle, IntersectionModel::kNone);
+  // Standing 20 m before (3.9 s to arrive accelerating at others_a_max): it goes too.
+  s.ego_p_m = kRingMerge_m - 20.0 - 2.5;
+  s.ego_v_mps = 0.0;
+  EXPECT_EQ(model.find_lead(s, 0).vehicle, IntersectionModel::kNone);
+}
+
+TEST(RingStandoff, EntryCarThatCannotStopComfortablyDoesNotWait) {
+  const IntersectionModel model(ring_entry_paths(), 0, quiet());
+  State s = standoff();
+  s.ego_p_m = kRingMerge_m - 10.0 - 2.5;
+  s.ego_v_mps = 7.0;
+  // 10 m/s with its front 6 m before the merge: stopping at 4.5 m/s² takes 11.1 m.
+  s.others[0].p_m = kEntryMerge_m - 6.0 - 2.5;
+  s.others[0].v_mps = 10.0;
+  EXPECT_EQ(model.find_lead(s, 0).vehicle, IntersectionModel::kNone);
+  // 20 m before: it can, and waits.
+  s.others[0].p_m = kEntryMerge_m - 20.0 - 2.5;
+  EXPECT_EQ(model.find_lead(s, 0).vehicle, IntersectionModel::kEgo);
+}
+
+TEST(RingStandoff, RingCarDoesNotWaitForAnApproachingEntryCar) {
+  // One-way: a vehicle on the priority path never waits for one approaching on the entry.
+  const auto paths = ring_entry_paths();
+  const IntersectionModel model(paths, 1, quiet());  // the ego on the entry
+  State s;
+  s.ego_p_m = kEntryMerge_m - 2.5 - 2.5;
+  s.num_others = 1;
+  s.others[0].path = 0;
+  s.others[0].p_m = kRingMerge_m - 13.0 - 2.5;
+  s.others[0].v_mps = 7.0;
+  EXPECT_EQ(model.find_lead(s, 0).vehicle, IntersectionModel::kNone);
+}
+
+// The first action the planner takes in the standoff (Table 1 defaults, the entry car waiting for
+// the ego as SUMO's does: others_yield_to_approaching), the car measured standing at its stop line.
+double standoff_first_accel(std::uint64_t seed) {
+  const auto paths = ring_entry_paths();
+  ModelConfig config;
+  config.others_yield_to_approaching = 1;
+  const IntersectionModel model(paths, 0, config);
+  pomdp::SolverConfig solver_config;
+  solver_config.seed = seed;
+  Belief belief(model, solver_config.particles);
+  core::Rng rng(seed * 31 + 7);
+  const State s = standoff();
+  VehicleMeasurement z;
+  z.id = "entry";
+  const auto& line = paths.paths[1].centreline;
+  z.position_m = line.position(s.others[0].p_m);
+  z.heading = line.heading(s.others[0].p_m);
+  z.velocity_mps = 0.0 * z.heading;
+  belief.update(s.ego_p_m, 0.0, 0.0, {z}, rng);
+  pomdp::AbtSolver<IntersectionModel> solver(model, solver_config);
+  solver.reset(belief.particles());
+  return model.action_accel_mps2(solver.plan().action);
+}
+
+TEST(RingStandoff, EgoWithPriorityDrivesOnPastAWaitingEntryCar) {
+  // With the entry car waiting for it but the old courtesy cost: -2, -1 or 0 m/s² in every seed.
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    EXPECT_GT(standoff_first_accel(seed), 0.0) << "seed " << seed;
+  }
+}
+
+}  // namespace
+}  // namespace crossplan::model
