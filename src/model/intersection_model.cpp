@@ -22,6 +22,9 @@ constexpr std::uint32_t kSpeedMax = 127;  // 7 bits of speed bin
 constexpr std::uint32_t kPresentBit = 1u << 31;
 constexpr int kCellYShift = 12;  // key cell: present bit | speed bin | grid y cell | grid x cell
 constexpr int kSpeedShift = 24;
+// The interval over which the courtesy cost measures a deceleration (s): SUMO's default step
+// (run.sumo_step_s), over which the run's foe_emergency_brakes measures it.
+constexpr double kBrakeInterval_s = 0.1;
 
 // v_des along a path on the grid p = i * step (i < count), see ModelConfig: the curve speed of
 // the mean |κ| over the window, capped at v_lim, then limited so that going from any point to
@@ -451,7 +454,10 @@ State IntersectionModel::propagate(const State& s, double ego_accel_mps2, core::
     if (lead.vehicle == kEgo && !lead.yielding) {
       // The deceleration it can apply: a standing car's IDM may ask for -9 m/s² behind an ego
       // passing close ahead, but it only stays where it is (an entry car waiting at a merge).
-      const double decel = std::min(-accel[i], bodies[i].v_mps / config_.dt_s);
+      // Measured as SUMO measures a braking (foe_emergency_brakes): over one SUMO step of
+      // kBrakeInterval_s, so a car at 3 m/s braking at -9 m/s² counts fully.
+      const double decel =
+          std::min(-accel[i], bodies[i].v_mps / std::min(config_.dt_s, kBrakeInterval_s));
       const double excess = decel + config_.others_a_min_mps2;  // beyond |a_min|
       if (excess > 0.0) {
         courtesy += excess * excess;

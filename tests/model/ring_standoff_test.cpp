@@ -10,7 +10,7 @@
 // - driving on past the waiting car made it the ego's follower on the merged lane, and its IDM,
 //   standing just behind the ego's projection, asked for the -9 m/s² floor: the courtesy cost
 //   counted 4.5 m/s² beyond comfort, about 2000 per step, although a standing car cannot brake.
-//   It now counts only the deceleration a vehicle can apply within the step (down to a stop).
+//   It now counts only the deceleration a vehicle can apply (down to a stop within a SUMO step).
 //   This fix alone ends the 3 closed-loop standoffs (the SUMO car waiting in the belief's
 //   particles that stayed is enough).
 #include <gtest/gtest.h>
@@ -75,9 +75,12 @@ TEST(RingStandoff, StandingEntryCarBehindThePassingEgoCostsNoCourtesy) {
   const auto r = model.step(s, 3, rng);
   EXPECT_EQ(r.next_state.courtesy_excess2, 0.0);  // ... but it stands: nothing to brake
   EXPECT_EQ(r.next_state.others[0].v_mps, 0.0);
-  // Rolling at 1 m/s it can shed only 2 m/s² within the 0.5 s step: still within comfort.
-  s.others[0].v_mps = 1.0;
+  // Rolling at 0.3 m/s (a standing car's particle, say) it can shed 3 m/s² over a SUMO step of
+  // 0.1 s: within comfort. At 1 m/s the -9 m/s² count fully (SUMO would see 9 m/s² in that step).
+  s.others[0].v_mps = 0.3;
   EXPECT_EQ(model.step(s, 3, rng).next_state.courtesy_excess2, 0.0);
+  s.others[0].v_mps = 1.0;
+  EXPECT_NEAR(model.step(s, 3, rng).next_state.courtesy_excess2, 4.5 * 4.5, 1e-9);
   // At 6 m/s it can brake at the full -9 m/s²: 4.5 beyond comfort, as before.
   s.others[0].p_m = s.ego_p_m - 6.0 - 2.5 - 2.5;  // on the merged lane, 6 m behind
   s.others[0].p_m = kEntryMerge_m + (s.others[0].p_m - kRingMerge_m);

@@ -290,7 +290,8 @@ const std::vector<KnownFailure>& emergency_brake_failures() {
   return all;
 }
 // The ring standoffs that missed the goal in 4 runs (the ego stood on the ring before an entry
-// whose SUMO cars waited for it) are fixed: ring_standoff_test.cpp.
+// whose SUMO cars waited for it) are fixed (tests/model/ring_standoff_test.cpp): 22 Dec 01:45 UTC,
+// 20/20 goals, no crash, the 2 e-brake runs above.
 const std::vector<KnownFailure>& goal_failures() {
   static const std::vector<KnownFailure> none;
   return none;

@@ -34,7 +34,7 @@
 //
 // Reward of a step (s, a) -> s': reward() = r_vel(v_des(p'_0), v'_0) + r_acc(a) + r_courtesy
 // term (followers of the ego braking beyond |others_a_min|, by the deceleration they can apply
-// within the step: down to a stop, not more) + r_crash(s'). Crash (the ego's box
+// down to a stop within a 0.1 s SUMO step, not more) + r_crash(s'). Crash (the ego's box
 // overlaps an active other's, checked crash_checks_per_step times within the step) and goal
 // (at_goal) are terminal.
 //
