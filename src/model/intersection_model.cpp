@@ -529,6 +529,14 @@ bool IntersectionModel::crashed(const State& s) const {
 
 double IntersectionModel::v_des(double ego_p_m) const {
   const PathTable& t = tables_[static_cast<std::size_t>(ego_path_)];
+  if (ego_p_m < 0.0 && config_.v_des_accel_mps2 > 0.0) {
+    // Upstream of the path (a handover farther out than its run-in): the road there is not in
+    // the path set, so no curvature limit, only the ramp down to the path's start at
+    // v_des_accel (its v_des, a curve's, held all the way there made the ego crawl 100 m at
+    // 2.5 m/s before Bologna's junction 48).
+    const double v0 = ego_v_des_.front();
+    return std::min(ego_v_lim_mps_, std::sqrt(v0 * v0 - 2.0 * config_.v_des_accel_mps2 * ego_p_m));
+  }
   const double s = std::clamp(ego_p_m, 0.0, t.length_m()) / t.step_m();
   auto i = static_cast<std::size_t>(s);
   if (i + 1 >= ego_v_des_.size()) {

@@ -176,5 +176,32 @@ TEST(Reward, DesiredSpeedProfileIsFollowable) {
   }
 }
 
+// Upstream of its path (a handover farther out than the path's run-in) the ego is on a road the
+// path set does not have: its v_des there is v_lim ramped down at v_des_accel to the path's
+// start, not the start's curve speed held all the way (Bologna's Pepoli_3_351 crawled 100 m at
+// 2.5 m/s towards junction 47).
+TEST(Reward, DesiredSpeedUpstreamOfThePathRampsToItsStart) {
+  auto line = testing::straight({0.0, 0.0}, {1.0, 0.0});
+  testing::append_arc(line, 10.0, -std::acos(-1.0) / 2.0);  // the path starts in a curve
+  testing::append_straight(line, 50.0);
+  road::PathSet set = testing::crossing_paths();
+  set.paths[0].centreline = geometry::Path(line);
+  set.conflicts.clear();
+  const IntersectionModel smooth(set, 0, ModelConfig{});  // a_lat 0.5, ramp 1 m/s², v_lim 10
+  const double start = smooth.v_des(0.0);
+  ASSERT_LT(start, 3.0);
+  EXPECT_NEAR(smooth.v_des(-10.0), std::sqrt(start * start + 2.0 * 1.0 * 10.0), 1e-9);
+  EXPECT_NEAR(smooth.v_des(-200.0), 10.0, 1e-9);
+  for (double p = -60.0; p < 0.0; p += 0.5) {  // followable into the path
+    const double a = smooth.v_des(p);
+    const double b = smooth.v_des(p + 0.5);
+    ASSERT_LE(std::abs(b * b - a * a), 1.02 * 2.0 * 1.0 * 0.5) << "p " << p;
+  }
+  ModelConfig pointwise;  // no ramp (the paper's v_des): the start's value
+  pointwise.v_des_accel_mps2 = 0.0;
+  const IntersectionModel raw(set, 0, pointwise);
+  EXPECT_DOUBLE_EQ(raw.v_des(-10.0), raw.v_des(0.0));
+}
+
 }  // namespace
 }  // namespace crossplan::model

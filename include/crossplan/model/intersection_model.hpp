@@ -173,7 +173,9 @@ class IntersectionModel {
   bool at_goal(double ego_p_m) const { return ego_p_m >= ego_goal_m_; }
   bool at_goal(const State& s) const { return at_goal(s.ego_p_m); }
   double ego_goal_m() const { return ego_goal_m_; }
-  // v_des on the ego path at arc length p (curvature limit and v_lim).
+  // v_des on the ego path at arc length p (curvature limit and v_lim). Upstream of the path
+  // (p < 0) with ModelConfig::v_des_accel_mps2 > 0: v_lim, limited by the ramp at v_des_accel
+  // down to v_des(0); without the ramp, v_des(0).
   double v_des(double ego_p_m) const;
   // The reward of a step that applied ego acceleration accel_mps2 and ended in `next`:
   // r_vel(v_des(p'), v') + r_acc(a) - r_courtesy next.courtesy_excess2 - R_crash if
