@@ -224,6 +224,7 @@ ScenarioSpec scenario_from_sumocfg(const fs::path& sumocfg, const std::string& e
     throw core::Error("no ego vehicle given (--ego ID) for " + spec.sumocfg.string());
   }
   spec.junctions = junctions;
+  spec.settings["model.a_lat_max_mps2"] = core::format_double(kSumoTurnLateralAccelMps2);
   read_sumocfg(spec);
   return spec;
 }

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "crossplan/core/error.hpp"
+#include "crossplan/sim/run_config.hpp"
 
 namespace crossplan::sim {
 namespace {
@@ -195,6 +196,22 @@ TEST_F(ScenarioTest, EgoRouteErrors) {
   } catch (const core::Error& error) {
     EXPECT_NE(std::string(error.what()).find("'nowhere'"), std::string::npos);
   }
+}
+
+// A run without a scenario.ini (`--sumocfg`, a user's city) drives with SUMO's turn comfort
+// (netconvert's 5.5 m/s², kSumoTurnLateralAccelMps2); a scenario.ini (the paper's scenarios)
+// keeps Table 1's 0.5; --set wins over both.
+TEST_F(ScenarioTest, ASumocfgRunHasSumosTurnComfortAScenarioIniThePapers) {
+  const ScenarioSpec city = scenario_from_sumocfg(dir_ / "sumo" / "x.sumocfg", "ego", {});
+  EXPECT_DOUBLE_EQ(make_run_config(city, {}).model.a_lat_max_mps2, 5.5);
+  EXPECT_DOUBLE_EQ(make_run_config(city, {{"model.a_lat_max_mps2", "0.5"}}).model.a_lat_max_mps2,
+                   0.5);
+  write("scenario.ini", "[scenario]\nsumocfg = sumo/x.sumocfg\nego = ego\n");
+  EXPECT_DOUBLE_EQ(make_run_config(read_scenario(dir_), {}).model.a_lat_max_mps2, 0.5);
+  write("scenario.ini",
+        "[scenario]\nsumocfg = sumo/x.sumocfg\nego = ego\n[model]\n"
+        "a_lat_max_mps2 = 5.5\n");
+  EXPECT_DOUBLE_EQ(make_run_config(read_scenario(dir_), {}).model.a_lat_max_mps2, 5.5);
 }
 
 // Issue 13 item 1: SUMO 1.15 aborts with an exception of no known type on a path that is not

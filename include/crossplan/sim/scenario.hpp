@@ -72,8 +72,16 @@ const std::vector<core::SettingBounds>& scenario_setting_bounds();
 // sumocfg/ego, a sumocfg without net-file, a file that does not exist, a bad number.
 ScenarioSpec read_scenario(const std::filesystem::path& dir_or_ini);
 
+// The ego's lateral comfort in a run without a scenario.ini (`--sumocfg`, a user's own SUMO
+// scenario): netconvert's default junctions.limit-turn-speed (m/s²), the one SUMO's drivers
+// follow through the turn speeds of the net's junction lanes. Table 1's 0.5 m/s² (the paper's
+// scenarios, every scenario.ini) made the ego cross Bologna's roundabout at 3.5-4 m/s where
+// SUMO's drivers go 8-10 m/s. `--set model.a_lat_max_mps2=0.5` restores the paper's value.
+inline constexpr double kSumoTurnLateralAccelMps2 = 5.5;
+
 // A scenario without a scenario.ini (`crossplan run --sumocfg FILE --ego ID`): name = the
-// sumocfg's directory name, dir = that directory, ini_file empty, the defaults for the rest.
+// sumocfg's directory name, dir = that directory, ini_file empty, the defaults for the rest
+// except settings["model.a_lat_max_mps2"] = kSumoTurnLateralAccelMps2.
 // Throws core::Error like read_scenario for a missing or malformed sumocfg, or an empty ego.
 ScenarioSpec scenario_from_sumocfg(const std::filesystem::path& sumocfg, const std::string& ego,
                                    const std::vector<std::string>& junctions);
