@@ -47,8 +47,16 @@ IntersectionModel::Relevance IntersectionModel::relevance(int path, double p_m,
         }
         break;
       case road::ConflictKind::kMerge:
-        if (front >= r->own_from_m) {
-          ahead_at(r->other_to_m - (r->own_to_m - p_m));
+        if (rear > r->own_to_m) {
+          // Past the zone: it has left the lanes it shares there with the ego's path (on a
+          // ring a path can share lanes with the ego's twice; the other zone's lanes may be
+          // ahead of the ego, but the vehicle is no longer on them).
+        } else if (front >= r->own_from_m) {
+          const double projected = r->other_to_m - (r->own_to_m - p_m);
+          if (std::abs(projected - ego_p_m) < half_length_m + ego_half) {
+            out.time_s = 0.0;  // alongside the ego in the merge: it matters now
+          }
+          ahead_at(projected);
         } else if (ego_rear <= r->other_from_m) {
           out.time_s = std::min(out.time_s, time_to(r->own_from_m - front));
         }

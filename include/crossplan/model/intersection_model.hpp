@@ -217,13 +217,15 @@ class IntersectionModel {
   // vehicle whose box centre is at arc length p_m on `path`, half_length_m, moving at v_mps, with
   // the ego's centre at ego_p_m:
   //   - gap_m: the bumper gap from the ego's front to its rear when it is ahead of the ego on lanes
-  //     the ego will drive (the ego's own path, or a kShare / kMerge zone where its projection is
-  //     ahead); kNoLead otherwise;
+  //     the ego will drive (the ego's own path, or a kShare / kMerge zone it has not left where
+  //     its projection is ahead); kNoLead otherwise;
   //   - time_s: when it is not ahead there, the time until it reaches a kCross zone (or, while the
   //     ego has not entered it, a kMerge zone) with the ego's path that neither it nor the ego has
-  //     left (0 inside one; speed floored at 1 m/s); for a vehicle ahead, the time the ego
-  //     (at ego_v_mps, floored at 1 m/s) needs to close the gap; +inf when there is no such zone
-  //     (it drives away, or queues behind the ego on its lanes).
+  //     left (0 inside one, and 0 alongside the ego in a kMerge zone; speed floored at 1 m/s);
+  //     for a vehicle ahead, the time the ego (at ego_v_mps, floored at 1 m/s) needs to close
+  //     the gap; +inf when there is no such zone (it drives away, or queues behind the ego on
+  //     its lanes). A kMerge zone whose lanes the vehicle has left (its rear past the zone's end;
+  //     on a ring a path can share lanes with the ego's twice) counts for nothing.
   struct Relevance {
     double time_s = kNoLead;
     double gap_m = kNoLead;
