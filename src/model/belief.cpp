@@ -19,7 +19,12 @@ bool finite(const core::Vec2& v) {
 
 bool usable(const VehicleMeasurement& z) {
   return finite(z.position_m) && finite(z.velocity_mps) && finite(z.heading) &&
-         std::isfinite(z.length_m) && std::isfinite(z.width_m);
+         std::isfinite(z.length_m) && std::isfinite(z.width_m) && std::isfinite(z.tau_s);
+}
+
+// The time headway a vehicle's particles carry (OtherVehicle::tau_s; 0 = ModelConfig::tau_s).
+float headway_of(const VehicleMeasurement& z, const ModelConfig& config) {
+  return config.others_tau_from_sumo == 1 && z.tau_s > 0.0 ? static_cast<float>(z.tau_s) : 0.0f;
 }
 
 // Index drawn from a discrete distribution (weights summing to ~1) by inverse CDF.
@@ -253,9 +258,11 @@ void Belief::update(double ego_p_m, double ego_v_mps, double applied_accel_mps2,
     if (old_slot[static_cast<std::size_t>(k)] < 0) {
       initialise_slot(k, z, c.association, rng);
     } else {
+      const float tau = headway_of(z, config);
       for (auto& s : particles_) {
         s.others[static_cast<std::size_t>(k)].length_m = length;
         s.others[static_cast<std::size_t>(k)].width_m = width;
+        s.others[static_cast<std::size_t>(k)].tau_s = tau;
       }
       path_masses(k, masses_before_);
       if (!weight_slot(k, z, rng)) {
@@ -295,6 +302,7 @@ void Belief::initialise_slot(int slot, const VehicleMeasurement& z,
   const double speed = z.velocity_mps.norm();
   const float length = static_cast<float>(z.length_m > 0.0 ? z.length_m : config.default_length_m);
   const float width = static_cast<float>(z.width_m > 0.0 ? z.width_m : config.default_width_m);
+  const float tau = headway_of(z, config);
   for (auto& s : particles_) {
     const std::size_t mu = draw(intention, rng.uniform());
     OtherVehicle& v = s.others[static_cast<std::size_t>(slot)];
@@ -304,6 +312,7 @@ void Belief::initialise_slot(int slot, const VehicleMeasurement& z,
     v.v_mps = std::max(0.0, speed + sd_v * rng.normal());
     v.length_m = length;
     v.width_m = width;
+    v.tau_s = tau;
     v.active = true;
   }
   auto& w = weights_[static_cast<std::size_t>(slot)];

@@ -418,7 +418,8 @@ bool IntersectionModel::is_legal(const State& s, pomdp::Action a) const {
 double IntersectionModel::other_mean_accel_mps2(const State& s, int other) const {
   const Lead lead = find_lead(s, other);
   const OtherVehicle& v = s.others[static_cast<std::size_t>(other)];
-  const double rho = idm_rho(v.v_mps, others_v_des(v.path, v.p_m), lead.gap_m, lead.v_mps, idm_);
+  const double rho =
+      idm_rho(v.v_mps, others_v_des(v.path, v.p_m), lead.gap_m, lead.v_mps, idm_of(v));
   return std::max(config_.others_a_max_mps2 * rho, -config_.others_emergency_decel_mps2);
 }
 
@@ -448,8 +449,9 @@ State IntersectionModel::propagate(const State& s, double ego_accel_mps2, core::
       continue;
     }
     const Lead lead = find_lead(bodies, count, i);
-    const double rho = idm_rho(bodies[i].v_mps, others_v_des(bodies[i].path, bodies[i].p_m),
-                               lead.gap_m, lead.v_mps, idm_, idm_inv_two_sqrt_ab_);
+    const double rho =
+        idm_rho(bodies[i].v_mps, others_v_des(bodies[i].path, bodies[i].p_m), lead.gap_m,
+                lead.v_mps, idm_of(s.others[static_cast<std::size_t>(i)]), idm_inv_two_sqrt_ab_);
     accel[i] = std::max(config_.others_a_max_mps2 * rho, -config_.others_emergency_decel_mps2);
     if (lead.vehicle == kEgo && !lead.yielding) {
       // The deceleration it can apply: a standing car's IDM may ask for -9 m/s² behind an ego

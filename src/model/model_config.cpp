@@ -91,6 +91,7 @@ constexpr IntKey kIntKeys[] = {
     {"leader_safety", &ModelConfig::leader_safety, 0, 1},
     {"commit_to_crossings", &ModelConfig::commit_to_crossings, 0, 1},
     {"mix_shared_intentions", &ModelConfig::mix_shared_intentions, 0, 1},
+    {"others_tau_from_sumo", &ModelConfig::others_tau_from_sumo, 0, 1},
 };
 
 // model.actions_mps2: 1..kMaxActions accelerations, each within +-kMaxAccelMps2.

@@ -38,6 +38,7 @@ model::VehicleMeasurement measure(const sumo::VehicleSnapshot& v, const model::M
   out.heading = z.heading;
   out.length_m = v.length_m;
   out.width_m = v.width_m;
+  out.tau_s = v.tau_s;
   out.lane_id = v.lane_id;
   return out;
 }

@@ -614,7 +614,8 @@ class ApiWorld final : public World {
   inline static const std::vector<int> kSnapshotVariables = {
       libsumo::VAR_POSITION,     libsumo::VAR_ANGLE, libsumo::VAR_SPEED,
       libsumo::VAR_LENGTH,       libsumo::VAR_WIDTH, libsumo::VAR_LANE_ID,
-      libsumo::VAR_ACCELERATION, libsumo::VAR_DECEL, libsumo::VAR_EMERGENCY_DECEL};
+      libsumo::VAR_ACCELERATION, libsumo::VAR_DECEL, libsumo::VAR_EMERGENCY_DECEL,
+      libsumo::VAR_TAU};
 
   // A SUMO API call; libtraci calls run with SIGPIPE ignored. SUMO's exceptions become
   // core::Error("sumo: <what>: <SUMO's message>"); with libtraci, anything but a TraCIException
@@ -745,6 +746,7 @@ class ApiWorld final : public World {
     v.acceleration_mps2 = number(libsumo::VAR_ACCELERATION);
     v.snapshot.decel_mps2 = number(libsumo::VAR_DECEL);
     v.snapshot.emergency_decel_mps2 = number(libsumo::VAR_EMERGENCY_DECEL);
+    v.snapshot.tau_s = number(libsumo::VAR_TAU);
     return v;
   }
 
@@ -778,6 +780,7 @@ class ApiWorld final : public World {
                           Vehicle::getLength(id), Vehicle::getWidth(id), Vehicle::getLaneID(id));
         s.decel_mps2 = Vehicle::getDecel(id);
         s.emergency_decel_mps2 = Vehicle::getEmergencyDecel(id);
+        s.tau_s = Vehicle::getTau(id);
         return s;
       });
     }

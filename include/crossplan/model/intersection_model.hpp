@@ -316,6 +316,14 @@ class IntersectionModel {
   road::PathSet paths_;
   int ego_path_ = 0;
   ModelConfig config_;
+  // The others' IDM (Table 1), and vehicle v's: idm_ with v's own time headway, if it has one.
+  IdmParameters idm_of(const OtherVehicle& v) const {
+    IdmParameters idm = idm_;
+    if (v.tau_s > 0.0f) {
+      idm.tau_s = static_cast<double>(v.tau_s);
+    }
+    return idm;
+  }
   IdmParameters idm_;
   double idm_inv_two_sqrt_ab_ = 0.0;
   std::vector<PathTable> tables_;

@@ -14,7 +14,8 @@ struct VehicleMeasurement {
   core::Vec2 heading = core::Vec2::UnitX();      // unit heading (normalised by the belief)
   double length_m = 0.0;                         // box; 0 = ModelConfig::default_length_m
   double width_m = 0.0;                          // 0 = ModelConfig::default_width_m
-  std::string lane_id;                           // SUMO lane it is on; "" = unknown
+  double tau_s = 0.0;   // the driver's time headway (SUMO's vType tau, s); 0 = unknown
+  std::string lane_id;  // SUMO lane it is on; "" = unknown
 };
 
 }  // namespace crossplan::model

@@ -30,7 +30,11 @@ struct ModelConfig {
 
   // IDM of the other vehicles: u = a_max ρ_IDM + ω, ω ~ N(0, σ_ω²).
   double sigma_omega_mps2 = 1.0;
-  double tau_s = 2.0;               // time headway τ
+  double tau_s = 2.0;  // time headway τ
+  // 1 = each vehicle's IDM uses its driver's own time headway, SUMO's vType tau read through the
+  // World (VehicleMeasurement::tau_s; 1 s for SUMO's default drivers), where known; tau_s for
+  // the rest. 0 = tau_s for every vehicle (Table 1).
+  int others_tau_from_sumo = 1;
   double delta = 4.0;               // acceleration exponent δ
   double d_min_m = 1.0;             // minimum gap d_min (bumper to bumper)
   double others_a_max_mps2 = 2.6;   // a_max (SUMO's default passenger accel)

@@ -21,6 +21,9 @@ struct OtherVehicle {
   std::int32_t path = 0;
   float length_m = 5.0f;
   float width_m = 1.8f;
+  // Its IDM's time headway τ (s): the driver's own (ModelConfig::others_tau_from_sumo); 0 =
+  // ModelConfig::tau_s.
+  float tau_s = 0.0f;
   // false once the vehicle has driven past the end of its path: it has left the area and no
   // longer takes part in leads, crashes or observations.
   bool active = true;

@@ -30,6 +30,9 @@ struct VehicleSnapshot {
   // (braking harder is SUMO's "emergency braking"), emergency_decel its physical maximum.
   double decel_mps2 = 0.0;
   double emergency_decel_mps2 = 0.0;
+  // Its vType's tau (s): the driver's desired time headway in every SUMO car-following model
+  // (Krauss, IDM, ...); 0 = unknown.
+  double tau_s = 0.0;
 };
 
 // A collision SUMO registered during the last step (--collision.action warn: the embedded World
