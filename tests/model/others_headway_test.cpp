@@ -1,5 +1,5 @@
 // The others' IDM time headway: each driver's own (SUMO's vType tau, read through the World),
-// with model.others_tau_from_sumo = 0 restoring Table 1's τ for everyone (issue 8: a SUMO driver
+// with model.others_tau_from_sumo = 1 (default 0: Table 1's τ for everyone) (issue 8: a SUMO driver
 // following at 1-1.7 s was predicted to brake hard under τ = 2 s, and the filter rebuilt it).
 #include <gtest/gtest.h>
 
@@ -92,8 +92,9 @@ int follower_rebuilds(const ModelConfig& config, float expected_tau_s) {
 
 TEST(OthersHeadway, TheFilterFollowsASumoPlatoonWithoutRebuilding) {
   ModelConfig config;  // Table 1, σ_ω = 1
+  config.others_tau_from_sumo = 1;
   EXPECT_EQ(follower_rebuilds(config, static_cast<float>(kSumoTau_s)), 0);
-  config.others_tau_from_sumo = 0;  // the paper's rule: τ = 2 s for every driver
+  config.others_tau_from_sumo = 0;  // the paper's rule (default): τ = 2 s for every driver
   EXPECT_GT(follower_rebuilds(config, 0.0f), 0);
 }
 

@@ -274,23 +274,26 @@ void check(const std::vector<JunctionRun>& runs, const Property& property) {
 }
 
 // Every property is enforced on every run but the named known failures. Measured 22 Dec 02:40 UTC
-// (main 1d11548 + the others' own time headway, CI's 20 runs): no crash, every goal within twice
-// SUMO's driver's time; a foe brakes harder than its decel in the 2 runs listed below. On the
-// bigger sweep (CROSSPLAN_GENERATED_NETS=5 CROSSPLAN_GENERATED_SEEDS=4, 100 runs): 0 crashes, 4
-// runs with a foe emergency brake, 98 goals.
+// (main 958535b, default settings, CI's 20 runs): no crash, every goal within twice SUMO's
+// driver's time; a foe brakes harder than its decel in the 2 runs listed below. On the bigger
+// sweep (CROSSPLAN_GENERATED_NETS=5 CROSSPLAN_GENERATED_SEEDS=4, 100 runs): 1 crash, 7 runs with
+// a foe emergency brake, 97 goals; with model.others_tau_from_sumo=1 0, 4 and 98 (then the
+// fourway run below passes and roundabout5 net 1 seed 1 brakes at 4.86 m/s2, the roundabout3
+// defect: a ring car's path posterior collapses to P = 1 on an exit at the ego's arm).
 const std::vector<KnownFailure>& emergency_brake_failures() {
-  // One defect (issue 8): a ring car's path posterior collapses to P = 1 on an exit at the ego's
-  // arm (the paths' particles differ by a few tenths of a metre, and the measurement noise is
-  // far narrower), while the car stays on the ring; the ego enters ahead of it.
   static const std::vector<KnownFailure> all = {
+      {"fourway", 2, 2,
+       "a foe braked at 4.505 m/s2, gap 0.09 m: Table 1's tau = 2 s predicts SUMO's tau = 1 s "
+       "drivers to brake, so E_to_W.4's particles are rebuilt and noise put P = 1 on its left "
+       "turn (passes with model.others_tau_from_sumo=1)"},
       {"roundabout3", 2, 2,
        "the belief put ring car R1_to_R0.1 on the exit at the ego's arm (P = 1) while it stayed "
-       "on the ring; the ego entered ahead of it, which braked at 9 m/s2"},
-      {"roundabout5", 1, 1,
-       "the belief put ring car R4_to_R2.0 on exit R3 (P = 1 at 50.6 s) while it stayed on the "
-       "ring; the ego entered 12.5 m ahead of it, which braked at 4.86 m/s2"}};
+       "on the ring; the ego entered ahead of it, which braked at 9 m/s2"}};
   return all;
 }
+// The ring standoffs that missed the goal in 4 runs (the ego stood on the ring before an entry
+// whose SUMO cars waited for it) are fixed (tests/model/ring_standoff_test.cpp): 22 Dec 01:45 UTC,
+// 20/20 goals, no crash, the 2 e-brake runs above.
 const std::vector<KnownFailure>& goal_failures() {
   static const std::vector<KnownFailure> none;
   return none;
