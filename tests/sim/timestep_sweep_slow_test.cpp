@@ -16,16 +16,13 @@ namespace {
 
 constexpr int kSeeds = 2;
 
-// Cases that fail on main (2026-12-15 22:58 UTC, after the model's goal fix and the solver's
-// tree-reuse fix) and are therefore run and reported but not enforced (see
-// /work/notes/findings.md, issue 8): roundabout_random at Δt = 1 s, seed 1, stands still until the
-// time limit. Such a case prints "NOT ENFORCED YET" and is reported as skipped when it fails;
-// remove it from here as soon as it passes.
+// Cases that fail on main and are therefore run and reported but not enforced (issue 8). Such a
+// case prints "NOT ENFORCED YET" and is reported as skipped when it fails; remove it from here as
+// soon as it passes. None now: roundabout_random at Δt = 0.25 s, where the ego stood at the ring
+// entry, reaches the goal in both seeds since the ring-standoff fix (2fb2495, 22 Dec).
 const std::set<std::tuple<std::string, double>>& not_yet_enforced() {
-  // roundabout_random at Δt = 0.25 s: the ego stands at the ring entry (ego_stuck / timeout in
-  // seeds 1 and 2) since this session's tracking and right-of-way changes; cause not found yet.
-  static const std::set<std::tuple<std::string, double>> cases = {{"roundabout_random", 0.25}};
-  return cases;
+  static const std::set<std::tuple<std::string, double>> none;
+  return none;
 }
 
 using Case = std::tuple<std::string, double>;
