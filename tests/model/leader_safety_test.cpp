@@ -7,16 +7,11 @@
 
 #include "crossplan/model/belief.hpp"
 #include "crossplan/pomdp/abt_solver.hpp"
+#include "model/support/noise_free_config.hpp"
 #include "model/support/synthetic_paths.hpp"
 
 namespace crossplan::model {
 namespace {
-
-ModelConfig quiet() {
-  ModelConfig c;
-  c.sigma_omega_mps2 = 0.0;
-  return c;
-}
 
 // The ego on path 0 of the crossing at ego_p_m doing ego_v_mps; one vehicle on `path` at p_m.
 State with_one(double ego_p_m, double ego_v_mps, int path, double p_m, double v_mps) {
@@ -31,7 +26,7 @@ State with_one(double ego_p_m, double ego_v_mps, int path, double p_m, double v_
 }
 
 TEST(LeaderSafety, ConditionMatchesTheClosedForm) {
-  const IntersectionModel model(testing::crossing_paths(), 0, quiet());
+  const IntersectionModel model(testing::crossing_paths(), 0, testing::noise_free_config());
   // Ego at 8 m/s holding its speed for 0.5 s (4 m), then braking at 2 m/s² (16 m), keeping
   // leader_min_gap_m (2 m): a standing leader needs a gap of 22 m.
   EXPECT_TRUE(model.can_stop_behind(22.01, 0.0, 8.0, 0.0));
@@ -47,7 +42,7 @@ TEST(LeaderSafety, ConditionMatchesTheClosedForm) {
 
 TEST(LeaderSafety, OnlyBrakingIsLegalCloseBehindAStandingLeader) {
   const auto paths = testing::crossing_paths();
-  const IntersectionModel model(paths, 0, quiet());
+  const IntersectionModel model(paths, 0, testing::noise_free_config());
   // Bumper gap 18 m (centres 23 m apart).
   const State close = with_one(50.0, 8.0, 0, 73.0, 0.0);
   ASSERT_EQ(model.ego_leader(close).vehicle, 0);
@@ -65,7 +60,7 @@ TEST(LeaderSafety, OnlyBrakingIsLegalCloseBehindAStandingLeader) {
   EXPECT_EQ(model.ego_leader(with_one(90.0, 8.0, 1, 100.0, 0.0)).vehicle, IntersectionModel::kNone);
   EXPECT_EQ(model.ego_leader(with_one(90.0, 8.0, 0, 80.0, 0.0)).vehicle, IntersectionModel::kNone);
   // The paper's action set: everything legal.
-  ModelConfig paper = quiet();
+  ModelConfig paper = testing::noise_free_config();
   paper.leader_safety = 0;
   const IntersectionModel unsafe(paths, 0, paper);
   for (int a = 0; a < unsafe.num_actions(); ++a) {
@@ -75,7 +70,7 @@ TEST(LeaderSafety, OnlyBrakingIsLegalCloseBehindAStandingLeader) {
 
 TEST(LeaderSafety, LeaderOnASharedLaneCounts) {
   // Fork: the ego on "S>N" (path 0), the other on "S>E" (path 1) on the shared entry, 15 m ahead.
-  const IntersectionModel model(testing::fork_paths(), 0, quiet());
+  const IntersectionModel model(testing::fork_paths(), 0, testing::noise_free_config());
   State s = with_one(40.0, 8.0, 1, 60.0, 0.0);
   const auto lead = model.ego_leader(s);
   ASSERT_EQ(lead.vehicle, 0);

@@ -6,6 +6,7 @@
 #include "crossplan/model/belief.hpp"
 #include "crossplan/model/idm.hpp"
 #include "crossplan/model/intersection_model.hpp"
+#include "model/support/noise_free_config.hpp"
 #include "model/support/synthetic_paths.hpp"
 
 namespace crossplan::model {
@@ -14,12 +15,6 @@ namespace {
 constexpr double kSpeed_mps = 6.0;  // well below the path's v_des: the headway term decides
 constexpr double kHeadway_s = 1.2;  // a SUMO platoon of tau = 1 s drivers
 constexpr double kSumoTau_s = 1.0;
-
-ModelConfig quiet() {
-  ModelConfig c;
-  c.sigma_omega_mps2 = 0.0;
-  return c;
-}
 
 // A leader and its follower on path 1 (S>N of the synthetic crossing), far before the crossing.
 State platoon(float follower_tau_s) {
@@ -36,7 +31,7 @@ State platoon(float follower_tau_s) {
 }
 
 TEST(OthersHeadway, AFollowerUsesItsOwnTimeHeadway) {
-  const ModelConfig config = quiet();
+  const ModelConfig config = testing::noise_free_config();
   const IntersectionModel model(testing::crossing_paths(), 0, config);
   const double gap = kSpeed_mps * kHeadway_s;
   const double v_des = model.others_v_des(1, 40.0 - 5.0 - gap);

@@ -8,6 +8,7 @@
 #include "crossplan/model/intersection_model.hpp"
 #include "crossplan/road/build.hpp"
 #include "crossplan/road/net.hpp"
+#include "model/support/noise_free_config.hpp"
 #include "model/support/synthetic_paths.hpp"
 
 namespace crossplan::model {
@@ -28,12 +29,6 @@ road::PathSet crossing_with_lane_speeds() {
   return paths;
 }
 
-ModelConfig quiet() {
-  ModelConfig c;
-  c.sigma_omega_mps2 = 0.0;
-  return c;
-}
-
 State lone_car(double p_m, double v_mps) {
   State s;
   s.ego_p_m = 0.0;  // far from the crossing, standing
@@ -45,14 +40,14 @@ State lone_car(double p_m, double v_mps) {
 }
 
 TEST(OthersSpeed, LoneCarAtItsLanesLimitOnTheRunInKeepsItsSpeed) {
-  const IntersectionModel model(crossing_with_lane_speeds(), 0, quiet());
+  const IntersectionModel model(crossing_with_lane_speeds(), 0, testing::noise_free_config());
   EXPECT_DOUBLE_EQ(model.others_v_des(1, 20.0), kApproach_mps);
   EXPECT_DOUBLE_EQ(model.others_v_des(1, 100.0), kTurn_mps);
   EXPECT_DOUBLE_EQ(model.others_v_des(1, 150.0), kApproach_mps);
   EXPECT_LT(std::abs(model.other_mean_accel_mps2(lone_car(20.0, kApproach_mps), 0)), 0.5);
   EXPECT_LT(std::abs(model.other_mean_accel_mps2(lone_car(150.0, kApproach_mps), 0)), 0.5);
   // The old rule: the path's lowest limit everywhere, so the same car "brakes" at -9 m/s².
-  ModelConfig old = quiet();
+  ModelConfig old = testing::noise_free_config();
   old.others_v_des_per_lane = 0;
   const IntersectionModel paper(crossing_with_lane_speeds(), 0, old);
   EXPECT_DOUBLE_EQ(paper.others_v_des(1, 20.0), kTurn_mps);
@@ -60,7 +55,7 @@ TEST(OthersSpeed, LoneCarAtItsLanesLimitOnTheRunInKeepsItsSpeed) {
 }
 
 TEST(OthersSpeed, SlowsBeforeASlowerLaneAtTheComfortableDeceleration) {
-  const IntersectionModel model(crossing_with_lane_speeds(), 0, quiet());
+  const IntersectionModel model(crossing_with_lane_speeds(), 0, testing::noise_free_config());
   const double b = 4.5;  // |others_a_min_mps2|
   for (double d = 0.5; d < 20.0; d += 0.5) {
     const double expected = std::min(kApproach_mps, std::sqrt(kTurn_mps * kTurn_mps + 2 * b * d));
@@ -73,7 +68,7 @@ TEST(OthersSpeed, RoundaboutApproachAtItsLimit) {
   const auto net = road::read_net(std::filesystem::path(CROSSPLAN_SOURCE_DIR) /
                                   "sumo_scenarios/roundabout/roundabout.net.xml");
   const road::PathSet paths = road::build_path_set(net, {"rE", "rN", "rW", "rS"});
-  const IntersectionModel model(paths, 0, quiet());
+  const IntersectionModel model(paths, 0, testing::noise_free_config());
   for (int k = 0; k < model.num_paths(); ++k) {
     const road::RoadPath& path = paths.paths[static_cast<std::size_t>(k)];
     State s = lone_car(5.0, path.lane_speed_mps.front());

@@ -2,16 +2,11 @@
 #include <gtest/gtest.h>
 
 #include "crossplan/model/intersection_model.hpp"
+#include "model/support/noise_free_config.hpp"
 #include "model/support/synthetic_paths.hpp"
 
 namespace crossplan::model {
 namespace {
-
-ModelConfig quiet() {
-  ModelConfig c;
-  c.sigma_omega_mps2 = 0.0;
-  return c;
-}
 
 // The crossing (zone [98.4, 101.6] on both paths; path 1 "S>N" has priority): the ego on
 // `ego_path` standing in the middle of the zone, the other on the other path 15 m before it.
@@ -27,7 +22,7 @@ State ego_in_the_crossing(int other_path) {
 
 TEST(RightOfWay, PriorityVehicleDoesNotYieldToAnEgoInTheCrossing) {
   const auto paths = testing::crossing_paths();
-  const IntersectionModel model(paths, 0, quiet());  // the ego yields (path 0)
+  const IntersectionModel model(paths, 0, testing::noise_free_config());  // the ego yields (path 0)
   const State s = ego_in_the_crossing(1);
   EXPECT_EQ(model.find_lead(s, 0).vehicle, IntersectionModel::kNone);
   EXPECT_GT(model.other_mean_accel_mps2(s, 0), -0.5);  // it keeps going ...
@@ -41,7 +36,7 @@ TEST(RightOfWay, PriorityVehicleDoesNotYieldToAnEgoInTheCrossing) {
   }
   EXPECT_TRUE(crashed);
   // The old rule: it stops for the ego.
-  ModelConfig old = quiet();
+  ModelConfig old = testing::noise_free_config();
   old.priority_ignores_ego = 0;
   const IntersectionModel yields(paths, 0, old);
   const auto lead = yields.find_lead(s, 0);
@@ -50,7 +45,8 @@ TEST(RightOfWay, PriorityVehicleDoesNotYieldToAnEgoInTheCrossing) {
 }
 
 TEST(RightOfWay, YieldingVehicleStillWaitsForAPriorityEgo) {
-  const IntersectionModel model(testing::crossing_paths(), 1, quiet());  // the ego has priority
+  const IntersectionModel model(testing::crossing_paths(), 1,
+                                testing::noise_free_config());  // the ego has priority
   const auto lead = model.find_lead(ego_in_the_crossing(0), 0);
   EXPECT_EQ(lead.vehicle, IntersectionModel::kEgo);
   EXPECT_TRUE(lead.yielding);
@@ -68,14 +64,14 @@ TEST(Courtesy, FollowerForcedToBrakeHardCostsReward) {
   s.others[0].path = 0;
   s.others[0].p_m = 140.0;
   s.others[0].v_mps = 10.0;
-  const IntersectionModel model(paths, 0, quiet());
+  const IntersectionModel model(paths, 0, testing::noise_free_config());
   ASSERT_EQ(model.find_lead(s, 0).vehicle, IntersectionModel::kEgo);
   ASSERT_FALSE(model.find_lead(s, 0).yielding);
   ASSERT_DOUBLE_EQ(model.other_mean_accel_mps2(s, 0), -9.0);
   core::Rng rng(2);
   const auto r = model.step(s, 2, rng);
   EXPECT_NEAR(r.next_state.courtesy_excess2, 4.5 * 4.5, 1e-9);
-  ModelConfig off = quiet();
+  ModelConfig off = testing::noise_free_config();
   off.r_courtesy = 0.0;
   const auto paper = IntersectionModel(paths, 0, off).step(s, 2, rng);
   EXPECT_NEAR(paper.reward - r.reward, 100.0 * 4.5 * 4.5, 1e-6);
@@ -96,7 +92,7 @@ TEST(RightOfWay, YieldingVehicleWaitsForAPriorityEgoOnTheJunction) {
   State s = ego_in_the_crossing(0);
   s.ego_p_m = 92.0 + 1.0 - 2.5;
   s.ego_v_mps = 0.0;
-  ModelConfig base = quiet();
+  ModelConfig base = testing::noise_free_config();
   base.others_yield_to_approaching = 0;
   ModelConfig config = base;
   config.priority_occupies_junction = 1;

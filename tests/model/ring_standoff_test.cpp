@@ -18,6 +18,7 @@
 #include "crossplan/model/belief.hpp"
 #include "crossplan/model/intersection_model.hpp"
 #include "crossplan/pomdp/abt_solver.hpp"
+#include "model/support/noise_free_config.hpp"
 #include "model/support/synthetic_paths.hpp"
 
 namespace crossplan::model {
@@ -40,8 +41,7 @@ constexpr double kEntryMerge_m = 97.5;
 
 // Noise-free, with the gap acceptance towards approaching priority vehicles.
 ModelConfig quiet() {
-  ModelConfig c;
-  c.sigma_omega_mps2 = 0.0;
+  ModelConfig c = testing::noise_free_config();
   c.others_yield_to_approaching = 1;
   return c;
 }

@@ -22,6 +22,8 @@
 #include <iostream>
 #include <sstream>
 
+#include "crossplan/core/text.hpp"
+#include "crossplan/sim/scenario.hpp"
 #include "sim/support/generated_junctions.hpp"
 #include "sim/support/run_binary.hpp"
 
@@ -37,8 +39,9 @@ constexpr int kSeedsPerNet = 2;    // CROSSPLAN_GENERATED_SEEDS overrides
 constexpr double kGeneratedDecelMps2 = 4.5;
 constexpr double kMaxTimeRatio = 2.0;
 // Every run compares at the lateral comfort of netconvert's turn speeds (which SUMO's own driver
-// follows), not Table 1's 0.5 m/s² (the default stays Table 1's).
-constexpr const char* kComparisonSetting = "model.a_lat_max_mps2=5.5";
+// follows; the --sumocfg default), not Table 1's 0.5 m/s² (a scenario.ini's default).
+const std::string kComparisonSetting =
+    "model.a_lat_max_mps2=" + core::format_double(kSumoTurnLateralAccelMps2);
 
 const std::vector<JunctionLayout>& layouts() {
   static const std::vector<JunctionLayout> all = {
