@@ -185,6 +185,14 @@ IntersectionModel::IntersectionModel(const road::PathSet& paths, int ego_path, M
     }
     return margin;
   };
+  // From where the ego on `path` counts as on a merge starting at from_m (Relation).
+  const auto lead_from = [&](int path, double from_m) {
+    if (config_.others_follow_ego_on_junction == 0) {
+      return from_m;
+    }
+    return std::min(from_m,
+                    road::junction_entry_m(paths_.paths[static_cast<std::size_t>(path)], from_m));
+  };
   // Conflicts as per-(own, other) relation lists.
   std::vector<std::vector<Relation>> buckets(static_cast<std::size_t>(m * m));
   for (const auto& c : paths_.conflicts) {
@@ -199,9 +207,11 @@ IntersectionModel::IntersectionModel(const road::PathSet& paths, int ego_path, M
     const bool a_first = c.priority == road::Priority::kA;
     const bool b_first = c.priority == road::Priority::kB;
     buckets[static_cast<std::size_t>(c.a * m + c.b)].push_back(
-        {c.kind, c.a_from_m, c.a_to_m, c.b_from_m, c.b_to_m, b_margin, a_first, b_first});
+        {c.kind, c.a_from_m, c.a_to_m, c.b_from_m, c.b_to_m, b_margin, lead_from(c.b, c.b_from_m),
+         a_first, b_first});
     buckets[static_cast<std::size_t>(c.b * m + c.a)].push_back(
-        {c.kind, c.b_from_m, c.b_to_m, c.a_from_m, c.a_to_m, a_margin, b_first, a_first});
+        {c.kind, c.b_from_m, c.b_to_m, c.a_from_m, c.a_to_m, a_margin, lead_from(c.a, c.a_from_m),
+         b_first, a_first});
   }
   relation_spans_.resize(buckets.size());
   for (std::size_t i = 0; i < buckets.size(); ++i) {
@@ -287,8 +297,9 @@ IntersectionModel::Lead IntersectionModel::find_lead(const Body* bodies, int cou
         }
         case road::ConflictKind::kMerge: {
           bool ahead = false;
-          if (o.p_m + o.half_length_m >= r->other_from_m &&
-              o.p_m - o.half_length_m <= r->other_to_m) {
+          const double on_from_m =
+              who == kEgo && r->own_priority ? r->ego_lead_from_m : r->other_from_m;
+          if (o.p_m + o.half_length_m >= on_from_m && o.p_m - o.half_length_m <= r->other_to_m) {
             const double projected = r->own_to_m - (r->other_to_m - o.p_m);
             if (projected > me.p_m) {
               ahead = true;

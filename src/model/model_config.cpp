@@ -87,6 +87,7 @@ constexpr IntKey kIntKeys[] = {
     {"track_by_relevance", &ModelConfig::track_by_relevance, 0, 1},
     {"priority_ignores_ego", &ModelConfig::priority_ignores_ego, 0, 1},
     {"priority_occupies_junction", &ModelConfig::priority_occupies_junction, 0, 1},
+    {"others_follow_ego_on_junction", &ModelConfig::others_follow_ego_on_junction, 0, 1},
     {"others_yield_to_approaching", &ModelConfig::others_yield_to_approaching, 0, 1},
     {"leader_safety", &ModelConfig::leader_safety, 0, 1},
     {"commit_to_crossings", &ModelConfig::commit_to_crossings, 0, 1},

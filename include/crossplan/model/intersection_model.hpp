@@ -284,6 +284,9 @@ class IntersectionModel {
     // How far before other_from_m a vehicle on the other path already counts as occupying the
     // zone for this one: priority_margin_m when the other path has priority here, else 0.
     double other_margin_m = 0.0;
+    // From where the ego on the other path counts as on a kMerge for this path's vehicles: its
+    // junction entry before other_from_m with others_follow_ego_on_junction, else other_from_m.
+    double ego_lead_from_m = 0.0;
     bool own_priority = false;    // the own path has priority over the other here
     bool other_priority = false;  // the other path has priority over the own here
   };

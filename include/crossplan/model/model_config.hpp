@@ -55,6 +55,20 @@ struct ModelConfig {
   // last recorded main had 17/20 (roundabout4 net 1 seed 1 ended ego_stuck in a ring gridlock of
   // SUMO's drivers), not compared on one binary yet.
   int priority_occupies_junction = 0;
+  // 1 = at a kMerge where the ego must yield, the vehicles with priority treat the ego as ahead of
+  // them (their leader, when its projection is ahead) from where its front enters the SUMO
+  // junction the merge lies in
+  // (road::junction_entry_m of its path), not only once it is inside the merge zone: SUMO's drivers
+  // follow a foe on a merging internal lane as a link leader, so a priority ring car brakes as soon
+  // as an entering car's front is on the junction, metres before the lanes overlap
+  // (roundabout_random at Δt 0.25 s, seed 2: a ring car braked at 9 m/s² for the ego creeping
+  // 0.3 m onto the junction, which the model had predicted to cost nothing). Only towards the ego:
+  // the others' positions are estimates, and a car standing at its stop line would become the
+  // leader of everyone behind its projection through a particle's noise; and only for priority
+  // vehicles: one that must yield to the ego keeps waiting at the zone for it (it would otherwise
+  // "follow" the projection of a ring ego still metres before the merge, into the merge ahead of
+  // it). 0 = only inside the merge zone (the earlier rule).
+  int others_follow_ego_on_junction = 1;
   // Gap acceptance of the others towards an approaching priority vehicle (issue 8 item 8): 1 = a
   // vehicle before a kCross or kMerge zone where the other path has priority, and able to stop
   // before it at its comfortable |others_a_min_mps2|, also waits at the zone start for a priority

@@ -1,0 +1,105 @@
+// SUMO's link leaders at a merge (ModelConfig::others_follow_ego_on_junction): a priority car
+// follows an entering ego as soon as the ego's front is on the junction, not only once the lanes
+// overlap. Closed loop (sumo_scenarios/roundabout_random, Δt 0.25 s, seed 2): the ego crept onto
+// its entry at 1.75 m/s, 6 m before the merge zone, and a ring car 13 m away braked at 9 m/s²;
+// the model had it drive on, so creeping there cost nothing.
+#include <gtest/gtest.h>
+
+#include "crossplan/model/intersection_model.hpp"
+#include "model/support/noise_free_config.hpp"
+#include "model/support/synthetic_paths.hpp"
+
+namespace crossplan::model {
+namespace {
+
+// merge_paths with the through road (path 0 "W>E", a ring) having priority over the entry (path
+// 1 "S>E", a right turn on a 10 m radius from 90 m on), the merge starting where the lanes begin
+// to overlap (97.5 m on the entry, 102.7 m on the ring, as in ring_standoff_test.cpp). The SUMO
+// junction M begins at 90 m on the entry (its stop line) and at 95 m on the ring.
+constexpr double kEntryJunction_m = 90.0;
+constexpr double kRingMerge_m = 102.7;
+
+road::PathSet ring_entry_paths() {
+  road::PathSet paths = testing::merge_paths();
+  paths.conflicts[0].priority = road::Priority::kA;
+  paths.conflicts[0].a_from_m = kRingMerge_m;
+  paths.conflicts[0].b_from_m = 97.5;
+  paths.paths[0].lanes = {"W_0", ":M_0_0", "E_0"};
+  paths.paths[0].lane_start_m = {0.0, 95.0, 110.0};
+  paths.paths[1].lanes = {"S_0", ":M_1_0", "E_0"};
+  paths.paths[1].lane_start_m = {0.0, kEntryJunction_m, 105.708};
+  return paths;
+}
+
+// The ego (on the entry) standing with its front `front_past_entry_m` past its stop line; a ring
+// car at 7 m/s with its front 20 m before the merge.
+State creeping_ego(double front_past_entry_m) {
+  State s;
+  s.ego_p_m = kEntryJunction_m + front_past_entry_m - 2.5;
+  s.ego_v_mps = 0.0;
+  s.num_others = 1;
+  s.others[0].path = 0;
+  s.others[0].p_m = kRingMerge_m - 20.0 - 2.5;
+  s.others[0].v_mps = 7.0;
+  return s;
+}
+
+TEST(EgoOnJunction, PriorityCarFollowsAnEgoWhoseFrontIsOnTheJunction) {
+  const auto paths = ring_entry_paths();
+  const IntersectionModel model(paths, 1, testing::noise_free_config());
+  const State on = creeping_ego(0.3);
+  const auto lead = model.find_lead(on, 0);
+  EXPECT_EQ(lead.vehicle, IntersectionModel::kEgo);
+  EXPECT_FALSE(lead.yielding);
+  EXPECT_LT(model.other_mean_accel_mps2(on, 0), -4.5);  // as SUMO's car: hard braking ...
+  core::Rng rng(1);
+  EXPECT_GT(model.step(on, 0, rng).next_state.courtesy_excess2, 0.0);  // ... which costs reward
+
+  // Its front 0.5 m before the stop line: the ring car drives on.
+  const State before = creeping_ego(-0.5);
+  EXPECT_EQ(model.find_lead(before, 0).vehicle, IntersectionModel::kNone);
+  EXPECT_GT(model.other_mean_accel_mps2(before, 0), -0.5);
+
+  // The earlier rule: only once the ego is inside the merge zone.
+  ModelConfig old = testing::noise_free_config();
+  old.others_follow_ego_on_junction = 0;
+  EXPECT_EQ(IntersectionModel(paths, 1, old).find_lead(on, 0).vehicle, IntersectionModel::kNone);
+}
+
+// Only the ego is seen that early: another car standing with its front just past its stop line
+// (as a particle's noise puts it) does not become the ring ego's leader.
+TEST(EgoOnJunction, OtherCarsOnTheJunctionCountOnlyInsideTheMerge) {
+  const auto paths = ring_entry_paths();
+  const IntersectionModel model(paths, 0, testing::noise_free_config());
+  State s;
+  s.ego_p_m = kRingMerge_m - 20.0 - 2.5;
+  s.ego_v_mps = 7.0;
+  s.num_others = 1;
+  s.others[0].path = 1;
+  s.others[0].p_m = kEntryJunction_m + 0.3 - 2.5;
+  s.others[0].v_mps = 0.0;
+  EXPECT_EQ(model.ego_leader(s).vehicle, IntersectionModel::kNone);
+}
+
+// A car that must yield to a priority ego on the junction keeps waiting at the merge for it; it
+// does not "follow" the ego's projection (generated roundabout4 net 1 seed 2: the entry car was
+// predicted to drive into the ring ahead of the ego, 15 m before the merge, and the ego stood for
+// 18 s while SUMO's car waited for it).
+TEST(EgoOnJunction, YieldingCarStillWaitsForAPriorityEgoOnTheJunction) {
+  const auto paths = ring_entry_paths();
+  const IntersectionModel model(paths, 0, testing::noise_free_config());
+  State s;
+  s.ego_p_m = 100.0 - 2.5;  // its front on the ring's junction, 2.7 m before the merge
+  s.ego_v_mps = 0.0;
+  s.num_others = 1;
+  s.others[0].path = 1;
+  s.others[0].p_m = kEntryJunction_m - 0.2 - 2.5;  // at its stop line
+  s.others[0].v_mps = 0.0;
+  const auto lead = model.find_lead(s, 0);
+  EXPECT_EQ(lead.vehicle, IntersectionModel::kEgo);
+  EXPECT_TRUE(lead.yielding);
+  EXPECT_NEAR(lead.gap_m, 97.5 - kEntryJunction_m + 0.2, 1e-9);  // its front to the merge start
+}
+
+}  // namespace
+}  // namespace crossplan::model
