@@ -1,6 +1,10 @@
 // Every bundled scenario (sumo_scenarios/*) at planning periods Δt = 1, 0.5 and 0.25 s reaches
-// the goal without a crash (ours or SUMO's) — issue 8, "Deadlock at Δt = 1 s". Δt = 0.25 s runs
-// SUMO at 0.05 s (run.sumo_step_s). Seeds 1..kSeeds; CROSSPLAN_TIMESTEP_SEEDS=N for more.
+// the goal without a crash (ours or SUMO's) — issue 8, "Deadlock at Δt = 1 s" — and without making
+// another driver brake harder than its vType decel (foe_emergency_brakes; roundabout_random at
+// Δt = 0.25 s seed 2 had a ring car brake at 9 m/s² for the ego creeping onto its entry until the
+// model's others followed an ego on the junction, ModelConfig::others_follow_ego_on_junction). Δt =
+// 0.25 s runs SUMO at 0.05 s (run.sumo_step_s). Seeds 1..kSeeds; CROSSPLAN_TIMESTEP_SEEDS=N for
+// more.
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -29,7 +33,7 @@ using Case = std::tuple<std::string, double>;
 
 class TimestepSweep : public ::testing::TestWithParam<Case> {};
 
-TEST_P(TimestepSweep, ReachesTheGoalWithoutCrash) {
+TEST_P(TimestepSweep, ReachesTheGoalSafely) {
   const auto& [scenario, dt_s] = GetParam();
   const int seeds = env_count("CROSSPLAN_TIMESTEP_SEEDS", kSeeds);
   std::ostringstream failures;
@@ -52,8 +56,9 @@ TEST_P(TimestepSweep, ReachesTheGoalWithoutCrash) {
     ASSERT_EQ(process.exit_status, 0) << process.err;
     const auto s = read_json(dir / "summary.json");
     std::cout << scenario << " dt " << dt_s << " seed " << seed << ": " << s.dump() << "\n";
-    const bool ok =
-        s["outcome"] == "goal" && !s["crashed"].get<bool>() && s["sumo_collisions"].get<int>() == 0;
+    const bool ok = s["outcome"] == "goal" && !s["crashed"].get<bool>() &&
+                    s["sumo_collisions"].get<int>() == 0 &&
+                    s["foe_emergency_brakes"].get<int>() == 0;
     if (!ok) {
       ++failed;
       failures << "  tools/crossplan run sumo_scenarios/" << scenario << " --seed " << seed
