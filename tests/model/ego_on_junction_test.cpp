@@ -5,7 +5,9 @@
 // the model had it drive on, so creeping there cost nothing.
 #include <gtest/gtest.h>
 
+#include "crossplan/model/belief.hpp"
 #include "crossplan/model/intersection_model.hpp"
+#include "crossplan/pomdp/abt_solver.hpp"
 #include "model/support/noise_free_config.hpp"
 #include "model/support/synthetic_paths.hpp"
 
@@ -99,6 +101,38 @@ TEST(EgoOnJunction, YieldingCarStillWaitsForAPriorityEgoOnTheJunction) {
   EXPECT_EQ(lead.vehicle, IntersectionModel::kEgo);
   EXPECT_TRUE(lead.yielding);
   EXPECT_NEAR(lead.gap_m, 97.5 - kEntryJunction_m + 0.2, 1e-9);  // its front to the merge start
+}
+
+// The standoff this rule ends (roundabout_random --seed 1 --set planner.dt_s=1 with
+// model.others_tau_from_sumo=1): the ego stopped with its front 2.5 m past its stop line, 0.5 m
+// short of the merge zone, and SUMO's ring car stopped 10-13 m behind it and stood for 55 s (the
+// ring behind it gridlocked), while the model had that car drive off any moment. Δt = 1 s, the
+// ring car measured standing 10 m before the merge, Table 1 otherwise: with the earlier rule the
+// planner held the ego (-2, -1 or 0 m/s²) in 6 of 6 seeds; now it enters in every seed.
+TEST(EgoOnJunction, EgoStandingOnTheJunctionEntersAheadOfTheRingCarWaitingForIt) {
+  const auto paths = ring_entry_paths();
+  ModelConfig config;
+  config.dt_s = 1.0;
+  const IntersectionModel model(paths, 1, config);
+  State s = creeping_ego(97.5 - 0.5 - kEntryJunction_m);
+  s.others[0].p_m = kRingMerge_m - 10.0 - 2.5;
+  s.others[0].v_mps = 0.0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    pomdp::SolverConfig solver_config;
+    solver_config.seed = seed;
+    Belief belief(model, solver_config.particles);
+    core::Rng rng(seed * 31 + 7);
+    VehicleMeasurement z;
+    z.id = "ring";
+    const auto& line = paths.paths[0].centreline;
+    z.position_m = line.position(s.others[0].p_m);
+    z.heading = line.heading(s.others[0].p_m);
+    z.velocity_mps = 0.0 * z.heading;
+    belief.update(s.ego_p_m, 0.0, 0.0, {z}, rng);
+    pomdp::AbtSolver<IntersectionModel> solver(model, solver_config);
+    solver.reset(belief.particles());
+    EXPECT_GT(model.action_accel_mps2(solver.plan().action), 0.0) << "seed " << seed;
+  }
 }
 
 }  // namespace
