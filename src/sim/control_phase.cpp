@@ -300,6 +300,20 @@ class ControlLoop {
     return false;
   }
 
+  // Whether SUMO has the ego and `other` one behind the other on the same lanes with a bumper gap
+  // >= 0. Their boxes may still overlap in a tight turn: SUMO bends a vehicle along its lanes (its
+  // back on the lane), while a rigid box from the front along SUMO's angle swings its rear out (a
+  // 7 m van turning at a grid junction "hit" the car standing behind it, 2.5 m back along the
+  // lane). SUMO's own collision check, lane-based there, is the authority for such a pair.
+  bool apart_on_lanes(const std::string& other) const {
+    constexpr double kLookahead_m = 20.0;
+    const auto ahead = [&](const std::string& follower, const std::string& leader) {
+      const std::optional<sumo::LaneLeader> l = world_.lane_leader(follower, kLookahead_m);
+      return l && l->id == leader && l->gap_m >= 0.0;
+    };
+    return ahead(other, in_.ego) || ahead(in_.ego, other);
+  }
+
   // Our crash check, the safety metrics and the outcome after one SUMO step.
   bool check_step(bool crash) {
     const geometry::OrientedBox ego_box = box_of(*ego_);
@@ -310,8 +324,12 @@ class ControlLoop {
       FoeSample foe{v.id, box_of(v), world_.acceleration_mps2(v.id),
                     in_.area.lanes.count(v.lane_id) > 0, v.decel_mps2};
       if (geometry::overlaps(ego_box, foe.box)) {
-        result_.crashed = true;
-        crash = true;
+        if (apart_on_lanes(v.id)) {
+          ++result_.lane_box_overlaps;
+        } else {
+          result_.crashed = true;
+          crash = true;
+        }
       }
       foes.push_back(std::move(foe));
     }

@@ -51,8 +51,9 @@ struct ControlResult {
   int tree_empty_starts = 0;          // of those: reused trees that kept no stored episode
   int tree_approximate_matches = 0;   // trees advanced to the nearest child (planner.match_cells)
   SafetyMetrics safety;
-  int sumo_collisions = 0;  // distinct SUMO collision pairs involving the ego
-  bool crashed = false;     // our box check
+  int sumo_collisions = 0;    // distinct SUMO collision pairs involving the ego
+  bool crashed = false;       // our box check
+  int lane_box_overlaps = 0;  // SUMO steps with a box overlap SUMO has apart on lanes (not crashes)
   double reward_sum = 0.0;
   double startup_s = 0.0;       // wall time from run_start to the first decision
   int ego_path = -1;            // the path the ego drove last

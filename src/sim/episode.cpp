@@ -104,6 +104,7 @@ RunSummary summarize(const ScenarioSpec& spec, const RunConfig& config, const Ru
   summary.outcome = r.outcome;
   summary.crashed = r.crashed;
   summary.sumo_collisions = r.sumo_collisions;
+  summary.lane_box_overlaps = r.lane_box_overlaps;
   summary.reached_goal = r.goal_time_s.has_value();
   if (r.goal_time_s) {
     summary.time_to_goal_s = *r.goal_time_s - handover_s;

@@ -59,6 +59,7 @@ nlohmann::ordered_json to_json(const RunSummary& s) {
   j["outcome"] = to_string(s.outcome);
   j["crashed"] = s.crashed;
   j["sumo_collisions"] = s.sumo_collisions;
+  j["lane_box_overlaps"] = s.lane_box_overlaps;
   j["reached_goal"] = s.reached_goal;
   j["time_to_goal_s"] = optional_number(s.time_to_goal_s);
   j["normalized_reward"] = s.normalized_reward;

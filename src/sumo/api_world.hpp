@@ -395,6 +395,17 @@ class ApiWorld final : public World {
     }
   }
 
+  std::optional<LaneLeader> lane_leader(const std::string& id, double lookahead_m) const override {
+    require_vehicle("lane_leader", id);
+    return call("lane_leader", [&]() -> std::optional<LaneLeader> {
+      const std::pair<std::string, double> leader = Vehicle::getLeader(id, lookahead_m);
+      if (leader.first.empty()) {
+        return std::nullopt;
+      }
+      return LaneLeader{leader.first, leader.second + Vehicle::getMinGap(id)};
+    });
+  }
+
   bool can_draw() const override { return kRemote && running_ && !lost_ && has_gui_; }
 
   void draw_polyline(const std::string& id, const std::vector<core::Vec2>& points_m, Rgba colour,

@@ -24,7 +24,8 @@ class ScriptedWorld : public sumo::World {
   ScriptedWorld(const road::RoadPath& ego_path, double ego_p0_m, double ego_depart_s)
       : path_(ego_path), p_(ego_p0_m), depart_s_(ego_depart_s) {}
 
-  std::vector<sumo::VehicleSnapshot> standing;  // other vehicles
+  std::vector<sumo::VehicleSnapshot> standing;      // other vehicles
+  std::optional<sumo::LaneLeader> ego_lane_leader;  // what SUMO's getLeader says of the ego
   std::optional<double> sumo_collision_at_s;
   std::optional<double> teleport_at_s;
   std::vector<double> commanded;  // every set_speed value
@@ -117,6 +118,9 @@ class ScriptedWorld : public sumo::World {
     commanded.push_back(speed_mps);
   }
   double acceleration_mps2(const std::string&) const override { return 0.0; }
+  std::optional<sumo::LaneLeader> lane_leader(const std::string& id, double) const override {
+    return id == "ego" ? ego_lane_leader : std::nullopt;
+  }
   void place(const std::string&, core::Vec2, double, double, const std::string&) override {}
   void remove(const std::string&) override {}
   void close() override { closed = true; }
@@ -279,6 +283,36 @@ TEST(Episode, OurBoxCheckFindsACrash) {
   }
   EXPECT_LE(reward_sum, -s.config.model.r_crash);  // the crash is in the last period's reward
   EXPECT_NEAR(summary.normalized_reward, 0.5 * reward_sum, 1e-9);
+}
+
+// A box overlap with the vehicle the ego follows on its lanes while SUMO has the two apart along
+// them (a rigid box in a tight turn) is counted, not a crash; with SUMO's gap below 0 it is one.
+TEST(Episode, BoxOverlapWithALaneLeaderSumoHasApartIsNotACrash) {
+  for (const double sumo_gap_m : {0.4, -0.1}) {
+    EpisodeSetup s(sumo_gap_m > 0.0 ? "lane_apart" : "lane_overlap");
+    ScriptedWorld world(s.ego_path(), 10.0, 0.1);
+    sumo::VehicleSnapshot foe;
+    foe.id = "foe";
+    foe.centre_m = s.ego_path().centreline.position(40.0);
+    foe.heading_rad = s.ego_path().centreline.heading_rad(40.0);
+    foe.length_m = 5.0;
+    foe.width_m = 1.8;
+    foe.lane_id = s.ego_path().lanes.front();
+    world.standing.push_back(foe);
+    world.ego_lane_leader = sumo::LaneLeader{"foe", sumo_gap_m};
+    const RunSummary summary = run_episode(s.spec, s.config, s.options, world);
+    if (sumo_gap_m > 0.0) {
+      EXPECT_NE(summary.outcome, Outcome::kCrash);
+      EXPECT_FALSE(summary.crashed);
+      EXPECT_GT(summary.lane_box_overlaps, 0);
+      EXPECT_EQ(testing::read_json(s.options.out_dir / "summary.json")["lane_box_overlaps"],
+                summary.lane_box_overlaps);
+    } else {
+      EXPECT_EQ(summary.outcome, Outcome::kCrash);
+      EXPECT_TRUE(summary.crashed);
+      EXPECT_EQ(summary.lane_box_overlaps, 0);
+    }
+  }
 }
 
 TEST(Episode, SumoCollisionIsReportedApart) {

@@ -147,6 +147,37 @@ TEST(LibsumoWorld, SnapshotOnCurvedLaneIsMidpointOfFrontAndBack) {
   EXPECT_EQ(checked, 20);
 }
 
+// lane_leader is SUMO's getLeader with the bumper gap: the leader's back minus the follower's
+// front along the lane (SUMO's distance excludes the follower's minGap, 2.5 m by default).
+TEST(LibsumoWorld, LaneLeaderIsTheVehicleAheadWithTheBumperGap) {
+  TempDir dir("lane_leader");
+  auto world = make_libsumo_world();
+  world->start({write_lines_net(dir, R"(<vehicle id="f" type="t" route="r" depart="0" )"
+                                     R"(departPos="5" departSpeed="10"/>)"),
+                0.1,
+                1,
+                {}});
+  int checked = 0;
+  for (int i = 0; i < 30; ++i) {
+    world->step();
+    if (!world->vehicle("v") || !world->vehicle("f")) {
+      continue;
+    }
+    const auto leader = world->lane_leader("f", 100.0);
+    ASSERT_TRUE(leader.has_value()) << "step " << i;
+    EXPECT_EQ(leader->id, "v");
+    const double gap =
+        libsumo::Vehicle::getLanePosition("v") - 4.3 - libsumo::Vehicle::getLanePosition("f");
+    EXPECT_NEAR(leader->gap_m, gap, 1e-6) << "step " << i;
+    EXPECT_FALSE(world->lane_leader("v", 100.0).has_value());
+    ++checked;
+  }
+  EXPECT_GT(checked, 20);
+  EXPECT_NE(error_of([&] { world->lane_leader("nobody", 10.0); }).find("nobody"),
+            std::string::npos);
+  world->close();
+}
+
 TEST(LibsumoWorld, SetSpeedUnderTakeControlIsExactAndPositionUpdateIsBallistic) {
   TempDir dir("speed");
   auto world = make_libsumo_world();

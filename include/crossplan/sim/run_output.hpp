@@ -45,6 +45,9 @@ struct RunSummary {
   Outcome outcome = Outcome::kTimeout;
   bool crashed = false;     // our box-overlap check
   int sumo_collisions = 0;  // distinct SUMO collision pairs involving the ego
+  // SUMO steps in which the ego's box overlapped the box of its direct leader or follower on its
+  // lanes while SUMO had the two apart along those lanes: rigid boxes in a tight turn, not a crash.
+  int lane_box_overlaps = 0;
   bool reached_goal = false;
   std::optional<double> time_to_goal_s;  // from the handover; null unless the goal was reached
   double normalized_reward = 0.0;        // Δt Σ r

@@ -44,6 +44,13 @@ struct CollisionReport {
   double time_s = 0.0;  // simulation time after the step in which it was registered
 };
 
+// The vehicle another one follows on its lanes in SUMO, and the bumper-to-bumper gap between them
+// along those lanes (m; SUMO's leader distance plus the follower's minGap).
+struct LaneLeader {
+  std::string id;
+  double gap_m = 0.0;
+};
+
 // SUMO's --seed is an int: the largest seed it takes.
 inline constexpr std::uint64_t kMaxSeed = 2147483647;
 
@@ -134,6 +141,12 @@ class World {
   // on its route.
   virtual std::optional<double> driving_distance_m(const std::string& id, const std::string& edge,
                                                    double pos_m) const = 0;
+  // The vehicle `id` follows on its route's lanes within lookahead_m (SUMO's getLeader), nullopt
+  // when there is none. The default (worlds without lanes, test doubles) knows none.
+  virtual std::optional<LaneLeader> lane_leader(const std::string& /*id*/,
+                                                double /*lookahead_m*/) const {
+    return std::nullopt;
+  }
 
   enum class LaneChanges {
     kNone,       // lane-change mode 0: the vehicle stays on its lane

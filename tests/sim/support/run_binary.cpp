@@ -160,6 +160,7 @@ const std::vector<std::string>& issue_summary_keys() {
                                                 "outcome",
                                                 "crashed",
                                                 "sumo_collisions",
+                                                "lane_box_overlaps",
                                                 "reached_goal",
                                                 "time_to_goal_s",
                                                 "normalized_reward",
