@@ -80,7 +80,11 @@ struct Builder {
     return chain;
   }
 
-  void search(std::vector<int>& lanes, std::vector<PathLink>& links) {
+  // Extends the lane sequence `lanes` by every connection on, emitting a path where it leaves the
+  // area. With dead_ends (the sequence's entry lane has no path that leaves the area) a sequence
+  // that cannot go on is emitted too, as a path ending inside the area.
+  void search(std::vector<int>& lanes, std::vector<PathLink>& links, bool dead_ends = false) {
+    bool went_on = false;
     const Lane& last = net.lanes[static_cast<size_t>(lanes.back())];
     const std::string& junction = net.edge(last.edge).to;
     for (const int c : net.lane_connections[static_cast<size_t>(lanes.back())]) {
@@ -109,17 +113,21 @@ struct Builder {
       link.last_lane = lanes.size() - 1;
       lanes.push_back(target);
       links.push_back(link);
+      went_on = true;
       if (in_area(to_edge.to)) {
-        search(lanes, links);  // a lane between two area junctions (e.g. a ring lane)
+        search(lanes, links, dead_ends);  // a lane between two area junctions (e.g. a ring lane)
       } else {
-        emit(lanes, links);
+        emit(lanes, links, true);
       }
       links.pop_back();
       lanes.resize(mark);
     }
+    if (dead_ends && !went_on && lanes.size() > 1) {
+      emit(lanes, links, false);
+    }
   }
 
-  void emit(const std::vector<int>& lanes, const std::vector<PathLink>& links) {
+  void emit(const std::vector<int>& lanes, const std::vector<PathLink>& links, bool leaves_area) {
     std::vector<LanePiece> pieces;
     std::vector<size_t> first_vertex;  // index into polyline of each piece's first point
     std::vector<Vec2> polyline;
@@ -132,7 +140,7 @@ struct Builder {
       piece.shape_to_m = length;
       if (k == 0) {
         piece.shape_from_m = std::max(0.0, length - options.run_in_m);
-      } else if (k + 1 == lanes.size()) {
+      } else if (k + 1 == lanes.size() && leaves_area) {
         piece.shape_to_m = std::min(length, options.run_out_m);
       }
       std::vector<Vec2> part = cut(lane.shape, piece.shape_from_m, piece.shape_to_m);
@@ -170,7 +178,8 @@ struct Builder {
                              .area_entry_m = 0.0,
                              .area_exit_m = 0.0,
                              .lane_start_m = {},
-                             .lane_speed_mps = {}},
+                             .lane_speed_mps = {},
+                             .leaves_area = leaves_area},
                     {},
                     links};
     // Lane boundaries on the spline: the arc length of each piece's first vertex.
@@ -186,9 +195,11 @@ struct Builder {
     }
     built.pieces = std::move(pieces);
     built.road.area_entry_m = built.pieces[1].from_m;
-    built.road.area_exit_m = built.pieces.back().from_m;
+    built.road.area_exit_m =
+        leaves_area ? built.pieces.back().from_m : built.road.centreline.length();
     double speed = 1e300;
-    for (size_t k = 1; k + 1 < lanes.size(); ++k) {
+    const size_t inside = leaves_area ? lanes.size() - 1 : lanes.size();  // lanes in the area
+    for (size_t k = 1; k < inside; ++k) {
       speed = std::min(speed, net.lanes[static_cast<size_t>(lanes[k])].speed_mps);
     }
     if (lanes.size() == 2) {
@@ -239,7 +250,11 @@ PathSet build_path_set(const Net& net, const std::vector<std::string>& junctions
   for (const int entry : entries) {
     std::vector<int> lanes{entry};
     std::vector<PathLink> links;
+    const size_t before = builder.paths.size();
     builder.search(lanes, links);
+    if (builder.paths.size() == before) {
+      builder.search(lanes, links, true);  // no way out without a lane change (RoadPath)
+    }
   }
   if (builder.paths.empty()) {
     throw core::Error(net.file.string() + ": no path leads through the area " + area_text);

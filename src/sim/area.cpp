@@ -19,6 +19,9 @@ std::string join(const std::vector<std::string>& items, const char* separator) {
 }
 
 bool follows_route(const road::RoadPath& path, const std::vector<std::string>& route) {
+  if (!path.leaves_area) {
+    return false;  // no ego path: it ends inside the area (road::RoadPath)
+  }
   size_t position = 0;  // route index the path has reached
   bool started = false;
   for (const auto& lane : path.lanes) {

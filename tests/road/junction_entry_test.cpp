@@ -7,8 +7,8 @@ namespace crossplan::road {
 namespace {
 
 RoadPath bare_path() {
-  return RoadPath{"W>E", "",  "",  {}, geometry::Path({{0.0, 0.0}, {100.0, 0.0}}),
-                  10.0,  0.0, 0.0, {}, {}};
+  return RoadPath{"W>E", "", "", {},  geometry::Path({{0.0, 0.0}, {100.0, 0.0}}), 10.0, 0.0,
+                  0.0,   {}, {}, true};
 }
 
 RoadPath path_with_lanes() {

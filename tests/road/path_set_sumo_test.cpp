@@ -213,7 +213,9 @@ Pairs sumolib_pairs(const std::filesystem::path& net, const std::string& area) {
 Pairs lane_pairs(const PathSet& set) {
   Pairs pairs;
   for (const RoadPath& path : set.paths) {
-    pairs.insert({path.lanes.front(), path.lanes.back()});
+    if (path.leaves_area) {  // sumolib's paths are the ones from an entry to an exit
+      pairs.insert({path.lanes.front(), path.lanes.back()});
+    }
   }
   return pairs;
 }

@@ -185,13 +185,39 @@ TEST(PathSet, BolognaRoundabout) {
   const PathSet set = build_path_set(net, area);
   expect_well_formed(net, set);
   const std::set<std::string> nodes(area.begin(), area.end());
+  std::set<std::string> inner_entries;
   for (const RoadPath& path : set.paths) {
     EXPECT_FALSE(nodes.contains(net.edge(path.from_edge).from)) << path.id;
     EXPECT_TRUE(nodes.contains(net.edge(path.from_edge).to)) << path.id;
     EXPECT_TRUE(nodes.contains(net.edge(path.to_edge).from)) << path.id;
-    EXPECT_FALSE(nodes.contains(net.edge(path.to_edge).to)) << path.id;
+    EXPECT_EQ(nodes.contains(net.edge(path.to_edge).to), !path.leaves_area) << path.id;
+    if (!path.leaves_area) {
+      inner_entries.insert(path.lanes.front());
+    }
   }
   expect_entries_yield_to_ring(set);
+  // The ring has two lanes and every exit leaves from the outer one (_0): the entries onto the
+  // inner lane still have their paths, once round the inner lane (a SUMO driver there changes
+  // lanes to leave), and the one from 59_1 crosses the outer ring lane at 39a, yielding to it
+  // (before, such cars were put on the 59_0 paths, 3.2 m to the right, merging instead).
+  EXPECT_EQ(inner_entries, (std::set<std::string>{"127_1", "56b_1", "59_1"}));
+  const int inner = set.index_of("59_1>77cd_1");
+  const int ring = set.index_of("56b_0>79_0");
+  ASSERT_GE(inner, 0);
+  ASSERT_GE(ring, 0);
+  const RoadPath& inner_path = set.paths[static_cast<size_t>(inner)];
+  EXPECT_EQ(std::count_if(inner_path.lanes.begin(), inner_path.lanes.end(),
+                          [](const std::string& lane) { return lane.ends_with("_1"); }),
+            static_cast<long>(inner_path.lanes.size()));
+  bool crosses_at_39a = false;
+  for (const Conflict& c : set.conflicts) {
+    if (std::set<int>{c.a, c.b} == std::set<int>{inner, ring} && c.kind == ConflictKind::kCross) {
+      crosses_at_39a = true;
+      EXPECT_EQ(c.priority, c.a == ring ? Priority::kA : Priority::kB);
+      EXPECT_LT(c.a == ring ? c.a_from_m : c.b_from_m, 40.0);  // the ego's merge from 59_0: 34.9
+    }
+  }
+  EXPECT_TRUE(crosses_at_39a);
   EXPECT_EQ(default_area(net, {"127", "77[1][0]", "77ab", "77bc", "21a"}).size(), 8u);
 }
 
@@ -251,7 +277,8 @@ TEST(OverlapCoefficient, EqualSplitPerEntryLane) {
                     .area_entry_m = 0.0,
                     .area_exit_m = 1.0,
                     .lane_start_m = {},
-                    .lane_speed_mps = {}};
+                    .lane_speed_mps = {},
+                    .leaves_area = true};
   };
   const std::vector<RoadPath> paths{path({"a_0", ":j_0_0", "x_0"}), path({"a_0", ":j_1_0", "y_0"}),
                                     path({"b_0", ":j_2_0", "x_0"}), path({"a_0", ":j_3_0", "z_0"})};

@@ -13,6 +13,11 @@ namespace crossplan::road {
 
 // One way through the area without lane changes: incoming lane tail + internal lanes (and, in a
 // multi-node area such as a roundabout, the lanes between its nodes) + outgoing lane head.
+// A lane entering the area from which no lane sequence leaves it without a lane change (the
+// inner lane of a multi-lane ring, whose exits are all from the outer lane) still has its paths:
+// they end inside the area, on the last lane before the sequence would repeat one or has no
+// connection on (leaves_area = false); SUMO's drivers change lanes somewhere along them. The
+// vehicles on such lanes are then where the model puts them, not 3 m over on a neighbour's path.
 struct RoadPath {
   std::string id;                  // unique in the set, e.g. "E2_0>E5_0" (entry lane > exit lane)
   std::string from_edge;           // edge entering the area
@@ -28,6 +33,9 @@ struct RoadPath {
   // Speed limit of each of `lanes` (m/s, same size as lanes; SUMO's internal lanes carry
   // netconvert's turn speeds). Empty in hand-built sets: speed_limit_mps then holds everywhere.
   std::vector<double> lane_speed_mps;
+  // false: the path ends inside the area (see above; to_edge is then an area edge, area_exit_m
+  // the path's end). No ego path is one of these.
+  bool leaves_area = true;
 };
 
 // Where the SUMO junction that `path` is in at arc length p_m begins: the start of the run of

@@ -34,7 +34,7 @@ double relative_length_error(const Net& net, const RoadPath& path, double run_in
     }
     if (k == 0) {
       expected += std::min(length, run_in_m);
-    } else if (k + 1 == path.lanes.size()) {
+    } else if (k + 1 == path.lanes.size() && path.leaves_area) {
       expected += std::min(length, run_out_m);
     } else {
       expected += length;

@@ -37,7 +37,9 @@ void expect_well_formed(const Net& net, const PathSet& set, const BuildOptions& 
     EXPECT_EQ(path.lane_start_m.front(), 0.0);
     EXPECT_TRUE(std::is_sorted(path.lane_start_m.begin(), path.lane_start_m.end())) << path.id;
     EXPECT_DOUBLE_EQ(path.area_entry_m, path.lane_start_m[1]);
-    EXPECT_DOUBLE_EQ(path.area_exit_m, path.lane_start_m.back());
+    // A path ending inside the area (RoadPath::leaves_area) has all of its last lane.
+    EXPECT_DOUBLE_EQ(path.area_exit_m,
+                     path.leaves_area ? path.lane_start_m.back() : path.centreline.length());
     const Lane& entry = net.lane(path.lanes.front());
     const Lane& exit = net.lane(path.lanes.back());
     EXPECT_EQ(path.from_edge, entry.edge);
@@ -46,9 +48,13 @@ void expect_well_formed(const Net& net, const PathSet& set, const BuildOptions& 
                 2e-3 * path.centreline.length());
     // The centreline ends on the lanes: the entry lane's end and the exit lane's start.
     EXPECT_LT((path.centreline.position(path.area_entry_m) - entry.shape.back()).norm(), 0.05);
-    EXPECT_LT((path.centreline.position(path.area_exit_m) - exit.shape.front()).norm(), 0.05);
+    EXPECT_LT((path.centreline.position(path.area_exit_m) -
+               (path.leaves_area ? exit.shape.front() : exit.shape.back()))
+                  .norm(),
+              0.05);
     double slowest = 1e300;
-    for (size_t k = 1; k + 1 < path.lanes.size(); ++k) {
+    const size_t inside = path.leaves_area ? path.lanes.size() - 1 : path.lanes.size();
+    for (size_t k = 1; k < inside; ++k) {
       slowest = std::min(slowest, net.lane(path.lanes[k]).speed_mps);
     }
     EXPECT_DOUBLE_EQ(path.speed_limit_mps, slowest) << path.id;
@@ -62,8 +68,11 @@ void expect_well_formed(const Net& net, const PathSet& set, const BuildOptions& 
       int common = 0;
       for (size_t i = 0; i < a.lanes.size(); ++i) {
         for (size_t j = 0; j < b.lanes.size(); ++j) {
+          // A common lane of this zone starts in it on both paths (two paths can merge twice,
+          // e.g. on the inner lane of a ring, with zones that touch).
           if (a.lanes[i] == b.lanes[j] && a.lane_start_m[i] >= c.a_from_m &&
-              a.lane_start_m[i] < c.a_to_m) {
+              a.lane_start_m[i] < c.a_to_m && b.lane_start_m[j] >= c.b_from_m &&
+              b.lane_start_m[j] < c.b_to_m) {
             // (Centimetres apart: the two splines differ slightly where their neighbours do.)
             EXPECT_NEAR(b.lane_start_m[j] - a.lane_start_m[i], c.b_to_m - c.a_to_m, 0.1)
                 << a.id << " x " << b.id << " on " << a.lanes[i];
