@@ -265,11 +265,24 @@ void Belief::update(double ego_p_m, double ego_v_mps, double applied_accel_mps2,
         s.others[static_cast<std::size_t>(k)].tau_s = tau;
       }
       path_masses(k, masses_before_);
-      if (!weight_slot(k, z, rng)) {
+      if (!weight_slot(k, z)) {
         initialise_slot(k, z, c.association, rng);
         ++stats_.rebuilt;
-      } else if (config.mix_shared_intentions == 0) {
-        keep_tied_path_odds(k, masses_before_);
+      } else {
+        // With tie_path_odds = 1 the tied paths' odds come back before resampling, which
+        // dissolves paths of little weight: Monte Carlo noise alone must not make a path the car
+        // can still take vanish. 0: after it (the old order).
+        const bool keep_ties = config.mix_shared_intentions == 0;
+        const bool ties_first = config.tie_path_odds == 1;
+        if (keep_ties && ties_first) {
+          keep_tied_path_odds(k, masses_before_);
+        }
+        if (resample_slot(k, rng.uniform())) {
+          ++stats_.resampled;
+        }
+        if (keep_ties && !ties_first) {
+          keep_tied_path_odds(k, masses_before_);
+        }
       }
     }
     if (config.mix_shared_intentions == 1) {
@@ -319,7 +332,7 @@ void Belief::initialise_slot(int slot, const VehicleMeasurement& z,
   w.assign(particles_.size(), 1.0 / static_cast<double>(particles_.size()));
 }
 
-bool Belief::weight_slot(int slot, const VehicleMeasurement& z, core::Rng& rng) {
+bool Belief::weight_slot(int slot, const VehicleMeasurement& z) {
   const ModelConfig& config = model_.config();
   const std::size_t n = particles_.size();
   auto& w = weights_[static_cast<std::size_t>(slot)];
@@ -354,9 +367,6 @@ bool Belief::weight_slot(int slot, const VehicleMeasurement& z, core::Rng& rng) 
   }
   for (double& x : w) {
     x /= sum;
-  }
-  if (resample_slot(slot, rng.uniform())) {
-    ++stats_.resampled;
   }
   return true;
 }
@@ -398,6 +408,18 @@ void Belief::path_masses(int slot, std::vector<double>& masses) const {
   }
 }
 
+double Belief::tie_speed_mps(double v_des_mps) const {
+  // The IDM's free-road term a_max (1 - (v / v_des)^δ) changes by at most a_max δ / v_des per
+  // m/s of v_des (at v = v_des), so over one step the predicted speeds of two paths whose v_des
+  // differ by Δ differ by at most a_max δ Δt Δ / v_des: tied while that is a tenth of the
+  // velocity measurement's standard deviation or less.
+  constexpr double kFraction = 0.1;
+  const ModelConfig& c = model_.config();
+  const double sd_v = std::sqrt(c.r_velocity_m2ps2);
+  const double per_mps = c.others_a_max_mps2 * c.delta * c.dt_s / std::max(v_des_mps, 1.0);
+  return per_mps > 0.0 ? kFraction * sd_v / per_mps : 0.0;
+}
+
 void Belief::keep_tied_path_odds(int slot, const std::vector<double>& before) {
   constexpr int kCapacity = 16;
   const auto index = static_cast<std::size_t>(slot);
@@ -426,8 +448,11 @@ void Belief::keep_tied_path_odds(int slot, const std::vector<double>& before) {
     }
     const int n = model_.indistinguishable_paths(v.path, v.p_m, paths, p_on, kCapacity);
     const double v_des = model_.others_v_des(v.path, v.p_m);
+    const double exact = 1e-9 * (1.0 + v_des);
+    const double tolerance =
+        model_.config().tie_path_odds == 1 ? std::max(exact, tie_speed_mps(v_des)) : exact;
     for (int j = 1; j < n; ++j) {
-      if (std::abs(model_.others_v_des(paths[j], p_on[j]) - v_des) <= 1e-9 * (1.0 + v_des)) {
+      if (std::abs(model_.others_v_des(paths[j], p_on[j]) - v_des) <= tolerance) {
         root[find(static_cast<std::size_t>(v.path))] = find(static_cast<std::size_t>(paths[j]));
         any_tie = true;
       }

@@ -70,6 +70,44 @@ void IntersectionModel::add_merging_foes(const road::PathSet& paths, int ego_pat
   }
 }
 
+std::vector<IntersectionModel::Zone> IntersectionModel::yielding_merge_zones(
+    const road::PathSet& paths, int ego_path, double stop_margin_m) {
+  std::vector<Zone> zones;
+  const auto& ego = paths.paths[static_cast<std::size_t>(ego_path)];
+  for (const auto& c : paths.conflicts) {
+    if (c.kind != road::ConflictKind::kMerge || (c.a != ego_path && c.b != ego_path)) {
+      continue;
+    }
+    const bool ego_is_a = c.a == ego_path;
+    if (c.priority != (ego_is_a ? road::Priority::kB : road::Priority::kA)) {
+      continue;  // the ego's path has priority there, or neither has
+    }
+    const double merge_m = ego_is_a ? c.a_from_m : c.b_from_m;
+    const Zone::Foe foe =
+        ego_is_a ? Zone::Foe{c.b, c.b_from_m, c.b_from_m} : Zone::Foe{c.a, c.a_from_m, c.a_from_m};
+    const auto same = std::find_if(zones.begin(), zones.end(), [&](const Zone& z) {
+      return std::abs(z.to_m - merge_m) < 1e-6;
+    });
+    if (same != zones.end()) {
+      same->foes.push_back(foe);
+      continue;
+    }
+    const double from = std::min(merge_m, road::junction_entry_m(ego, merge_m)) - stop_margin_m;
+    zones.push_back(Zone{from, merge_m, {foe}});
+  }
+  // A merge behind a crossing of the same junction is the crossing's (commit_to_crossings:
+  // add_merging_foes); the ego reaches its zone only past the crossing.
+  const std::vector<Zone> crossings = crossing_zones(paths, ego_path, 0.0, stop_margin_m);
+  std::erase_if(zones, [&](const Zone& z) {
+    return std::any_of(crossings.begin(), crossings.end(), [&](const Zone& c) {
+      return c.from_m < z.to_m && z.from_m < c.to_m + 1e-6;
+    });
+  });
+  std::sort(zones.begin(), zones.end(),
+            [](const Zone& x, const Zone& y) { return x.to_m < y.to_m; });
+  return zones;
+}
+
 bool IntersectionModel::gap_accepted(const State& s, const Zone& zone, double ego_p_m,
                                      double ego_v_mps) const {
   if (zone.foes.empty()) {
@@ -104,7 +142,66 @@ bool IntersectionModel::gap_accepted(const State& s, const Zone& zone, double eg
   return true;
 }
 
+bool IntersectionModel::merge_gap_accepted(const State& s, const Zone& zone, double ego_p_m,
+                                           double ego_v_mps) const {
+  // When the ego's front reaches the merge, and how fast it is then: accelerating at a_max from
+  // (p, v) up to v_lim, one step after s.
+  const double a = std::max(strongest_accel_mps2_, 1e-3);
+  const double v_top = std::max(ego_v_mps, ego_v_lim_mps_);
+  const double to_merge_m = std::max(0.0, zone.to_m - (ego_p_m + 0.5 * config_.ego_length_m));
+  const double t_s = config_.dt_s + time_to_cover_s(to_merge_m, ego_v_mps, a, v_top);
+  const double v_merge = std::min(v_top, std::sqrt(ego_v_mps * ego_v_mps + 2.0 * a * to_merge_m));
+  const double brake = std::abs(config_.others_a_min_mps2);
+  for (int i = 0; i < s.num_others; ++i) {
+    const OtherVehicle& o = s.others[static_cast<std::size_t>(i)];
+    if (!o.active) {
+      continue;
+    }
+    for (const Zone::Foe& f : zone.foes) {
+      const double half = 0.5 * static_cast<double>(o.length_m);
+      if (f.path != o.path || o.p_m - half >= f.from_m) {
+        continue;  // another path, or past the merge: ahead of the ego
+      }
+      // Its front's distance to the merge when the ego's front is there (at its speed now), less
+      // the ego's length and d_min: the room it has to slow to the ego's speed comfortably.
+      const double room_m =
+          f.from_m - (o.p_m + half) - o.v_mps * t_s - config_.ego_length_m - config_.d_min_m;
+      const double needed_m = std::max(0.0, o.v_mps * o.v_mps - v_merge * v_merge) / (2.0 * brake);
+      if (room_m < needed_m) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
 bool IntersectionModel::commitment_allows(const State& s, pomdp::Action a, const Lead& lead) const {
+  return crossings_allow(s, a, lead) && merges_allow(s, a);
+}
+
+bool IntersectionModel::merges_allow(const State& s, pomdp::Action a) const {
+  const double brake = -config_.actions_mps2[static_cast<std::size_t>(strongest_brake_action_)];
+  if (config_.commit_to_merges == 0 || !(brake > 0.0)) {
+    return true;
+  }
+  double p = s.ego_p_m;
+  double v = s.ego_v_mps;
+  integrate(p, v, action_accel_mps2(a));
+  const double front_now = s.ego_p_m + 0.5 * config_.ego_length_m;
+  const double front = p + 0.5 * config_.ego_length_m;
+  constexpr double kEps = 1e-9;
+  for (const Zone& z : merge_zones_) {
+    const bool could_stop_before =
+        front_now + s.ego_v_mps * s.ego_v_mps / (2.0 * brake) <= z.from_m + kEps;
+    const bool can_stop_before = front + v * v / (2.0 * brake) <= z.from_m + kEps;
+    if (could_stop_before && !can_stop_before && !merge_gap_accepted(s, z, p, v)) {
+      return false;  // it would commit to the merge in a gap too short
+    }
+  }
+  return true;
+}
+
+bool IntersectionModel::crossings_allow(const State& s, pomdp::Action a, const Lead& lead) const {
   const double brake = -config_.actions_mps2[static_cast<std::size_t>(strongest_brake_action_)];
   if (config_.commit_to_crossings == 0 || !(brake > 0.0)) {
     return true;

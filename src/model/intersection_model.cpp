@@ -175,6 +175,7 @@ IntersectionModel::IntersectionModel(const road::PathSet& paths, int ego_path, M
       *std::max_element(config_.actions_mps2.begin(), config_.actions_mps2.end());
   commit_zones_ =
       crossing_zones(paths_, ego_path_, config_.ego_length_m, config_.commit_stop_margin_m);
+  merge_zones_ = yielding_merge_zones(paths_, ego_path_, config_.commit_stop_margin_m);
 
   // How far before a zone starting at from_m on `path` a priority vehicle occupies it.
   const auto priority_margin = [&](int path, double from_m) {
@@ -406,7 +407,8 @@ bool IntersectionModel::leader_allows(const State& s, pomdp::Action a, const Lea
 }
 
 bool IntersectionModel::is_legal(const State& s, pomdp::Action a) const {
-  const bool commitment = config_.commit_to_crossings == 1 && !commit_zones_.empty();
+  const bool commitment = (config_.commit_to_crossings == 1 && !commit_zones_.empty()) ||
+                          (config_.commit_to_merges == 1 && !merge_zones_.empty());
   if ((config_.leader_safety == 0 || s.num_others == 0) && !commitment) {
     return true;
   }

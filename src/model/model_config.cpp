@@ -91,7 +91,9 @@ constexpr IntKey kIntKeys[] = {
     {"others_yield_to_approaching", &ModelConfig::others_yield_to_approaching, 0, 1},
     {"leader_safety", &ModelConfig::leader_safety, 0, 1},
     {"commit_to_crossings", &ModelConfig::commit_to_crossings, 0, 1},
+    {"commit_to_merges", &ModelConfig::commit_to_merges, 0, 1},
     {"mix_shared_intentions", &ModelConfig::mix_shared_intentions, 0, 1},
+    {"tie_path_odds", &ModelConfig::tie_path_odds, 0, 1},
     {"others_tau_from_sumo", &ModelConfig::others_tau_from_sumo, 0, 1},
 };
 

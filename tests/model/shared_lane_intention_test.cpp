@@ -85,5 +85,103 @@ TEST(SharedLaneIntention, TheOldMixingRuleKeepsThePriorUntilTheSplit) {
   }
 }
 
+// The lowest P(turn) over the updates on the shared entry of a car the model predicts badly (it
+// brakes from 13 to 7 m/s at 2 m/s² on a 10 m/s lane, the IDM says otherwise), on a fork whose
+// two paths predict the same dynamics there (equal limits): the measurements are equally likely
+// under both, so only Monte Carlo noise can tell the paths apart.
+double lowest_p_turn_of_a_mispredicted_car(std::uint64_t seed) {
+  const road::PathSet paths = testing::fork_paths();
+  ModelConfig config;
+  config.track_by_relevance = 0;
+  config.tie_path_odds = 1;
+  const IntersectionModel model(paths, 2, config);
+  const double dt = model.config().dt_s;
+  Belief belief(model, 300);
+  core::Rng rng(seed);
+  core::Rng noise(1000 + seed);
+  double p = 20.0;
+  double v = 13.0;
+  double lowest = 1.0;
+  while (p < kSplit_m - 5.0) {
+    belief.update(10.0, 0.0, 0.0, {measure_on(paths, 1, p, v, noise)}, rng);
+    const auto intention = belief.intention_probabilities("car");
+    lowest = std::min({lowest, intention[0], intention[1]});
+    const double a = v > 7.0 ? -2.0 : 0.0;
+    p += v * dt + 0.5 * a * dt * dt;
+    v += a * dt;
+  }
+  return lowest;
+}
+
+// Issue 8, generated roundabout3 net 2 seed 2 (with model.tie_path_odds = 1, which restores tied
+// odds before resampling): a ring car's exit path took P = 1 on the approach
+// (the lanes all its paths share), the others' particles dissolved, and the ego entered ahead of
+// the car, which stayed on the ring. A path the car can still take keeps its probability until
+// the evidence tells the paths apart.
+TEST(SharedLaneIntention, MonteCarloNoiseDoesNotDecideBetweenPathsOfEqualDynamics) {
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    EXPECT_GT(lowest_p_turn_of_a_mispredicted_car(seed), 0.2) << "seed " << seed;
+  }
+}
+
+// Both paths of the fork slow down to 7.3 m/s at the split (a ring's limit) from a 13.89 m/s
+// approach, but their slow lanes start 1.5 cm apart, as the splines of SUMO paths through the
+// same lanes put them: the desired-speed ramps before the split differ by about 0.005 m/s.
+road::PathSet fork_into_a_slow_ring() {
+  road::PathSet paths = testing::fork_paths();
+  constexpr double kApproach = 13.89;
+  constexpr double kRing = 7.3;
+  for (int k = 0; k < 2; ++k) {
+    road::RoadPath& path = paths.paths[static_cast<std::size_t>(k)];
+    const double start = kSplit_m + 0.015 * k;
+    path.lanes = {"S_in_0", k == 0 ? ":F_0_0" : ":F_1_0", k == 0 ? "N_out_0" : "E_out_0"};
+    path.lane_start_m = {0.0, start, start + 10.0};
+    path.lane_speed_mps = {kApproach, kRing, kRing};
+    path.speed_limit_mps = kRing;
+  }
+  return paths;
+}
+
+// The lowest P(turn) over the updates before the split of a car that brakes from 13.5 to
+// 7.3 m/s for the slow lane both its paths enter.
+double lowest_p_turn_braking_for_the_ring(int tie_path_odds, std::uint64_t seed) {
+  const road::PathSet paths = fork_into_a_slow_ring();
+  ModelConfig config;
+  config.track_by_relevance = 0;
+  config.tie_path_odds = tie_path_odds;
+  const IntersectionModel model(paths, 2, config);
+  const double dt = model.config().dt_s;
+  Belief belief(model, 300);
+  core::Rng rng(seed);
+  core::Rng noise(1000 + seed);
+  double p = 20.0;
+  double v = 13.5;
+  double lowest = 1.0;
+  while (p < kSplit_m - 1.0) {
+    belief.update(10.0, 0.0, 0.0, {measure_on(paths, 1, p, v, noise)}, rng);
+    const auto intention = belief.intention_probabilities("car");
+    lowest = std::min({lowest, intention[0], intention[1]});
+    const double a = p > 55.0 && v > 7.3 ? -2.5 : 0.0;
+    p += v * dt + 0.5 * a * dt * dt;
+    v += a * dt;
+  }
+  return lowest;
+}
+
+// Issue 8, generated roundabout3 net 2 seed 2: the ring car's three paths (exit at the ego's arm,
+// stay on the ring) share its approach and enter the ring on the same lanes, yet P(exit) went
+// from 0.42 to 1 in one update 45 m before the ring, where the paths' v_des ramps differed by
+// 0.005 m/s (an exact comparison did not tie them); the ego entered ahead of the car, which
+// stayed on the ring and braked at 9 m/s². Desired speeds that one measurement cannot tell apart
+// tie the paths (Belief::tie_speed_mps).
+TEST(SharedLaneIntention, DesiredSpeedsApartByLessThanAMeasurementCanResolveStayTied) {
+  int collapsed = 0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    EXPECT_GT(lowest_p_turn_braking_for_the_ring(1, seed), 0.3) << "seed " << seed;
+    collapsed += lowest_p_turn_braking_for_the_ring(0, seed) < 0.05;
+  }
+  EXPECT_GT(collapsed, 0);  // the old rule (tie_path_odds = 0) lets noise decide in some seeds
+}
+
 }  // namespace
 }  // namespace crossplan::model

@@ -19,10 +19,12 @@
 //   - Intention on shared lanes: every particle keeps its μ (the paper's rule), so on lanes its
 //     path shares with others (a kShare zone) the measurements weight the paths by how well
 //     each predicts them: a car braking for a slow turn lane ahead raises P(turn) before the
-//     split. Where the sharing paths predict the same dynamics (equal desired speed) the update
-//     keeps their odds (keep_tied_path_odds), so Monte Carlo noise cannot drift P(μ) to one
-//     branch. model.mix_shared_intentions = 1 restores the old rule: μ re-drawn ∝ q among those
-//     paths after every update, P at the prior until the paths part.
+//     split. Where the sharing paths predict the same dynamics (desired speeds equal within what
+//     one measurement can resolve, tie_speed_mps) the update
+//     keeps their odds (keep_tied_path_odds, before resampling, which dissolves paths of little
+//     weight), so Monte Carlo noise cannot drift P(μ) to one branch. model.mix_shared_intentions =
+//     1 restores the old rule: μ re-drawn ∝ q among those paths after every update, P at the prior
+//     until the paths part.
 //   - Resampling is within each μ (resample_slot): it keeps every path's particles and weight.
 //   - Which vehicles (at most kMaxOthers): the vehicle directly ahead of the ego on its lanes
 //     always; then by IntersectionModel::relevance (time until it reaches a conflict zone with the
@@ -83,8 +85,9 @@ class Belief {
   // Particles of one slot drawn from the measurement (μ ~ intention); uniform weights.
   void initialise_slot(int slot, const VehicleMeasurement& z,
                        const IntersectionModel::Association& association, core::Rng& rng);
-  // Bayes update of one slot's weights; false when they collapsed (the caller rebuilds).
-  bool weight_slot(int slot, const VehicleMeasurement& z, core::Rng& rng);
+  // Bayes update of one slot's weights (no resampling); false when they collapsed (the caller
+  // rebuilds).
+  bool weight_slot(int slot, const VehicleMeasurement& z);
   // Systematic indices over one slot's weights with the particles ordered by path.
   void stratified_indices(int slot, const std::vector<double>& w, double offset,
                           std::vector<std::size_t>& indices) const;
@@ -99,6 +102,12 @@ class Belief {
   // the measurement is equally likely under each (only Monte Carlo noise told them apart, and
   // over many updates it would drift P(μ) to one branch). Their group's total is kept.
   void keep_tied_path_odds(int slot, const std::vector<double>& before);
+  // The largest difference of desired speeds (m/s) around v_des_mps that no one measurement can
+  // resolve (tie_speed_mps in belief.cpp): the paths' splines through the same lanes put a slow
+  // lane's start a few cm apart, so their v_des ramps before it differ by ~0.005 m/s, and an
+  // exact comparison let Monte Carlo noise pick one branch there (generated roundabout3 net 2
+  // seed 2: P = 1 on the exit at the ego's arm, 45 m before the ring).
+  double tie_speed_mps(double v_des_mps) const;
   // Resampling of one slot's vehicle, within each of its paths (classes): when a class's
   // effective sample size fell below ess_threshold times its particle count, systematic within
   // every class, each keeping its total weight spread evenly over its particles (so resampling

@@ -78,6 +78,15 @@
 // than the ego's length after it (a left turn into a major road crosses one direction and merges
 // with the other): it counts from its merge start and has passed once its rear is past it.
 //
+// Gap acceptance at merges (ModelConfig::commit_to_merges, off by default): merge_zones() are the
+// ego's kMerge conflicts with paths that have priority there and that no crossing zone of the
+// ego overlaps, each from the junction entry (less commit_stop_margin_m) to the ego's merge start.
+// An action after which the ego could no longer stop before such a zone (it could in s) is legal
+// only if every active vehicle on a priority path there has passed the merge start (rear past
+// it) or, at its current speed, when the ego's front reaches the merge (strongest acceleration of
+// the action set, counted from one step after s), still has room before the ego's rear, less
+// d_min_m, to slow to the ego's speed at |others_a_min_mps2| (merge_gap_accepted).
+//
 // Leaf heuristic: lookahead_steps (3) more steps with the ego at lookahead_accel_mps2 (0: hold
 // the current speed), summing the rewards undiscounted, stopping at a terminal state.
 
@@ -122,7 +131,7 @@ class IntersectionModel {
   // The 3-step lookahead (see above).
   double heuristic_value(const State& s, core::Rng& rng) const;
   // Leader safety and commitment (see above); every action is legal with
-  // ModelConfig::leader_safety = 0 and commit_to_crossings = 0.
+  // ModelConfig::leader_safety = 0, commit_to_crossings = 0 and commit_to_merges = 0.
   bool is_legal(const State& s, pomdp::Action a) const;
 
   // --- pieces, for the belief, tests and logging ---
@@ -161,8 +170,13 @@ class IntersectionModel {
     std::vector<Foe> foes;
   };
   const std::vector<Zone>& commit_zones() const { return commit_zones_; }
+  // The ego's merge zones (see Commitment, gap acceptance at merges): per merge start of its path
+  // where other paths with priority join it, from the junction entry (less commit_stop_margin_m)
+  // to that merge start, with those paths as foes (from = to = their merge start); sorted.
+  const std::vector<Zone>& merge_zones() const { return merge_zones_; }
   // The commitment condition for action a in s, the ego's leader in s being `lead` (see
-  // Commitment); true with commit_to_crossings = 0. Defined in commitment.cpp.
+  // Commitment): crossings with commit_to_crossings = 1, merges with commit_to_merges = 1.
+  // Defined in commitment.cpp.
   bool commitment_allows(const State& s, pomdp::Action a, const Lead& lead) const;
   // a_max ρ_IDM for others[other] in s, floored at -emergency decel (no noise).
   double other_mean_accel_mps2(const State& s, int other) const;
@@ -352,6 +366,7 @@ class IntersectionModel {
   int strongest_brake_action_ = 0;     // the action with the lowest acceleration
   double strongest_accel_mps2_ = 0.0;  // the highest acceleration of the action set
   std::vector<Zone> commit_zones_;
+  std::vector<Zone> merge_zones_;
   bool leader_allows(const State& s, pomdp::Action a, const Lead& lead) const;
   static std::vector<Zone> crossing_zones(const road::PathSet& paths, int ego_path,
                                           double ego_length_m, double stop_margin_m);
@@ -359,7 +374,12 @@ class IntersectionModel {
   // less than the ego's length after it (see Commitment).
   static void add_merging_foes(const road::PathSet& paths, int ego_path, double ego_length_m,
                                std::vector<Zone>& zones);
+  static std::vector<Zone> yielding_merge_zones(const road::PathSet& paths, int ego_path,
+                                                double stop_margin_m);
   bool gap_accepted(const State& s, const Zone& zone, double ego_p_m, double ego_v_mps) const;
+  bool crossings_allow(const State& s, pomdp::Action a, const Lead& lead) const;
+  bool merges_allow(const State& s, pomdp::Action a) const;
+  bool merge_gap_accepted(const State& s, const Zone& zone, double ego_p_m, double ego_v_mps) const;
   double ego_v_lim_mps_ = 0.0;
   double grid_x0_m_ = 0.0;
   double grid_y0_m_ = 0.0;

@@ -120,6 +120,20 @@ struct ModelConfig {
   // must reach the crossing at least this long after the ego has cleared it (s; SUMO's
   // jmTimegapMinor default 1 s).
   double commit_gap_s = 1.0;
+  // Gap acceptance at merges where the ego yields and its path crosses nothing before them in
+  // that junction (intersection_model.hpp § Commitment; a roundabout entry, a right turn into a
+  // major road): 1 = an action after which the ego could no longer stop before the junction of
+  // such a merge (less commit_stop_margin_m) is legal only if every vehicle on a path with
+  // priority there has passed the merge or, at its speed, leaves room behind the ego when the
+  // ego's front reaches the merge (accelerating at the action set's strongest) to slow to the
+  // ego's speed at its comfortable |others_a_min_mps2|, with d_min_m to spare
+  // (merge_gap_accepted). The root action must be legal in every particle, so a priority vehicle
+  // that may still come (P(stays on the ring) = 2/3) is not cut off. 0 = no such rule: the ego
+  // entered ahead of ring cars, which braked at 9 m/s² (the courtesy cost of one emergency brake,
+  // about 2000, was less than waiting, and the tree valued braking poorly). Default 0 for now
+  // (README § The intersection POMDP): with tie_path_odds = 1 it gave the CI set 1 run with a foe
+  // emergency brake instead of 2, but 2 runs over twice SUMO's driver's time.
+  int commit_to_merges = 0;
   // IDM desired speed of the others; 0 = from the path set (see others_v_des_per_lane).
   double others_desired_speed_mps = 0.0;
   // 1 = the speed limit of the lane at the vehicle's position (RoadPath::lane_speed_mps), lowered
@@ -195,6 +209,17 @@ struct ModelConfig {
   // split; 1 = the old rule, μ re-drawn ∝ q among the sharing paths after every update (P stays
   // at the prior until the split).
   int mix_shared_intentions = 0;
+  // Which paths keep their odds through an update on a shared lane (Belief's
+  // keep_tied_path_odds): 1 = those whose desired speeds there differ by less than one velocity
+  // measurement can resolve (Belief::tie_speed_mps; paths through the same lanes differ by
+  // ~0.005 m/s where their splines put a slow lane's start a few cm apart), their odds restored
+  // before resampling (which dissolves a path below 1e-3); 0 = exactly equal desired speeds,
+  // restored after resampling. On a roundabout approach 0 let Monte Carlo noise put P = 1 on the
+  // exit at the ego's arm for a car that stayed on the ring (generated roundabout3 net 2 seed 2).
+  // Default 0 for now: with 1 alone, the planner, seeing P(stays on the ring) = 2/3, still entered
+  // ahead of such cars (more emergency brakes, a crash in roundabout4 net 1 seed 1 of the CI set);
+  // use it with commit_to_merges = 1 (README § The intersection POMDP).
+  int tie_path_odds = 0;
   // Resample a vehicle's particles when ESS < ess_threshold * n_par.
   double ess_threshold = 0.5;
   // A vehicle's weights have collapsed when the best particle's squared Mahalanobis distance to
