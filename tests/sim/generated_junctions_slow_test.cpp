@@ -276,19 +276,15 @@ void check(const std::vector<JunctionRun>& runs, const Property& property) {
                                 << list.str();
 }
 
-// Every property is enforced on every run but the named known failures. Measured 22 Dec 02:40 UTC
-// (main 958535b, default settings, CI's 20 runs): no crash, every goal within twice SUMO's
-// driver's time; a foe brakes harder than its decel in the 2 runs listed below. On the bigger
-// sweep (CROSSPLAN_GENERATED_NETS=5 CROSSPLAN_GENERATED_SEEDS=4, 100 runs): 1 crash, 7 runs with
-// a foe emergency brake, 97 goals; with model.others_tau_from_sumo=1 0, 4 and 98 (then the
-// fourway run below passes and roundabout5 net 1 seed 1 brakes at 4.86 m/s2, the roundabout3
-// defect: a ring car's path posterior collapses to P = 1 on an exit at the ego's arm).
+// Every property is enforced on every run but the named known failures. Measured 22 Dec 04:25 UTC
+// (main 271d4fc, default settings, CI's 20 runs): no crash, every goal within twice SUMO's
+// driver's time; a foe brakes harder than its decel in the run listed below. On the bigger sweep
+// (CROSSPLAN_GENERATED_NETS=5 CROSSPLAN_GENERATED_SEEDS=4, 100 runs): 2 crashes, 5 runs with a
+// foe emergency brake, 97 goals; with model.others_tau_from_sumo=1 1, 3 and 99. Fourway net 2
+// seed 2 (a foe braked at 4.505 m/s2 behind an ego the belief had merging ahead of a car it
+// thought turning) passes since the ego-on-junction rule (771e492), with either tau.
 const std::vector<KnownFailure>& emergency_brake_failures() {
   static const std::vector<KnownFailure> all = {
-      {"fourway", 2, 2,
-       "a foe braked at 4.505 m/s2, gap 0.09 m: Table 1's tau = 2 s predicts SUMO's tau = 1 s "
-       "drivers to brake, so E_to_W.4's particles are rebuilt and noise put P = 1 on its left "
-       "turn (passes with model.others_tau_from_sumo=1)"},
       {"roundabout3", 2, 2,
        "the belief put ring car R1_to_R0.1 on the exit at the ego's arm (P = 1) while it stayed "
        "on the ring; the ego entered ahead of it, which braked at 9 m/s2"}};

@@ -34,8 +34,9 @@ struct ModelConfig {
   // 1 = each vehicle's IDM uses its driver's own time headway, SUMO's vType tau read through the
   // World (VehicleMeasurement::tau_s; 1 s for SUMO's default drivers), where known; tau_s for
   // the rest. 0 (default) = tau_s for every vehicle (Table 1). Opt-in for now: safer on the
-  // generated junctions, but sumo_scenarios/roundabout_random at planner.dt_s=1 seed 1 then
-  // times out and a held ring car of the roundabout is made to brake (README).
+  // generated junctions, but in Attach.TwoClientsCoSimulateAndBothFinish the belief then puts
+  // the ring car another client holds at 5 m/s on an exit before the ego's entry and the ego
+  // enters ahead of it (README).
   int others_tau_from_sumo = 0;
   double delta = 4.0;               // acceleration exponent δ
   double d_min_m = 1.0;             // minimum gap d_min (bumper to bumper)
