@@ -190,12 +190,20 @@ bool IntersectionModel::merges_allow(const State& s, pomdp::Action a) const {
   const double front_now = s.ego_p_m + 0.5 * config_.ego_length_m;
   const double front = p + 0.5 * config_.ego_length_m;
   constexpr double kEps = 1e-9;
+  const double required_v =
+      std::min(config_.commit_min_speed_mps, s.ego_v_mps + strongest_accel_mps2_ * config_.dt_s);
   for (const Zone& z : merge_zones_) {
     const bool could_stop_before =
         front_now + s.ego_v_mps * s.ego_v_mps / (2.0 * brake) <= z.from_m + kEps;
     const bool can_stop_before = front + v * v / (2.0 * brake) <= z.from_m + kEps;
     if (could_stop_before && !can_stop_before && !merge_gap_accepted(s, z, p, v)) {
       return false;  // it would commit to the merge in a gap too short
+    }
+    // Committed and not at the merge yet: it goes on at commit_min_speed_mps or more (or
+    // accelerates as hard as it can towards it), as the gap assumed; creeping in at 0.5 m/s
+    // let a ring car close up (generated roundabout5 net 2 seed 2: it braked at 9 m/s²).
+    if (!can_stop_before && front_now < z.to_m && v < required_v - kEps) {
+      return false;
     }
   }
   return true;

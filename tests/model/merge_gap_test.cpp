@@ -93,6 +93,19 @@ TEST(MergeGap, OnceCommittedTheRuleNoLongerBinds) {
   EXPECT_EQ(legal(model, s), kAll);
 }
 
+TEST(MergeGap, CommittedItGoesOnRatherThanCreepIn) {
+  // Generated roundabout5 net 2 seed 2: committed at walking pace, it crept towards the merge at
+  // 0.5-1 m/s while a ring car closed up, and that car braked at 9 m/s².
+  const IntersectionModel model(entry_paths(), 1, merging());
+  State s = approaching(80.0);
+  s.ego_p_m = kJunctionEntry_m - 1.0 + 0.5 - 2.5;  // its front 0.5 m into the zone
+  s.ego_v_mps = 1.0;
+  EXPECT_EQ(legal(model, s), (std::vector<bool>{false, false, false, true}));
+  // Its front at the merge: the rule is done.
+  s.ego_p_m = entry_paths().conflicts[0].b_from_m - 2.5;
+  EXPECT_EQ(legal(model, s), kAll);
+}
+
 // The planner's first action when 2 of 3 root particles have the ring car coming (20 m out) and
 // in the third it has left (it took an exit before the merge).
 double first_accel_with_the_car_maybe_coming(int commit_to_merges) {

@@ -85,7 +85,9 @@
 // only if every active vehicle on a priority path there has passed the merge start (rear past
 // it) or, at its current speed, when the ego's front reaches the merge (strongest acceleration of
 // the action set, counted from one step after s), still has room before the ego's rear, less
-// d_min_m, to slow to the ego's speed at |others_a_min_mps2| (merge_gap_accepted).
+// d_min_m, to slow to the ego's speed at |others_a_min_mps2| (merge_gap_accepted). While it cannot
+// stop before such a zone and its front is not at the merge yet, an action is legal only if
+// v' >= min(commit_min_speed_mps, v + a_max Δt): it goes on, as the gap assumed, not creep in.
 //
 // Leaf heuristic: lookahead_steps (3) more steps with the ego at lookahead_accel_mps2 (0: hold
 // the current speed), summing the rewards undiscounted, stopping at a terminal state.

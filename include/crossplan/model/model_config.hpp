@@ -131,9 +131,10 @@ struct ModelConfig {
   // (merge_gap_accepted). The root action must be legal in every particle, so a priority vehicle
   // that may still come (P(stays on the ring) = 2/3) is not cut off. 0 = no such rule: the ego
   // entered ahead of ring cars, which braked at 9 m/s² (the courtesy cost of one emergency brake,
-  // about 2000, was less than waiting, and the tree valued braking poorly). Default 0 for now
-  // (README § The intersection POMDP): with tie_path_odds = 1 it gave the CI set 1 run with a foe
-  // emergency brake instead of 2, but 2 runs over twice SUMO's driver's time.
+  // about 2000, was less than waiting, and the tree valued braking poorly). Committed, it must go
+  // on (commit_min_speed_mps), not creep in. Default 0 for now (README § The intersection POMDP):
+  // with tie_path_odds = 1, 100 generated runs had fewer crashes (1 vs 2) and foe emergency
+  // brakes (3 vs 5 runs) and more goals (99 vs 97), but 7 runs over twice SUMO's driver's time.
   int commit_to_merges = 0;
   // IDM desired speed of the others; 0 = from the path set (see others_v_des_per_lane).
   double others_desired_speed_mps = 0.0;
