@@ -4,7 +4,8 @@
 // drivers: decel 4.5, sigma 0.5, 20 % vans 7 m long), the ego on a road that must yield. Over
 // nets x seeds: no crash (ours or SUMO's), no foe emergency brake (braking harder than the
 // vType's decel), goal reached, and time to goal at most twice that of SUMO's own driver for the
-// same vehicle on the same net and SUMO seed (tools/sumo_driver_time).
+// same vehicle on the same net and SUMO seed (tools/sumo_driver_time; where SUMO's driver never
+// gets through, only the goal counts).
 //
 // CI runs kNetsPerLayout x kSeedsPerNet per layout (a few minutes on 2 cores). A bigger local
 // sweep: CROSSPLAN_GENERATED_NETS=5 CROSSPLAN_GENERATED_SEEDS=10; CROSSPLAN_GENERATED_SET=
@@ -235,7 +236,10 @@ std::string slower_than_twice_sumo(const JunctionRun& r) {
   const auto t = r.time_s();
   const auto ts = r.sumo_time_s();
   if (!ts) {
-    return "SUMO's own driver did not reach the goal: " + r.sumo.dump();
+    // No reference: SUMO's own driver of the vehicle never got through (it waited for a gap in
+    // the dense priority flow until the time limit; fourway nets 1, 3 and 5 at seed 4). The run
+    // must still reach the goal (goal_reached); the ratio has nothing to compare with.
+    return "";
   }
   if (!t || *t > kMaxTimeRatio * *ts) {
     return "time " + (t ? std::to_string(*t) : std::string("none")) + " s vs SUMO's " +
