@@ -7,6 +7,34 @@
 
 namespace crossplan::model {
 
+namespace {
+
+// A kMerge of the ego's path where the other path has priority: where it starts on the ego's path
+// and on the foe's.
+struct YieldingMerge {
+  double ego_from_m = 0.0;
+  int foe = -1;
+  double foe_from_m = 0.0;
+};
+
+std::vector<YieldingMerge> yielding_merges(const road::PathSet& paths, int ego_path) {
+  std::vector<YieldingMerge> merges;
+  for (const auto& c : paths.conflicts) {
+    if (c.kind != road::ConflictKind::kMerge || (c.a != ego_path && c.b != ego_path)) {
+      continue;
+    }
+    const bool ego_is_a = c.a == ego_path;
+    if (c.priority != (ego_is_a ? road::Priority::kB : road::Priority::kA)) {
+      continue;  // the ego's path has priority there, or neither has
+    }
+    merges.push_back(ego_is_a ? YieldingMerge{c.a_from_m, c.b, c.b_from_m}
+                              : YieldingMerge{c.b_from_m, c.a, c.a_from_m});
+  }
+  return merges;
+}
+
+}  // namespace
+
 std::vector<IntersectionModel::Zone> IntersectionModel::crossing_zones(const road::PathSet& paths,
                                                                        int ego_path,
                                                                        double ego_length_m,
@@ -47,23 +75,13 @@ std::vector<IntersectionModel::Zone> IntersectionModel::crossing_zones(const roa
 
 void IntersectionModel::add_merging_foes(const road::PathSet& paths, int ego_path,
                                          double ego_length_m, std::vector<Zone>& zones) {
-  for (const auto& c : paths.conflicts) {
-    if (c.kind != road::ConflictKind::kMerge || (c.a != ego_path && c.b != ego_path)) {
-      continue;
-    }
-    const bool ego_is_a = c.a == ego_path;
-    if (c.priority != (ego_is_a ? road::Priority::kB : road::Priority::kA)) {
-      continue;  // the ego's path has priority there, or neither has
-    }
-    const double ego_from = ego_is_a ? c.a_from_m : c.b_from_m;
-    const int foe = ego_is_a ? c.b : c.a;
-    const double foe_from = ego_is_a ? c.b_from_m : c.a_from_m;
+  for (const YieldingMerge& m : yielding_merges(paths, ego_path)) {
     for (Zone& z : zones) {
       // A merge the ego reaches before it could stand clear of the crossing: committing to the
       // crossing commits it to the merge too. The foe has passed once its rear is past the merge
       // start (ahead of the ego on the common lane: a leader).
-      if (ego_from >= z.from_m && ego_from < z.to_m + ego_length_m) {
-        z.foes.push_back(Zone::Foe{foe, foe_from, foe_from});
+      if (m.ego_from_m >= z.from_m && m.ego_from_m < z.to_m + ego_length_m) {
+        z.foes.push_back(Zone::Foe{m.foe, m.foe_from_m, m.foe_from_m});
         break;
       }
     }
@@ -74,17 +92,9 @@ std::vector<IntersectionModel::Zone> IntersectionModel::yielding_merge_zones(
     const road::PathSet& paths, int ego_path, double stop_margin_m) {
   std::vector<Zone> zones;
   const auto& ego = paths.paths[static_cast<std::size_t>(ego_path)];
-  for (const auto& c : paths.conflicts) {
-    if (c.kind != road::ConflictKind::kMerge || (c.a != ego_path && c.b != ego_path)) {
-      continue;
-    }
-    const bool ego_is_a = c.a == ego_path;
-    if (c.priority != (ego_is_a ? road::Priority::kB : road::Priority::kA)) {
-      continue;  // the ego's path has priority there, or neither has
-    }
-    const double merge_m = ego_is_a ? c.a_from_m : c.b_from_m;
-    const Zone::Foe foe =
-        ego_is_a ? Zone::Foe{c.b, c.b_from_m, c.b_from_m} : Zone::Foe{c.a, c.a_from_m, c.a_from_m};
+  for (const YieldingMerge& m : yielding_merges(paths, ego_path)) {
+    const double merge_m = m.ego_from_m;
+    const Zone::Foe foe{m.foe, m.foe_from_m, m.foe_from_m};
     const auto same = std::find_if(zones.begin(), zones.end(), [&](const Zone& z) {
       return std::abs(z.to_m - merge_m) < 1e-6;
     });

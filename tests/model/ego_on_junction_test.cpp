@@ -14,24 +14,11 @@
 namespace crossplan::model {
 namespace {
 
-// merge_paths with the through road (path 0 "W>E", a ring) having priority over the entry (path
-// 1 "S>E", a right turn on a 10 m radius from 90 m on), the merge starting where the lanes begin
-// to overlap (97.5 m on the entry, 102.7 m on the ring, as in ring_standoff_test.cpp). The SUMO
-// junction M begins at 90 m on the entry (its stop line) and at 95 m on the ring.
-constexpr double kEntryJunction_m = 90.0;
-constexpr double kRingMerge_m = 102.7;
-
-road::PathSet ring_entry_paths() {
-  road::PathSet paths = testing::merge_paths();
-  paths.conflicts[0].priority = road::Priority::kA;
-  paths.conflicts[0].a_from_m = kRingMerge_m;
-  paths.conflicts[0].b_from_m = 97.5;
-  paths.paths[0].lanes = {"W_0", ":M_0_0", "E_0"};
-  paths.paths[0].lane_start_m = {0.0, 95.0, 110.0};
-  paths.paths[1].lanes = {"S_0", ":M_1_0", "E_0"};
-  paths.paths[1].lane_start_m = {0.0, kEntryJunction_m, 105.708};
-  return paths;
-}
+// The ring entry of synthetic_paths.hpp, with its SUMO junction's lanes.
+using testing::kEntryJunction_m;
+using testing::kEntryMerge_m;
+using testing::kRingMerge_m;
+using testing::ring_entry_paths_with_lanes;
 
 // The ego (on the entry) standing with its front `front_past_entry_m` past its stop line; a ring
 // car at 7 m/s with its front 20 m before the merge.
@@ -47,7 +34,7 @@ State creeping_ego(double front_past_entry_m) {
 }
 
 TEST(EgoOnJunction, PriorityCarFollowsAnEgoWhoseFrontIsOnTheJunction) {
-  const auto paths = ring_entry_paths();
+  const auto paths = ring_entry_paths_with_lanes();
   const IntersectionModel model(paths, 1, testing::noise_free_config());
   const State on = creeping_ego(0.3);
   const auto lead = model.find_lead(on, 0);
@@ -71,7 +58,7 @@ TEST(EgoOnJunction, PriorityCarFollowsAnEgoWhoseFrontIsOnTheJunction) {
 // Only the ego is seen that early: another car standing with its front just past its stop line
 // (as a particle's noise puts it) does not become the ring ego's leader.
 TEST(EgoOnJunction, OtherCarsOnTheJunctionCountOnlyInsideTheMerge) {
-  const auto paths = ring_entry_paths();
+  const auto paths = ring_entry_paths_with_lanes();
   const IntersectionModel model(paths, 0, testing::noise_free_config());
   State s;
   s.ego_p_m = kRingMerge_m - 20.0 - 2.5;
@@ -88,7 +75,7 @@ TEST(EgoOnJunction, OtherCarsOnTheJunctionCountOnlyInsideTheMerge) {
 // predicted to drive into the ring ahead of the ego, 15 m before the merge, and the ego stood for
 // 18 s while SUMO's car waited for it).
 TEST(EgoOnJunction, YieldingCarStillWaitsForAPriorityEgoOnTheJunction) {
-  const auto paths = ring_entry_paths();
+  const auto paths = ring_entry_paths_with_lanes();
   const IntersectionModel model(paths, 0, testing::noise_free_config());
   State s;
   s.ego_p_m = 100.0 - 2.5;  // its front on the ring's junction, 2.7 m before the merge
@@ -100,7 +87,8 @@ TEST(EgoOnJunction, YieldingCarStillWaitsForAPriorityEgoOnTheJunction) {
   const auto lead = model.find_lead(s, 0);
   EXPECT_EQ(lead.vehicle, IntersectionModel::kEgo);
   EXPECT_TRUE(lead.yielding);
-  EXPECT_NEAR(lead.gap_m, 97.5 - kEntryJunction_m + 0.2, 1e-9);  // its front to the merge start
+  EXPECT_NEAR(lead.gap_m, kEntryMerge_m - kEntryJunction_m + 0.2,
+              1e-9);  // its front to the merge start
 }
 
 // The standoff this rule ends (roundabout_random --seed 1 --set planner.dt_s=1 with
@@ -110,11 +98,11 @@ TEST(EgoOnJunction, YieldingCarStillWaitsForAPriorityEgoOnTheJunction) {
 // ring car measured standing 10 m before the merge, Table 1 otherwise: with the earlier rule the
 // planner held the ego (-2, -1 or 0 m/s²) in 6 of 6 seeds; now it enters in every seed.
 TEST(EgoOnJunction, EgoStandingOnTheJunctionEntersAheadOfTheRingCarWaitingForIt) {
-  const auto paths = ring_entry_paths();
+  const auto paths = ring_entry_paths_with_lanes();
   ModelConfig config;
   config.dt_s = 1.0;
   const IntersectionModel model(paths, 1, config);
-  State s = creeping_ego(97.5 - 0.5 - kEntryJunction_m);
+  State s = creeping_ego(kEntryMerge_m - 0.5 - kEntryJunction_m);
   s.others[0].p_m = kRingMerge_m - 10.0 - 2.5;
   s.others[0].v_mps = 0.0;
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {

@@ -24,20 +24,9 @@
 namespace crossplan::model {
 namespace {
 
-// merge_paths with the through road (path 0 "W>E", the ring) having priority over the entry
-// (path 1 "S>E", a right turn on a 10 m radius from 90 m on), and the merge starting where the
-// lanes (3.2 m wide) begin to overlap, as road::find_conflicts puts it: 0.75 rad into the turn,
-// at 97.5 m on path 1, beside x = 2.7 on path 0 (102.7 m).
-road::PathSet ring_entry_paths() {
-  road::PathSet paths = testing::merge_paths();
-  paths.conflicts[0].priority = road::Priority::kA;
-  paths.conflicts[0].a_from_m = 102.7;
-  paths.conflicts[0].b_from_m = 97.5;
-  return paths;
-}
-
-constexpr double kRingMerge_m = 102.7;
-constexpr double kEntryMerge_m = 97.5;
+using testing::kEntryMerge_m;
+using testing::kRingMerge_m;
+using testing::ring_entry_paths;
 
 // Noise-free, with the gap acceptance towards approaching priority vehicles.
 ModelConfig quiet() {

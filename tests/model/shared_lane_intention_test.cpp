@@ -89,28 +89,37 @@ TEST(SharedLaneIntention, TheOldMixingRuleKeepsThePriorUntilTheSplit) {
 // brakes from 13 to 7 m/s at 2 m/s² on a 10 m/s lane, the IDM says otherwise), on a fork whose
 // two paths predict the same dynamics there (equal limits): the measurements are equally likely
 // under both, so only Monte Carlo noise can tell the paths apart.
-double lowest_p_turn_of_a_mispredicted_car(std::uint64_t seed) {
-  const road::PathSet paths = testing::fork_paths();
+// The lowest probability of either fork path over the belief's updates of a car on path 1,
+// from 20 m at v0_mps until p_end_m, accelerating at accel(p, v) (m/s²) in between.
+template <class Accel>
+double lowest_fork_path_probability(const road::PathSet& paths, int tie_path_odds,
+                                    std::uint64_t seed, double v0_mps, double p_end_m,
+                                    Accel accel) {
   ModelConfig config;
   config.track_by_relevance = 0;
-  config.tie_path_odds = 1;
+  config.tie_path_odds = tie_path_odds;
   const IntersectionModel model(paths, 2, config);
   const double dt = model.config().dt_s;
   Belief belief(model, 300);
   core::Rng rng(seed);
   core::Rng noise(1000 + seed);
   double p = 20.0;
-  double v = 13.0;
+  double v = v0_mps;
   double lowest = 1.0;
-  while (p < kSplit_m - 5.0) {
+  while (p < p_end_m) {
     belief.update(10.0, 0.0, 0.0, {measure_on(paths, 1, p, v, noise)}, rng);
     const auto intention = belief.intention_probabilities("car");
     lowest = std::min({lowest, intention[0], intention[1]});
-    const double a = v > 7.0 ? -2.0 : 0.0;
+    const double a = accel(p, v);
     p += v * dt + 0.5 * a * dt * dt;
     v += a * dt;
   }
   return lowest;
+}
+
+double lowest_p_turn_of_a_mispredicted_car(std::uint64_t seed) {
+  return lowest_fork_path_probability(testing::fork_paths(), 1, seed, 13.0, kSplit_m - 5.0,
+                                      [](double, double v) { return v > 7.0 ? -2.0 : 0.0; });
 }
 
 // Issue 8, generated roundabout3 net 2 seed 2 (with model.tie_path_odds = 1, which restores tied
@@ -145,27 +154,9 @@ road::PathSet fork_into_a_slow_ring() {
 // The lowest P(turn) over the updates before the split of a car that brakes from 13.5 to
 // 7.3 m/s for the slow lane both its paths enter.
 double lowest_p_turn_braking_for_the_ring(int tie_path_odds, std::uint64_t seed) {
-  const road::PathSet paths = fork_into_a_slow_ring();
-  ModelConfig config;
-  config.track_by_relevance = 0;
-  config.tie_path_odds = tie_path_odds;
-  const IntersectionModel model(paths, 2, config);
-  const double dt = model.config().dt_s;
-  Belief belief(model, 300);
-  core::Rng rng(seed);
-  core::Rng noise(1000 + seed);
-  double p = 20.0;
-  double v = 13.5;
-  double lowest = 1.0;
-  while (p < kSplit_m - 1.0) {
-    belief.update(10.0, 0.0, 0.0, {measure_on(paths, 1, p, v, noise)}, rng);
-    const auto intention = belief.intention_probabilities("car");
-    lowest = std::min({lowest, intention[0], intention[1]});
-    const double a = p > 55.0 && v > 7.3 ? -2.5 : 0.0;
-    p += v * dt + 0.5 * a * dt * dt;
-    v += a * dt;
-  }
-  return lowest;
+  return lowest_fork_path_probability(
+      fork_into_a_slow_ring(), tie_path_odds, seed, 13.5, kSplit_m - 1.0,
+      [](double p, double v) { return p > 55.0 && v > 7.3 ? -2.5 : 0.0; });
 }
 
 // Issue 8, generated roundabout3 net 2 seed 2: the ring car's three paths (exit at the ego's arm,

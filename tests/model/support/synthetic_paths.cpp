@@ -115,4 +115,21 @@ road::PathSet merge_paths() {
   return set;
 }
 
+road::PathSet ring_entry_paths() {
+  road::PathSet paths = merge_paths();
+  paths.conflicts[0].priority = road::Priority::kA;
+  paths.conflicts[0].a_from_m = kRingMerge_m;
+  paths.conflicts[0].b_from_m = kEntryMerge_m;
+  return paths;
+}
+
+road::PathSet ring_entry_paths_with_lanes() {
+  road::PathSet paths = ring_entry_paths();
+  paths.paths[0].lanes = {"W_0", ":M_0_0", "E_0"};
+  paths.paths[0].lane_start_m = {0.0, 95.0, 110.0};
+  paths.paths[1].lanes = {"S_0", ":M_1_0", "E_0"};
+  paths.paths[1].lane_start_m = {0.0, kEntryJunction_m, 105.708};
+  return paths;
+}
+
 }  // namespace crossplan::model::testing

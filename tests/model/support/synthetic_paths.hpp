@@ -35,4 +35,16 @@ road::PathSet fork_paths();
 // [103.708, 195.708] on path 1 (both end at (100, 0)).
 road::PathSet merge_paths();
 
+// merge_paths as a roundabout entry: the through road (path 0 "W>E", the ring) has priority over
+// the entry (path 1 "S>E", a right turn on a 10 m radius from 90 m on), and the merge starts where
+// the lanes (3.2 m wide) begin to overlap, as road::find_conflicts puts it: 0.75 rad into the
+// turn, at kEntryMerge_m on path 1, beside x = 2.7 on path 0 (kRingMerge_m).
+inline constexpr double kRingMerge_m = 102.7;
+inline constexpr double kEntryMerge_m = 97.5;
+road::PathSet ring_entry_paths();
+// ring_entry_paths with SUMO lanes: the junction M begins at kEntryJunction_m on the entry (its
+// stop line) and at 95 m on the ring.
+inline constexpr double kEntryJunction_m = 90.0;
+road::PathSet ring_entry_paths_with_lanes();
+
 }  // namespace crossplan::model::testing
