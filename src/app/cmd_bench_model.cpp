@@ -7,7 +7,6 @@
 #include <boost/program_options.hpp>
 #include <chrono>
 #include <cstdint>
-#include <ctime>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -23,6 +22,7 @@
 #include "crossplan/model/intersection_model.hpp"
 #include "crossplan/pomdp/abt_solver.hpp"
 #include "crossplan/sim/area.hpp"
+#include "crossplan/sim/metrics.hpp"
 #include "crossplan/sim/run_config.hpp"
 #include "crossplan/sim/scenario.hpp"
 
@@ -30,6 +30,7 @@ namespace crossplan::app {
 namespace {
 
 namespace po = boost::program_options;
+using sim::thread_cpu_ms;
 
 constexpr int kMaxSteps = 100000;           // planning steps timed per case
 constexpr int kMaxModelSteps = 1000000000;  // raw model steps timed per case
@@ -41,13 +42,6 @@ std::string cat(const Parts&... parts) {
   std::ostringstream out;
   (out << ... << parts);
   return out.str();
-}
-
-// CPU time of this thread (ms): what a step costs regardless of other load on the machine.
-double thread_cpu_ms() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
 }
 
 double ms_since(Clock::time_point start) {

@@ -171,6 +171,7 @@ class ControlLoop {
           std::chrono::duration<double>(std::chrono::steady_clock::now() - in_.run_start).count();
     }
     result_.plan_ms.push_back(decision.plan_ms);
+    result_.plan_cpu_ms.push_back(decision.plan_cpu_ms);
     result_.tree_resets += decision.tree_reset ? 1 : 0;
     result_.tree_empty_starts += decision.tree_empty_start ? 1 : 0;
     result_.tree_approximate_matches += decision.tree_approximate_match ? 1 : 0;

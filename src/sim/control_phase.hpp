@@ -47,6 +47,7 @@ struct ControlResult {
   Outcome outcome = Outcome::kTimeout;
   std::optional<double> goal_time_s;  // simulation time of the goal
   std::vector<double> plan_ms;        // per decision
+  std::vector<double> plan_cpu_ms;    // per decision: its thread CPU time
   int tree_resets = 0;                // decisions planned from an empty ABT tree
   int tree_empty_starts = 0;          // of those: reused trees that kept no stored episode
   int tree_approximate_matches = 0;   // trees advanced to the nearest child (planner.match_cells)

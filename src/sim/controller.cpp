@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "crossplan/sim/metrics.hpp"
+
 namespace crossplan::sim {
 
 Controller::Controller(const model::IntersectionModel& model, const PlannerConfig& planner,
@@ -14,6 +16,7 @@ Controller::Controller(const model::IntersectionModel& model, const PlannerConfi
 Decision Controller::decide(double ego_p_m, double ego_v_mps,
                             const std::vector<model::VehicleMeasurement>& measurements) {
   const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = thread_cpu_ms();
   belief_.update(ego_p_m, ego_v_mps, applied_mps2_.value_or(0.0), measurements, filter_rng_);
   const PolicyDecision chosen = policy_->decide({ego_p_m, ego_v_mps, belief_});
   Decision decision;
@@ -25,6 +28,7 @@ Decision Controller::decide(double ego_p_m, double ego_v_mps,
   decision.tree_reset = chosen.tree_reset;
   decision.tree_empty_start = chosen.tree_empty_start;
   decision.tree_approximate_match = chosen.tree_approximate_match;
+  decision.plan_cpu_ms = thread_cpu_ms() - cpu_start;  // read inside the wall interval: <= it
   decision.plan_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   decision.tracked = static_cast<int>(belief_.tracked_ids().size());

@@ -125,6 +125,9 @@ RunSummary summarize(const ScenarioSpec& spec, const RunConfig& config, const Ru
   summary.planning_ms_median = timing.median_ms;
   summary.planning_ms_p95 = timing.p95_ms;
   summary.planning_ms_max = timing.max_ms;
+  const TimingStats cpu = timing_stats(r.plan_cpu_ms);
+  summary.planning_cpu_ms_median = cpu.median_ms;
+  summary.planning_cpu_ms_p95 = cpu.p95_ms;
   const double controlled_s = t_end - handover_s;
   summary.realtime_factor = controlled_s > 0.0 ? timing.total_ms / 1000.0 / controlled_s : 0.0;
   summary.peak_rss_mb = peak_rss_mb();

@@ -75,6 +75,8 @@ nlohmann::ordered_json to_json(const RunSummary& s) {
   j["planning_ms_median"] = s.planning_ms_median;
   j["planning_ms_p95"] = s.planning_ms_p95;
   j["planning_ms_max"] = s.planning_ms_max;
+  j["planning_cpu_ms_median"] = s.planning_cpu_ms_median;
+  j["planning_cpu_ms_p95"] = s.planning_cpu_ms_p95;
   j["realtime_factor"] = s.realtime_factor;
   j["peak_rss_mb"] = s.peak_rss_mb;
   j["handover_time_s"] = s.handover_time_s;

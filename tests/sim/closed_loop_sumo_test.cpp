@@ -220,6 +220,11 @@ TEST(Outputs, SummaryIsConsistentWithTheTrajectory) {
   EXPECT_NEAR(s["planning_ms_max"].get<double>(), max_plan_ms, 1e-9 * (1.0 + max_plan_ms));
   EXPECT_GE(s["planning_ms_max"].get<double>(), s["planning_ms_p95"].get<double>());
   EXPECT_GE(s["planning_ms_p95"].get<double>(), s["planning_ms_median"].get<double>());
+  // Each decision's CPU time is at most its wall time, so are their order statistics.
+  EXPECT_GT(s["planning_cpu_ms_median"].get<double>(), 0.0);
+  EXPECT_GE(s["planning_cpu_ms_p95"].get<double>(), s["planning_cpu_ms_median"].get<double>());
+  EXPECT_LE(s["planning_cpu_ms_median"].get<double>(), s["planning_ms_median"].get<double>());
+  EXPECT_LE(s["planning_cpu_ms_p95"].get<double>(), s["planning_ms_p95"].get<double>());
   EXPECT_GT(s["peak_rss_mb"].get<double>(), 0.0);
   if (s["reached_goal"].get<bool>()) {
     EXPECT_NEAR(s["time_to_goal_s"].get<double>(), last_time - std::stod(rows.front().at("time_s")),

@@ -39,6 +39,20 @@ TEST(Controller, ReusesTheTreeWhileTheVehiclesStayTheSame) {
   EXPECT_EQ(controller.decisions(), 3);
 }
 
+// plan_cpu_ms is the decision's own CPU time: positive, and never more than its wall time (one
+// thread), however loaded the machine is.
+TEST(Controller, TimesEachDecisionInWallAndThreadCpuTime) {
+  const Fixture f = Fixture::make();
+  Controller controller(f.model, small_planner(), 1, 2);
+  const size_t k = f.other_path();
+  for (int step = 0; step < 3; ++step) {
+    const Decision d =
+        controller.decide(10.0 + 4.0 * step, 8.0, {f.on_path("a", k, 20.0 + 3.0 * step, 6.0)});
+    EXPECT_GT(d.plan_cpu_ms, 0.0);
+    EXPECT_LE(d.plan_cpu_ms, d.plan_ms + 1e-3);
+  }
+}
+
 TEST(Controller, IsDeterministicForFixedSeeds) {
   const Fixture f = Fixture::make();
   const size_t k = f.other_path();

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <thread>
 
 namespace crossplan::sim {
 namespace {
@@ -96,6 +97,34 @@ TEST(PeakRss, IsPositiveAndPlausible) {
   const double mb = peak_rss_mb();
   EXPECT_GT(mb, 1.0);
   EXPECT_LT(mb, 24.0 * 1024.0);
+}
+
+// The CPU time of another thread's work is not this thread's: a planning step's CPU figure does
+// not grow with what other processes (or threads) do while it waits for a core.
+TEST(ThreadCpu, CountsThisThreadsWorkOnly) {
+  const double start = thread_cpu_ms();
+  double worker_ms = 0.0;
+  std::thread worker([&] {
+    const double own_start = thread_cpu_ms();
+    volatile double sink = 0.0;
+    while (thread_cpu_ms() - own_start < 200.0) {
+      for (int i = 0; i < 10000; ++i) {
+        sink = sink + std::sqrt(static_cast<double>(i));
+      }
+    }
+    worker_ms = thread_cpu_ms() - own_start;
+  });
+  worker.join();
+  const double waited_ms = thread_cpu_ms() - start;
+  EXPECT_GE(worker_ms, 200.0);
+  EXPECT_LT(waited_ms, 20.0);  // joining costs (almost) no CPU
+
+  const double busy_start = thread_cpu_ms();
+  volatile double sink = 0.0;
+  for (int i = 0; i < 20000000; ++i) {
+    sink = sink + std::sqrt(static_cast<double>(i));
+  }
+  EXPECT_GT(thread_cpu_ms() - busy_start, 1.0);  // this thread's own work counts
 }
 
 }  // namespace

@@ -26,9 +26,9 @@ using testing::read_text;
 using testing::run_crossplan;
 
 // Columns that measure this machine (wall time, memory), not the run; all others must be equal.
-const std::set<std::string> kMachineColumns = {"planning_ms_median", "planning_ms_p95",
-                                               "planning_ms_max",    "realtime_factor",
-                                               "peak_rss_mb",        "startup_s"};
+const std::set<std::string> kMachineColumns = {
+    "planning_ms_median",  "planning_ms_p95", "planning_ms_max", "planning_cpu_ms_median",
+    "planning_cpu_ms_p95", "realtime_factor", "peak_rss_mb",     "startup_s"};
 
 // The job id from submit.sh's line "<which> job: ID ...", or "".
 std::string job_id(const std::string& printed, const std::string& which) {

@@ -18,9 +18,10 @@ using testing::run_crossplan;
 
 // The row without the columns that measure the computer rather than the run.
 std::map<std::string, std::string> outcome_columns(std::map<std::string, std::string> row) {
-  for (const char* timing : {"id", "planner.horizon", "planner.ucb_c", "planner.particles",
-                             "planner.episodes", "planning_ms_median", "planning_ms_p95",
-                             "planning_ms_max", "realtime_factor", "peak_rss_mb", "startup_s"}) {
+  for (const char* timing :
+       {"id", "planner.horizon", "planner.ucb_c", "planner.particles", "planner.episodes",
+        "planning_ms_median", "planning_ms_p95", "planning_ms_max", "planning_cpu_ms_median",
+        "planning_cpu_ms_p95", "realtime_factor", "peak_rss_mb", "startup_s"}) {
     row.erase(timing);
   }
   return row;

@@ -26,6 +26,7 @@ struct Decision {
   bool sumo_drives = false;  // the policy leaves the ego to SUMO's driver this period
   int action = -1;           // model action id; -1 for an acceleration outside the set
   double plan_ms = 0.0;      // wall time of the whole decision (filter + policy)
+  double plan_cpu_ms = 0.0;  // the same decision's thread CPU time (no waits for other processes)
   int episodes = 0;          // ABT episodes run (0 for baselines)
   double value = 0.0;        // Q̂ of the chosen action (0 for baselines)
   bool tree_reset = false;   // ABT planned from an empty tree this period (new or nothing kept)

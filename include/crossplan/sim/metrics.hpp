@@ -71,6 +71,10 @@ TimingStats timing_stats(std::vector<double> samples_ms);
 // samples must not be empty.
 double quantile(std::vector<double> samples, double q);
 
+// CPU time this thread has used so far (ms, CLOCK_THREAD_CPUTIME_ID). Differences of it time a
+// computation without the waits for other processes that wall time has on a shared machine.
+double thread_cpu_ms();
+
 // Peak resident set size of this process so far (MiB), from getrusage.
 double peak_rss_mb();
 

@@ -63,6 +63,9 @@ struct RunSummary {
   double planning_ms_median = 0.0;
   double planning_ms_p95 = 0.0;
   double planning_ms_max = 0.0;
+  double planning_cpu_ms_median =
+      0.0;  // thread CPU time: the figures without other processes' load
+  double planning_cpu_ms_p95 = 0.0;
   double realtime_factor = 0.0;  // planning time / controlled simulated time
   double peak_rss_mb = 0.0;
   // Issue 9: when crossplan took the ego over from SUMO's driver (simulation time, s), and the

@@ -176,6 +176,8 @@ const std::vector<std::string>& issue_summary_keys() {
                                                 "planning_ms_median",
                                                 "planning_ms_p95",
                                                 "planning_ms_max",
+                                                "planning_cpu_ms_median",
+                                                "planning_cpu_ms_p95",
                                                 "realtime_factor",
                                                 "peak_rss_mb",
                                                 "handover_time_s",
