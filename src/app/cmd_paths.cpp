@@ -93,6 +93,7 @@ void print_json(const road::PathSet& set) {
                      {"length_m", round_to(path.centreline.length(), 1e-3)},
                      {"speed_limit_mps", path.speed_limit_mps},
                      {"leaves_area", path.leaves_area},
+                     {"vclasses", road::vclass_names(path.vclasses)},
                      {"points", points}});
   }
   nlohmann::ordered_json conflicts = nlohmann::ordered_json::array();
@@ -122,10 +123,12 @@ void print_text(const road::PathSet& set) {
     for (const std::string& lane : path.lanes) {
       lanes += (lanes.empty() ? "" : " ") + lane;
     }
-    std::printf("%3zu %-28s %s -> %s%s  %.1f m (area %.1f..%.1f)  %.2f m/s  q=%.3f\n    %s\n", i,
+    const std::string classes = road::vclass_names(path.vclasses);
+    const std::string only = classes == "all" ? "" : " (" + classes + " only)";
+    std::printf("%3zu %-28s %s -> %s%s%s  %.1f m (area %.1f..%.1f)  %.2f m/s  q=%.3f\n    %s\n", i,
                 path.id.c_str(), path.from_edge.c_str(), path.to_edge.c_str(),
-                path.leaves_area ? "" : " (ends in the area)", path.centreline.length(),
-                path.area_entry_m, path.area_exit_m, path.speed_limit_mps,
+                path.leaves_area ? "" : " (ends in the area)", only.c_str(),
+                path.centreline.length(), path.area_entry_m, path.area_exit_m, path.speed_limit_mps,
                 set.overlap_coefficient[i], lanes.c_str());
   }
   std::printf("\n");

@@ -80,10 +80,12 @@ struct Builder {
     return chain;
   }
 
-  // Extends the lane sequence `lanes` by every connection on, emitting a path where it leaves the
-  // area. With dead_ends (the sequence's entry lane has no path that leaves the area) a sequence
-  // that cannot go on is emitted too, as a path ending inside the area.
-  void search(std::vector<int>& lanes, std::vector<PathLink>& links, bool dead_ends = false) {
+  // Extends the lane sequence `lanes`, which the vehicle classes `classes` may all drive, by every
+  // connection on to a lane some of them may use, emitting a path where it leaves the area. With
+  // dead_ends (the sequence's entry lane has no path that leaves the area) a sequence that cannot
+  // go on is emitted too, as a path ending inside the area.
+  void search(std::vector<int>& lanes, std::vector<PathLink>& links, VClasses classes,
+              bool dead_ends = false) {
     bool went_on = false;
     const Lane& last = net.lanes[static_cast<size_t>(lanes.back())];
     const std::string& junction = net.edge(last.edge).to;
@@ -98,9 +100,9 @@ struct Builder {
       }
       const int target = to_edge.lanes[static_cast<size_t>(connection.to_lane)];
       const Lane& target_lane = net.lanes[static_cast<size_t>(target)];
-      if (!target_lane.allows_passenger ||
-          std::find(lanes.begin(), lanes.end(), target) != lanes.end()) {
-        continue;  // not for cars, or not a simple path
+      const VClasses through = classes & target_lane.allowed;
+      if (through == 0 || std::find(lanes.begin(), lanes.end(), target) != lanes.end()) {
+        continue;  // not for these classes, or not a simple path
       }
       const std::vector<int> chain = via_chain(connection);
       const size_t mark = lanes.size();
@@ -115,19 +117,20 @@ struct Builder {
       links.push_back(link);
       went_on = true;
       if (in_area(to_edge.to)) {
-        search(lanes, links, dead_ends);  // a lane between two area junctions (e.g. a ring lane)
+        search(lanes, links, through, dead_ends);  // a lane between two area junctions (a ring)
       } else {
-        emit(lanes, links, true);
+        emit(lanes, links, through, true);
       }
       links.pop_back();
       lanes.resize(mark);
     }
     if (dead_ends && !went_on && lanes.size() > 1) {
-      emit(lanes, links, false);
+      emit(lanes, links, classes, false);
     }
   }
 
-  void emit(const std::vector<int>& lanes, const std::vector<PathLink>& links, bool leaves_area) {
+  void emit(const std::vector<int>& lanes, const std::vector<PathLink>& links, VClasses classes,
+            bool leaves_area) {
     std::vector<LanePiece> pieces;
     std::vector<size_t> first_vertex;  // index into polyline of each piece's first point
     std::vector<Vec2> polyline;
@@ -179,7 +182,8 @@ struct Builder {
                              .area_exit_m = 0.0,
                              .lane_start_m = {},
                              .lane_speed_mps = {},
-                             .leaves_area = leaves_area},
+                             .leaves_area = leaves_area,
+                             .vclasses = classes},
                     {},
                     links};
     // Lane boundaries on the spline: the arc length of each piece's first vertex.
@@ -229,14 +233,17 @@ PathSet build_path_set(const Net& net, const std::vector<std::string>& junctions
     }
     builder.area.insert(id);
   }
+  const VClasses road = road_vehicle_classes();
   std::vector<int> entries;
+  bool car_enters = false;
   for (const Edge& edge : net.edges) {
     if (!edge.is_normal() || !builder.in_area(edge.to) || builder.in_area(edge.from)) {
       continue;
     }
     for (const int lane : edge.lanes) {
-      if (net.lanes[static_cast<size_t>(lane)].allows_passenger) {
+      if (net.lanes[static_cast<size_t>(lane)].allows(road)) {
         entries.push_back(lane);
+        car_enters = car_enters || net.lanes[static_cast<size_t>(lane)].allows(kPassenger);
       }
     }
   }
@@ -244,16 +251,17 @@ PathSet build_path_set(const Net& net, const std::vector<std::string>& junctions
   for (const std::string& id : junctions) {
     area_text += (area_text.empty() ? "" : ",") + id;
   }
-  if (entries.empty()) {
+  if (!car_enters) {
     throw core::Error(net.file.string() + ": no lane for cars enters the area " + area_text);
   }
   for (const int entry : entries) {
     std::vector<int> lanes{entry};
     std::vector<PathLink> links;
+    const VClasses classes = net.lanes[static_cast<size_t>(entry)].allowed & road;
     const size_t before = builder.paths.size();
-    builder.search(lanes, links);
+    builder.search(lanes, links, classes);
     if (builder.paths.size() == before) {
-      builder.search(lanes, links, true);  // no way out without a lane change (RoadPath)
+      builder.search(lanes, links, classes, true);  // no way out without a lane change (RoadPath)
     }
   }
   if (builder.paths.empty()) {

@@ -122,25 +122,53 @@ class Reader {
   std::filesystem::path file_;
 };
 
-bool allows_passenger(const pugi::xml_node& lane) {
-  auto has = [](const std::string& list, const std::string& word) {
-    for (const std::string& w : split_words(list)) {
-      if (w == word) {
-        return true;
-      }
-    }
-    return false;
-  };
+// The classes of a space-separated list ("all" = every class; names of no class add nothing).
+VClasses classes_of(const std::string& list) {
+  VClasses classes = 0;
+  for (const std::string& word : split_words(list)) {
+    classes |= word == "all" ? kAllVClasses : vclass_bit(word);
+  }
+  return classes;
+}
+
+// SUMO's permissions of a lane: allow if given, else all but disallow.
+VClasses allowed_classes(const pugi::xml_node& lane) {
   if (const pugi::xml_attribute allow = lane.attribute("allow")) {
-    return has(allow.as_string(), "passenger") || has(allow.as_string(), "all");
+    return classes_of(allow.as_string());
   }
   if (const pugi::xml_attribute disallow = lane.attribute("disallow")) {
-    return !has(disallow.as_string(), "passenger") && !has(disallow.as_string(), "all");
+    return kAllVClasses & ~classes_of(disallow.as_string());
   }
-  return true;
+  return kAllVClasses;
 }
 
 }  // namespace
+
+VClasses road_vehicle_classes() {
+  VClasses excluded = 0;
+  for (const char* name : {"pedestrian", "bicycle", "tram", "rail_urban", "rail", "rail_electric",
+                           "rail_fast", "ship"}) {
+    excluded |= vclass_bit(name);
+  }
+  return kAllVClasses & ~excluded;
+}
+
+std::string vclass_names(VClasses classes) {
+  const VClasses road = road_vehicle_classes();
+  if ((classes & road) == road) {
+    return "all";
+  }
+  std::string names;
+  for (int i = 0; i < kVClassCount; ++i) {
+    if ((classes & road) >> i & 1U) {
+      if (!names.empty()) {
+        names += ' ';
+      }
+      names += kVClassNames[i];
+    }
+  }
+  return names;
+}
 
 const Lane& Net::lane(const std::string& id) const {
   const auto it = lane_index.find(id);
@@ -222,7 +250,7 @@ Net read_net(const std::filesystem::path& file) {
       lane.length_m = reader.number(l, "length", 0.0, true);
       lane.width_m = reader.number(l, "width", 3.2, false);
       lane.shape = reader.shape(l);
-      lane.allows_passenger = allows_passenger(l);
+      lane.allowed = allowed_classes(l);
       if (lane.shape.size() < 2) {
         reader.fail(l, "shape needs >= 2 points");
       }

@@ -41,10 +41,10 @@ double area_speed_limit_mps(const Net& net, const std::vector<std::string>& junc
     }
     for (const int index : edge.lanes) {
       const Lane& lane = net.lanes[static_cast<std::size_t>(index)];
-      if (lane.allows_passenger) {
-        fastest = std::max(fastest, lane.speed_mps);
-        entered = entered || enters;
+      if (lane.allows(road_vehicle_classes())) {
+        fastest = std::max(fastest, lane.speed_mps);  // a bus lane's buses are tracked too
       }
+      entered = entered || (enters && lane.allows(kPassenger));
     }
   }
   if (!entered) {

@@ -39,19 +39,13 @@ bool follows_route(const road::RoadPath& path, const std::vector<std::string>& r
   return started;
 }
 
-}  // namespace
-
-std::string edge_of_lane(const std::string& lane_id) {
-  const auto underscore = lane_id.rfind('_');
-  return underscore == std::string::npos ? lane_id : lane_id.substr(0, underscore);
-}
-
-int find_route_path(const road::PathSet& paths, const std::vector<std::string>& route_edges,
-                    const std::string& preferred_lane) {
+// find_route_path among the paths some of `classes` may drive.
+int route_path_of(const road::PathSet& paths, const std::vector<std::string>& route_edges,
+                  const std::string& preferred_lane, road::VClasses classes) {
   int found = -1;
   for (size_t i = 0; i < paths.paths.size(); ++i) {
     const auto& path = paths.paths[i];
-    if (!follows_route(path, route_edges)) {
+    if ((path.vclasses & classes) == 0 || !follows_route(path, route_edges)) {
       continue;
     }
     const bool preferred =
@@ -65,6 +59,24 @@ int find_route_path(const road::PathSet& paths, const std::vector<std::string>& 
     }
   }
   return found;
+}
+
+}  // namespace
+
+std::string edge_of_lane(const std::string& lane_id) {
+  const auto underscore = lane_id.rfind('_');
+  return underscore == std::string::npos ? lane_id : lane_id.substr(0, underscore);
+}
+
+int find_route_path(const road::PathSet& paths, const std::vector<std::string>& route_edges,
+                    const std::string& preferred_lane) {
+  for (const road::VClasses classes : {road::kPassenger, road::kAllVClasses}) {
+    const int found = route_path_of(paths, route_edges, preferred_lane, classes);
+    if (found >= 0) {
+      return found;
+    }
+  }
+  return -1;
 }
 
 }  // namespace crossplan::sim

@@ -164,6 +164,7 @@ void write_paths_json(const std::filesystem::path& path, const road::PathSet& pa
     entry["area_entry_m"] = road_path.area_entry_m;
     entry["area_exit_m"] = road_path.area_exit_m;
     entry["leaves_area"] = road_path.leaves_area;
+    entry["vclasses"] = road::vclass_names(road_path.vclasses);
     const double length = road_path.centreline.length();
     auto& points = entry["points"] = nlohmann::ordered_json::array();
     const int n = std::max(1, static_cast<int>(std::ceil(length / step_m)));

@@ -128,8 +128,12 @@ TEST(PathsCommand, Bologna) {
   std::set<std::string> entries;
   for (const auto& path : json.at("paths")) {
     entries.insert(path.at("from_edge").get<std::string>());
+    // 77[0] is a bus lane (allow="bus"): its paths are for buses only, every other's for all.
+    EXPECT_EQ(path.at("vclasses").get<std::string>(),
+              path.at("from_edge") == "77[0]" ? "bus" : "all")
+        << path.at("id");
   }
-  EXPECT_EQ(entries, (std::set<std::string>{"127", "56b", "59"}));
+  EXPECT_EQ(entries, (std::set<std::string>{"127", "56b", "59", "77[0]"}));
 }
 
 }  // namespace

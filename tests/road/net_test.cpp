@@ -57,7 +57,7 @@ TEST(ReadNet, BundledRoundabout) {
   EXPECT_EQ(net.edge(":rW_2").function, "internal");
   EXPECT_GE(lane.shape.size(), 2u);
   EXPECT_GT(lane.length_m, 0.0);
-  EXPECT_TRUE(lane.allows_passenger);
+  EXPECT_TRUE(lane.allows(kPassenger));
 }
 
 TEST(ReadNet, LinkIndicesMatchInternalLanesOnBologna) {

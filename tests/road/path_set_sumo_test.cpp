@@ -261,6 +261,46 @@ TEST(PathSetSumo, TwoLaneGridMatchesSumolib) {
   }
 }
 
+// A bus-only lane (Bologna's 77[0]_0, allow="bus") has paths of its own, for buses: without them
+// its buses were put on the car paths of the lane beside it. Lanes of no road vehicle class (a
+// sidewalk) still have none.
+TEST(PathSetSumo, BusLaneHasPathsForBuses) {
+  TempDir dir("buslane");
+  std::string edges = testing::cross_edges();
+  for (const auto& [plain, changed] : std::vector<std::pair<std::string, std::string>>{
+           {R"(<edge id="SC" from="S" to="C" priority="1" numLanes="1" speed="13.89"/>)",
+            R"(<edge id="SC" from="S" to="C" priority="1" numLanes="1" speed="13.89" )"
+            R"(allow="bus"/>)"},
+           {R"(<edge id="WC" from="W" to="C" priority="2" numLanes="1" speed="13.89"/>)",
+            R"(<edge id="WC" from="W" to="C" priority="2" numLanes="1" speed="13.89" )"
+            R"(sidewalkWidth="2"/>)"}}) {
+    const auto at = edges.find(plain);
+    ASSERT_NE(at, std::string::npos) << plain;
+    edges.replace(at, plain.size(), changed);
+  }
+  const auto net_file =
+      netconvert(dir, testing::cross_nodes("priority"), edges, "--no-turnarounds true");
+  const Net net = read_net(net_file);
+  ASSERT_EQ(net.lane("SC_0").allowed, vclass_bit("bus"));
+  ASSERT_EQ(net.lane("WC_0").allowed, vclass_bit("pedestrian"));
+  const PathSet set = build_path_set(net, {"C"});
+  testing::expect_well_formed(net, set);
+  EXPECT_EQ(lane_pairs(set), sumolib_pairs(net_file, "C"));
+  int bus_paths = 0;
+  for (const RoadPath& path : set.paths) {
+    EXPECT_NE(path.lanes.front(), "WC_0");  // the sidewalk
+    if (path.from_edge == "SC") {
+      ++bus_paths;
+      EXPECT_EQ(path.vclasses, vclass_bit("bus")) << path.id;
+      EXPECT_EQ(vclass_names(path.vclasses), "bus");
+    } else {
+      EXPECT_EQ(vclass_names(path.vclasses), "all") << path.id;
+    }
+  }
+  EXPECT_EQ(bus_paths, 3);  // right, straight, left
+  EXPECT_GE(find_path(set, "WC", "CE"), 0);
+}
+
 TEST(PathSetSumo, BolognaMatchesSumolib) {
   const auto file = testing::shared_dir() / "real_scenarios/bologna_acosta/acosta_buslanes.net.xml";
   if (!std::filesystem::exists(file)) {

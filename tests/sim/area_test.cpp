@@ -40,6 +40,21 @@ TEST(Area, FindsThePathAlongTheRoute) {
   EXPECT_EQ(find_route_path(set, {"W_in", "W_out"}), -1);
 }
 
+// The ego is a car: of two paths along its route, a bus lane's is its path only when no lane cars
+// may use follows the route.
+TEST(Area, TheEgoPathIsOneCarsMayDrive) {
+  road::PathSet set;
+  set.paths.push_back(path("bus", {"W_in_0", ":C_0_0", "E_out_0"}));
+  set.paths.back().vclasses = road::vclass_bit("bus");
+  set.paths.push_back(path("cars", {"W_in_1", ":C_0_1", "E_out_0"}));
+  const std::vector<std::string> route = {"W_in", "E_out"};
+  EXPECT_EQ(find_route_path(set, route), 1);
+  EXPECT_EQ(find_route_path(set, route, "E_out_0"), 1);  // in both: the car path
+  EXPECT_EQ(find_route_path(set, route, "W_in_0"), 1);   // a car is never on the bus lane
+  set.paths.pop_back();
+  EXPECT_EQ(find_route_path(set, route), 0);  // a bus (or taxi) ego on its bus lane
+}
+
 TEST(Area, BundledRoundaboutEgoDrivesSouthToNorth) {
   const auto spec =
       read_scenario(std::filesystem::path(CROSSPLAN_SOURCE_DIR) / "sumo_scenarios" / "roundabout");

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "crossplan/core/vec2.hpp"
+#include "crossplan/road/vclass.hpp"
 
 namespace crossplan::road {
 
@@ -21,7 +22,8 @@ struct Lane {
   double length_m = 0.0;  // SUMO's length attribute
   double width_m = 3.2;   // SUMO's default when the attribute is absent
   std::vector<core::Vec2> shape;
-  bool allows_passenger = true;  // from allow/disallow (vClass passenger)
+  VClasses allowed = kAllVClasses;  // from allow/disallow ("all" when neither is given)
+  bool allows(VClasses classes) const { return (allowed & classes) != 0; }
 };
 
 struct Edge {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "crossplan/geometry/path.hpp"
+#include "crossplan/road/vclass.hpp"
 
 namespace crossplan::road {
 
@@ -36,6 +37,9 @@ struct RoadPath {
   // false: the path ends inside the area (see above; to_edge is then an area edge, area_exit_m
   // the path's end). No ego path is one of these.
   bool leaves_area = true;
+  // The vehicle classes allowed on every lane of the path (road_vehicle_classes() at most): a
+  // bus-only entry lane has paths of its own, for buses; the ego's path allows passenger cars.
+  VClasses vclasses = kAllVClasses;
 };
 
 // Where the SUMO junction that `path` is in at arc length p_m begins: the start of the run of

@@ -42,7 +42,8 @@ std::string edge_of_lane(const std::string& lane_id);
 
 // The index of the path that follows the route: its normal (non-internal) lanes lie on route
 // edges, in route order, from its from_edge to its to_edge. Among several (parallel lanes) the
-// one containing preferred_lane if any, else the first. -1 when none follows the route.
+// one containing preferred_lane if any, else the first; paths cars may drive first (the ego is a
+// car: a bus lane's path is the ego's only when no other follows its route). -1 when none does.
 int find_route_path(const road::PathSet& paths, const std::vector<std::string>& route_edges,
                     const std::string& preferred_lane = "");
 

@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
 """Oracle for the road tests: the (entry lane, exit lane) pair of every simple lane path through
-an area, computed with SUMO's own sumolib from the connections in the net. One pair per line.
+an area, computed with SUMO's own sumolib from the connections in the net and the lanes'
+permissions: a path's lanes all allow one road vehicle class at least (not only pedestrians,
+bicycles, rail vehicles or ships; a bus lane's paths are paths). One pair per line.
 
 usage: sumolib_paths.py NET JUNCTION[,JUNCTION...]
 """
@@ -10,6 +12,9 @@ import sys
 sys.path.append(os.path.join(os.environ.get("SUMO_HOME", "/usr/share/sumo"), "tools"))
 import sumolib  # noqa: E402
 
+NOT_ROAD_VEHICLES = {"pedestrian", "bicycle", "tram", "rail_urban", "rail", "rail_electric",
+                     "rail_fast", "ship"}
+
 
 def main():
     net = sumolib.net.readNet(sys.argv[1])
@@ -18,14 +23,18 @@ def main():
     def normal(edge):
         return edge.getFunction() in ("", "normal")
 
-    def walk(lane, visited, entry):
+    def road_classes(lane):
+        return set(lane.getPermissions()) - NOT_ROAD_VEHICLES
+
+    def walk(lane, visited, entry, classes):
         for connection in lane.getOutgoing():
             target = connection.getToLane()
             edge = target.getEdge()
-            if not normal(edge) or not target.allows("passenger") or target in visited:
+            through = classes & road_classes(target)
+            if not normal(edge) or not through or target in visited:
                 continue
             if edge.getToNode().getID() in area:
-                walk(target, visited + [target], entry)
+                walk(target, visited + [target], entry, through)
             else:
                 print(entry.getID(), target.getID())
 
@@ -34,8 +43,8 @@ def main():
             continue
         if edge.getToNode().getID() in area and edge.getFromNode().getID() not in area:
             for lane in edge.getLanes():
-                if lane.allows("passenger"):
-                    walk(lane, [lane], lane)
+                if road_classes(lane):
+                    walk(lane, [lane], lane, road_classes(lane))
 
 
 if __name__ == "__main__":
