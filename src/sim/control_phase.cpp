@@ -62,7 +62,13 @@ class EgoPlanner {
     controller_ =
         std::make_unique<Controller>(*model_, config_.planner, solver_seed(config_.planner, seed_),
                                      seed_ * 0xd1b54a32d192ed03ULL + 17);
+    controller_->set_ego_decel_mps2(ego_decel_mps2_);
     progress_ = std::make_unique<EgoProgress>(area_, path);
+  }
+  // The ego's vType decel for the safety shield (Controller::set_ego_decel_mps2).
+  void set_ego_decel_mps2(double decel_mps2) {
+    ego_decel_mps2_ = decel_mps2;
+    controller_->set_ego_decel_mps2(decel_mps2);
   }
   const model::IntersectionModel& model() const { return *model_; }
   Controller& controller() { return *controller_; }
@@ -73,6 +79,7 @@ class EgoPlanner {
   const Area& area_;
   const RunConfig& config_;
   std::uint64_t seed_;
+  double ego_decel_mps2_ = 0.0;  // 0: unknown
   model::ModelConfig model_config_;
   std::unique_ptr<model::IntersectionModel> model_;
   std::unique_ptr<Controller> controller_;
@@ -110,6 +117,7 @@ class ControlLoop {
     ego_ = world_.vehicle(in_.ego);
     CROSSPLAN_ASSERT(ego_.has_value(), "control phase without the ego");
     v_cmd_ = ego_->speed_mps;  // SUMO's driver hands over at its current speed
+    planner_.set_ego_decel_mps2(ego_->decel_mps2);
     result_.v_start_mps = v_cmd_;
     choose_path();
     ego_p_ = planner_.progress().progress_m(world_, *ego_);
@@ -175,6 +183,7 @@ class ControlLoop {
     result_.tree_resets += decision.tree_reset ? 1 : 0;
     result_.tree_empty_starts += decision.tree_empty_start ? 1 : 0;
     result_.tree_approximate_matches += decision.tree_approximate_match ? 1 : 0;
+    result_.shield_interventions += decision.shield != model::ShieldRule::kNone ? 1 : 0;
     if (in_.options.on_step) {
       in_.options.on_step({t_k - t_start_, ego_p_, ego_k.speed_mps, decision.accel_mps2,
                            decision.plan_ms,

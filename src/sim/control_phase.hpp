@@ -51,6 +51,7 @@ struct ControlResult {
   int tree_resets = 0;                // decisions planned from an empty ABT tree
   int tree_empty_starts = 0;          // of those: reused trees that kept no stored episode
   int tree_approximate_matches = 0;   // trees advanced to the nearest child (planner.match_cells)
+  int shield_interventions = 0;       // decisions the safety shield overrode (planner.shield)
   SafetyMetrics safety;
   int sumo_collisions = 0;    // distinct SUMO collision pairs involving the ego
   bool crashed = false;       // our box check

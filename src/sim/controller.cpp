@@ -11,15 +11,41 @@ Controller::Controller(const model::IntersectionModel& model, const PlannerConfi
     : planner_(planner),
       belief_(model, planner.particles),
       policy_(make_policy(planner.kind, {model, planner_, solver_seed})),
-      filter_rng_(filter_seed) {}
+      model_(model),
+      filter_rng_(filter_seed) {
+  set_ego_decel_mps2(0.0);
+}
+
+void Controller::set_ego_decel_mps2(double decel_mps2) {
+  constexpr double kSumoDefaultDecel_mps2 = 4.5;
+  if (planner_.shield == 0 || planner_.kind != "abt") {
+    return;
+  }
+  model::ShieldSettings settings;
+  settings.ego_decel_mps2 = decel_mps2 > 0.0 ? decel_mps2 : kSumoDefaultDecel_mps2;
+  settings.margin_s = planner_.shield_margin_s;
+  shield_.emplace(model_, settings);
+}
 
 Decision Controller::decide(double ego_p_m, double ego_v_mps,
                             const std::vector<model::VehicleMeasurement>& measurements) {
   const auto start = std::chrono::steady_clock::now();
   const double cpu_start = thread_cpu_ms();
   belief_.update(ego_p_m, ego_v_mps, applied_mps2_.value_or(0.0), measurements, filter_rng_);
-  const PolicyDecision chosen = policy_->decide({ego_p_m, ego_v_mps, belief_});
+  PolicyDecision chosen = policy_->decide({ego_p_m, ego_v_mps, belief_});
+  model::ShieldRule rule = model::ShieldRule::kNone;
+  if (shield_ && chosen.accel_mps2) {
+    const model::ShieldAction safe = shield_->supervise(
+        ego_p_m, ego_v_mps, *chosen.accel_mps2, chosen.action, belief_.particles(), measurements);
+    if (safe.rule != model::ShieldRule::kNone) {
+      chosen.accel_mps2 = safe.accel_mps2;
+      chosen.action = safe.action;
+      rule = safe.rule;
+      policy_->overridden(safe.action);
+    }
+  }
   Decision decision;
+  decision.shield = rule;
   decision.sumo_drives = !chosen.accel_mps2.has_value();
   decision.accel_mps2 = chosen.accel_mps2.value_or(0.0);
   decision.action = chosen.action;

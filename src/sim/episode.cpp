@@ -121,6 +121,7 @@ RunSummary summarize(const ScenarioSpec& spec, const RunConfig& config, const Ru
   summary.tree_resets = r.tree_resets;
   summary.tree_empty_starts = r.tree_empty_starts;
   summary.tree_approximate_matches = r.tree_approximate_matches;
+  summary.shield_interventions = r.shield_interventions;
   const TimingStats timing = timing_stats(r.plan_ms);
   summary.planning_ms_median = timing.median_ms;
   summary.planning_ms_p95 = timing.p95_ms;

@@ -21,6 +21,7 @@ void write_step_rows(TrajectoryWriter& trajectory, const road::PathSet& paths,
     ego_row.action_mps2 = decision->accel_mps2;
     ego_row.plan_ms = decision->plan_ms;
     ego_row.tracked = decision->tracked;
+    ego_row.shield = model::to_string(decision->shield);
   }
   trajectory.write(ego_row);
   const auto& tracked = belief.tracked_ids();

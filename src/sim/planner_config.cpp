@@ -46,12 +46,14 @@ constexpr DoubleKey kDoubleKeys[] = {
     {"discount", &PlannerConfig::discount, kMinDiscount, 1.0},
     {"deadline_ms", &PlannerConfig::deadline_ms, 0.0, kMaxDeadlineMs},
     {"critical_gap_s", &PlannerConfig::critical_gap_s, 0.0, kMaxCriticalGapS},
+    {"shield_margin_s", &PlannerConfig::shield_margin_s, 0.0, kMaxShieldMarginS},
     {"match_cells", &PlannerConfig::match_cells, 0.0, kMaxMatchCells},
 };
 constexpr IntKey kIntKeys[] = {
     {"horizon", &PlannerConfig::horizon, 1, kMaxHorizon},
     {"episodes", &PlannerConfig::episodes, 1, kMaxEpisodes},
     {"particles", &PlannerConfig::particles, 1, kMaxParticles},
+    {"shield", &PlannerConfig::shield, 0, 1},
 };
 
 // Sets `key` if it is in the bounds table (true); false for any other key.
@@ -99,9 +101,11 @@ void apply_planner_setting(PlannerConfig& target, const std::string& key,
       throw core::Error(what + ": '" + value + "' is not a tree reuse (revise | rebuild)");
     }
   } else {
-    throw core::Error("unknown setting '" + what +
-                      "' (planner keys: dt_s, horizon, episodes, particles, ucb_c, discount, "
-                      "seed, kind, deadline_ms, backup, reuse, match_cells, critical_gap_s)");
+    throw core::Error(
+        "unknown setting '" + what +
+        "' (planner keys: dt_s, horizon, episodes, particles, ucb_c, discount, "
+        "seed, kind, deadline_ms, backup, reuse, match_cells, critical_gap_s, shield, "
+        "shield_margin_s)");
   }
   validate(config, 0.0);
   target = config;
@@ -149,6 +153,8 @@ std::vector<std::pair<std::string, std::string>> settings_of(const PlannerConfig
       {"planner.backup", pomdp::to_string(config.backup)},
       {"planner.reuse", to_string(config.reuse)},
       {"planner.match_cells", format_double(config.match_cells)},
+      {"planner.shield", std::to_string(config.shield)},
+      {"planner.shield_margin_s", format_double(config.shield_margin_s)},
   };
   if (config.seed) {
     out.emplace_back("planner.seed", std::to_string(*config.seed));

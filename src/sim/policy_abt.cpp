@@ -37,7 +37,9 @@ class AbtPolicy final : public Policy {
   PolicyDecision decide(const PolicyInputs& in) override {
     PolicyDecision decision;
     const model::Belief& belief = in.belief;
-    const TreeStep step = advance_tree(solver_, reuse_, last_action_, last_tracked_, belief);
+    const std::optional<pomdp::Action> applied = reset_next_ ? std::nullopt : last_action_;
+    reset_next_ = false;
+    const TreeStep step = advance_tree(solver_, reuse_, applied, last_tracked_, belief);
     decision.tree_reset = step.reset || step.empty_start;
     decision.tree_empty_start = step.empty_start;
     decision.tree_approximate_match = step.approximate_match;
@@ -49,6 +51,14 @@ class AbtPolicy final : public Policy {
     last_action_ = plan.action;
     last_tracked_ = belief.tracked_ids();
     return decision;
+  }
+
+  void overridden(int action) override {
+    if (action >= 0) {
+      last_action_ = action;
+    } else {
+      reset_next_ = true;  // the tree holds no branch for it: the next period plans anew
+    }
   }
 
   std::vector<double> planned_accelerations_mps2(int horizon) const override {
@@ -68,6 +78,7 @@ class AbtPolicy final : public Policy {
   Solver solver_;
   TreeReuse reuse_;
   std::optional<pomdp::Action> last_action_;
+  bool reset_next_ = false;  // the applied acceleration was not an action (overridden(-1))
   std::vector<std::string> last_tracked_;
 };
 

@@ -72,6 +72,7 @@ nlohmann::ordered_json to_json(const RunSummary& s) {
   j["tree_resets"] = s.tree_resets;
   j["tree_empty_starts"] = s.tree_empty_starts;
   j["tree_approximate_matches"] = s.tree_approximate_matches;
+  j["shield_interventions"] = s.shield_interventions;
   j["planning_ms_median"] = s.planning_ms_median;
   j["planning_ms_p95"] = s.planning_ms_p95;
   j["planning_ms_max"] = s.planning_ms_max;
@@ -179,7 +180,7 @@ void write_paths_json(const std::filesystem::path& path, const road::PathSet& pa
 
 const char* TrajectoryWriter::header() {
   return "time_s,id,role,x_m,y_m,heading_rad,speed_mps,action_mps2,reward,plan_ms,tracked,"
-         "intentions";
+         "intentions,shield";
 }
 
 TrajectoryWriter::TrajectoryWriter(const std::filesystem::path& path)
@@ -218,7 +219,7 @@ void TrajectoryWriter::write(const TrajectoryRow& row) {
     std::snprintf(probability, sizeof(probability), "%.6g", row.intentions[i].second);
     out_ << (i ? ";" : "") << row.intentions[i].first << '=' << probability;
   }
-  out_ << '\n';
+  out_ << ',' << row.shield << '\n';
 }
 
 void TrajectoryWriter::flush() {

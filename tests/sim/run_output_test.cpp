@@ -67,7 +67,7 @@ TEST(TrajectoryWriter, LongFormatRows) {
   const auto dir = fresh_dir("trajectory");
   {
     TrajectoryWriter writer(dir / "trajectory.csv");
-    writer.write({0.5, "ego", true, 1.0, 2.0, 0.25, 8.0, -1.0, -12.5, 3.5, 2, {}});
+    writer.write({0.5, "ego", true, 1.0, 2.0, 0.25, 8.0, -1.0, -12.5, 3.5, 2, {}, "leader"});
     writer.write(
         {0.5, "car1", false, 3.0, 4.0, -0.5, 7.0, {}, {}, {}, {}, {{"A>B", 0.75}, {"A>C", 0.25}}});
     writer.flush();
@@ -80,9 +80,9 @@ TEST(TrajectoryWriter, LongFormatRows) {
   std::getline(lines, line);
   EXPECT_EQ(line, TrajectoryWriter::header());
   std::getline(lines, line);
-  EXPECT_EQ(line, "0.5,ego,ego,1,2,0.25,8,-1,-12.5,3.5,2,");
+  EXPECT_EQ(line, "0.5,ego,ego,1,2,0.25,8,-1,-12.5,3.5,2,,leader");  // the shield's rule last
   std::getline(lines, line);
-  EXPECT_EQ(line, "0.5,car1,other,3,4,-0.5,7,,,,,A>B=0.75;A>C=0.25");
+  EXPECT_EQ(line, "0.5,car1,other,3,4,-0.5,7,,,,,A>B=0.75;A>C=0.25,");
 }
 
 TEST(ConfigIni, GroupsKeysBySection) {

@@ -13,6 +13,7 @@
 #include "crossplan/core/rng.hpp"
 #include "crossplan/model/belief.hpp"
 #include "crossplan/model/intersection_model.hpp"
+#include "crossplan/model/shield.hpp"
 #include "crossplan/pomdp/solver_config.hpp"
 #include "crossplan/sim/planner_config.hpp"
 #include "crossplan/sim/policy.hpp"
@@ -34,6 +35,8 @@ struct Decision {
   bool tree_approximate_match =
       false;        // the tree was advanced to the nearest child, not an equal key
   int tracked = 0;  // vehicles the belief tracks after this period's update
+  // The safety shield's rule that replaced the policy's acceleration (kNone: it did not).
+  model::ShieldRule shield = model::ShieldRule::kNone;
 };
 
 class Controller {
@@ -48,6 +51,10 @@ class Controller {
   // previous call is the previous decision's (or what applied_accel set).
   Decision decide(double ego_p_m, double ego_v_mps,
                   const std::vector<model::VehicleMeasurement>& measurements);
+
+  // The ego's own braking (its vType decel, m/s²) for the safety shield; <= 0: unknown, SUMO's
+  // default 4.5. Until set, 4.5.
+  void set_ego_decel_mps2(double decel_mps2);
 
   // What the ego really applied over the period of the last decision (m/s²; SUMO's driver's,
   // measured): the next update propagates the ego with it.
@@ -65,6 +72,8 @@ class Controller {
   PlannerConfig planner_;
   model::Belief belief_;
   std::unique_ptr<Policy> policy_;
+  const model::IntersectionModel& model_;
+  std::optional<model::Shield> shield_;  // planner.shield = 1 and kind abt
   core::Rng filter_rng_;
   std::optional<double> applied_mps2_;
   int decisions_ = 0;

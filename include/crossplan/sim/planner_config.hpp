@@ -31,6 +31,7 @@ inline constexpr double kMinDiscount = 0.01;         // γ; (0, 1] in the theory
 inline constexpr double kMaxDeadlineMs = 3600000.0;  // one hour per decision
 inline constexpr double kMaxCriticalGapS = 60.0;     // a gap of a minute is no gap acceptance
 inline constexpr double kMaxMatchCells = 4095.0;     // the observation key's grid (12 bits)
+inline constexpr double kMaxShieldMarginS = 60.0;    // a margin of a minute is no margin
 
 struct PlannerConfig {
   double dt_s = 0.5;                  // planning period Δt (s); a multiple of the SUMO step
@@ -52,6 +53,10 @@ struct PlannerConfig {
   double match_cells = 2.0;
   // gap: a priority vehicle closer than this (s at its speed) to the ego's yield zones blocks it
   double critical_gap_s = 4.0;
+  // The safety shield (model/shield.hpp, README § The safety shield) between the abt planner and
+  // SUMO: 1 (default) on, 0 the paper's pure POMDP action. Baselines are never shielded.
+  int shield = 1;
+  double shield_margin_s = 1.0;  // the shield's yield rule: time margin around a foe's interval
 };
 
 // Sets one key given without its "planner." prefix (e.g. "episodes", "1000"). Throws core::Error

@@ -52,6 +52,10 @@ class Policy {
   // The accelerations of the plan behind the last decision, one per Δt over `horizon` periods
   // (for display; empty when there is none, e.g. SUMO drives).
   virtual std::vector<double> planned_accelerations_mps2(int horizon) const = 0;
+  // The safety shield (model/shield.hpp) replaced the last decision's acceleration: the ego
+  // applies action `action` instead (-1: an acceleration outside the action set). abt advances
+  // its tree with that action next period, or plans from a new tree for -1.
+  virtual void overridden(int action) { (void)action; }
 };
 
 // What a policy is built from. `model` outlives the policy.

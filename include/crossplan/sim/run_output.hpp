@@ -60,6 +60,7 @@ struct RunSummary {
   int tree_resets = 0;  // planning steps that started from an empty ABT tree (new or nothing kept)
   int tree_empty_starts = 0;         // of those: the tree was reused but kept no stored episode
   int tree_approximate_matches = 0;  // trees advanced to the nearest child (planner.match_cells)
+  int shield_interventions = 0;      // planning steps the safety shield overrode (planner.shield)
   double planning_ms_median = 0.0;
   double planning_ms_p95 = 0.0;
   double planning_ms_max = 0.0;
@@ -121,6 +122,7 @@ struct TrajectoryRow {
   std::optional<double> plan_ms;                           // ego only
   std::optional<int> tracked;                              // ego only
   std::vector<std::pair<std::string, double>> intentions;  // others: (path id, probability)
+  std::string shield;  // ego: the safety shield's rule that set action_mps2 ("" = the planner's)
 };
 
 // trajectory.csv writer; rows become visible on disk at every flush().

@@ -173,6 +173,7 @@ const std::vector<std::string>& issue_summary_keys() {
                                                 "tree_resets",
                                                 "tree_empty_starts",
                                                 "tree_approximate_matches",
+                                                "shield_interventions",
                                                 "planning_ms_median",
                                                 "planning_ms_p95",
                                                 "planning_ms_max",
