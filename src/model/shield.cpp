@@ -136,7 +136,10 @@ bool Shield::safe_behind(const Leader& leader, double ego_v_mps, double accel_mp
 double Shield::leader_cap_mps2(double ego_p_m, double ego_v_mps, double planned_mps2,
                                const std::vector<State>& particles,
                                const std::vector<VehicleMeasurement>& measurements) const {
-  const double floor = -settings_.ego_decel_mps2;
+  // No braking beyond the vType decel, nor beyond what stops the ego within the period (it cannot
+  // roll backwards: a standing ego with a leader too close is held, not braked).
+  const double floor = std::min(
+      planned_mps2, std::max(-settings_.ego_decel_mps2, -ego_v_mps / model_.config().dt_s));
   double cap = planned_mps2;
   for (const Leader& leader : possible_leaders(ego_p_m, ego_v_mps, particles, measurements)) {
     if (cap <= floor || safe_behind(leader, ego_v_mps, cap)) {

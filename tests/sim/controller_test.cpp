@@ -83,5 +83,26 @@ TEST(Controller, ConstantBaselineHoldsItsSpeedAndStillTracks) {
   EXPECT_EQ(controller.belief().tracked_ids().size(), 1u);
 }
 
+// planner.shield = 1: a car standing 5 m (bumpers) ahead of the ego doing 8 m/s on its path is
+// too close to stop behind at the action set's -2 m/s²; the shield brakes at the ego's vType
+// decel (set_ego_decel_mps2) and says so. Without the shield the planner's action stands.
+TEST(Controller, TheShieldBrakesAtTheEgosDecelForACarTooCloseAhead) {
+  const Fixture f = Fixture::make();
+  const auto ego = static_cast<std::size_t>(f.area.ego_path);
+  const std::vector<model::VehicleMeasurement> z = {f.on_path("a", ego, 30.0, 0.0)};
+  PlannerConfig shielded = small_planner();
+  shielded.shield = 1;
+  Controller with(f.model, shielded, 1, 2);
+  with.set_ego_decel_mps2(6.0);
+  const Decision d = with.decide(20.0, 8.0, z);
+  EXPECT_EQ(d.shield, model::ShieldRule::kLeader);
+  EXPECT_DOUBLE_EQ(d.accel_mps2, -6.0);
+  EXPECT_EQ(d.action, -1);
+  Controller without(f.model, small_planner(), 1, 2);
+  const Decision pure = without.decide(20.0, 8.0, z);
+  EXPECT_EQ(pure.shield, model::ShieldRule::kNone);
+  EXPECT_GE(pure.accel_mps2, -2.0);
+}
+
 }  // namespace
 }  // namespace crossplan::sim

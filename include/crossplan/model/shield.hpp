@@ -12,7 +12,7 @@
 // measurement is associated with (the association gates, model/association.hpp; not only the
 // belief's majority), that vehicle braking at |others_a_min_mps2| and the ego at ego_decel_mps2,
 // leader_min_gap_m kept (Gipps' / Krauss' safe speed). Otherwise: the highest acceleration that
-// can (at most ego_decel_mps2 of braking).
+// can (braking at most at ego_decel_mps2, and no more than stops the ego within the period).
 //
 // Yield rule: the ego's yield zones are its crossing zones with priority foes
 // (IntersectionModel::commit_zones) and its merge zones (merge_zones). For the first one whose

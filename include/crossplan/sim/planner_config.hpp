@@ -54,8 +54,9 @@ struct PlannerConfig {
   // gap: a priority vehicle closer than this (s at its speed) to the ego's yield zones blocks it
   double critical_gap_s = 4.0;
   // The safety shield (model/shield.hpp, README § The safety shield) between the abt planner and
-  // SUMO: 1 (default) on, 0 the paper's pure POMDP action. Baselines are never shielded.
-  int shield = 1;
+  // SUMO: 1 on, 0 (default) the paper's pure POMDP action. Opt-in until it no longer costs time
+  // to goal (README § The safety shield, the measurements). Baselines are never shielded.
+  int shield = 0;
   double shield_margin_s = 1.0;  // the shield's yield rule: time margin around a foe's interval
 };
 
