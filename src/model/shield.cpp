@@ -15,6 +15,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kMinFoeSpeed_mps = 1.0;  // a standing foe still leaves (as relevance())
 constexpr double kLookAhead_s = 30.0;     // the ego's interval beyond this counts as never
 constexpr double kStep_s = 0.05;          // time step of the ego's interval
+// A possible leader drives along the ego's lane where it is projected: its heading within this
+// of the ego path's there (cos 45°). A car standing at its own stop line whose path merges into
+// the ego's, e.g. a U-turn, is projected ahead but is across the ego's lane, not on it.
+constexpr double kMinAlignment = 0.7071;
 
 // p and v after t at accel a (>= 0 up to v_max, or braking down to a stop).
 void advance(double& p_m, double& v_mps, double accel_mps2, double t_s) {
@@ -85,9 +89,22 @@ std::vector<Shield::Leader> Shield::possible_leaders(
     double ego_p_m, double ego_v_mps, const std::vector<State>& particles,
     const std::vector<VehicleMeasurement>& measurements) const {
   std::vector<Leader> leaders;
+  const ModelConfig& c = model_.config();
+  const auto& paths = model_.path_set().paths;
+  const geometry::Path& ego_line = paths[static_cast<std::size_t>(model_.ego_path())].centreline;
+  // Is a vehicle of half length half_m, heading `heading`, gap_m ahead of the ego along its lane?
+  const auto along = [&](const core::Vec2& heading, double gap_m, double half_m) {
+    const double at = ego_p_m + 0.5 * c.ego_length_m + gap_m + half_m;
+    return heading.dot(ego_line.heading(at)) >= kMinAlignment;
+  };
   for (const State& s : particles) {
     const IntersectionModel::Lead lead = model_.ego_leader(s);
-    if (lead.vehicle >= 0) {
+    if (lead.vehicle < 0) {
+      continue;
+    }
+    const OtherVehicle& o = s.others[static_cast<std::size_t>(lead.vehicle)];
+    const core::Vec2 heading = paths[static_cast<std::size_t>(o.path)].centreline.heading(o.p_m);
+    if (along(heading, lead.gap_m, 0.5 * static_cast<double>(o.length_m))) {
       leaders.push_back({lead.gap_m, lead.v_mps});
     }
   }
@@ -96,7 +113,6 @@ std::vector<Shield::Leader> Shield::possible_leaders(
   s.ego_p_m = ego_p_m;
   s.ego_v_mps = ego_v_mps;
   s.num_others = 1;
-  const ModelConfig& c = model_.config();
   for (const VehicleMeasurement& z : measurements) {
     const IntersectionModel::Association a = model_.associate(z);
     OtherVehicle& o = s.others[0];
@@ -110,7 +126,7 @@ std::vector<Shield::Leader> Shield::possible_leaders(
       o.path = static_cast<std::int32_t>(path);
       o.p_m = a.p_m[path];
       const IntersectionModel::Lead lead = model_.ego_leader(s);
-      if (lead.vehicle == 0) {
+      if (lead.vehicle == 0 && along(z.heading.normalized(), lead.gap_m, 0.5 * o.length_m)) {
         leaders.push_back({lead.gap_m, lead.v_mps});
       }
     }

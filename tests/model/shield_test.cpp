@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "crossplan/core/error.hpp"
 #include "crossplan/model/shield.hpp"
@@ -100,6 +101,50 @@ TEST(Shield, LeaderRuleRoundsDownToAnActionWithinTheSet) {
   EXPECT_EQ(a.rule, ShieldRule::kLeader);
   EXPECT_EQ(a.action, 1);  // -1 m/s²: the highest action at most the cap (between -1 and 0)
   EXPECT_DOUBLE_EQ(a.accel_mps2, -1.0);
+}
+
+// A U-turn (path 1: west along y = 3.2 from x = 100, a U-turn on a 1.6 m radius at x = 10, then
+// east on the ego's lane y = 0) merges into the ego's path 0 from 2 m before its turn on (the
+// lanes overlap there), so a car standing there, heading west, is projected ahead of the ego; it
+// is across the ego's lane, not on it, and is no leader. The same car after its turn, heading
+// east on the ego's lane, is.
+road::PathSet uturn_paths() {
+  road::PathSet set = testing::crossing_paths();
+  std::vector<core::Vec2> line = testing::straight({100.0, 3.2}, {10.0, 3.2});
+  testing::append_arc(line, 1.6, M_PI);
+  testing::append_straight(line, 90.0);
+  set.paths[1].id = "E>U>E";
+  set.paths[1].centreline = geometry::Path(line);
+  set.paths[1].area_exit_m = set.paths[1].centreline.length();
+  const double length = set.paths[1].centreline.length();
+  road::Conflict c;
+  c.a = 0;
+  c.b = 1;
+  c.kind = road::ConflictKind::kMerge;
+  c.b_from_m = 88.0;
+  c.b_to_m = length;
+  c.a_from_m = 200.0 - (length - 88.0);
+  c.a_to_m = 200.0;
+  set.conflicts = {c};
+  return set;
+}
+
+TEST(Shield, LeaderRuleIgnoresACarAcrossTheEgosLane) {
+  const IntersectionModel model(uturn_paths(), 0, testing::noise_free_config());
+  const Shield shield(model, {});
+  const double ego_p = 95.0;
+  // Standing 1 m before its U-turn, heading west: projected about 4 m ahead of the ego's front.
+  const std::vector<State> across = particles(ego_p, 8.0, 1, 89.0, 0.0, 100);
+  ASSERT_EQ(model.ego_leader(across.front()).vehicle, 0);  // the model's projection
+  EXPECT_LT(model.ego_leader(across.front()).gap_m, 5.0);
+  EXPECT_EQ(shield.supervise(ego_p, 8.0, 0.0, kHold, across, {measured(model, 1, 89.0, 0.0)}).rule,
+            ShieldRule::kNone);
+  // 5 m past its turn, heading east on the ego's lane, standing 15 m ahead of the ego's front.
+  const double on_lane = model.path_set().paths[1].centreline.length() - 85.0;
+  EXPECT_EQ(
+      shield.supervise(ego_p, 12.0, 0.0, kHold, particles(ego_p, 12.0, 1, on_lane, 0.0, 100), {})
+          .rule,
+      ShieldRule::kLeader);
 }
 
 // --- yield rule ---
