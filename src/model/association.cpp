@@ -33,16 +33,22 @@ void lane_gate(const road::PathSet& paths, const ModelConfig& config, const Vehi
                std::vector<char>& mask) {
   mask.assign(paths.paths.size(), 1);
   if (z.lane_id.empty() || config.association_by_lane == 0) {
-    return;
+    // the lane gate lets every path pass
+  } else {
+    bool named = false;
+    for (std::size_t j = 0; j < paths.paths.size(); ++j) {
+      const auto& lanes = paths.paths[j].lanes;
+      named = named || !lanes.empty();
+      mask[j] = std::find(lanes.begin(), lanes.end(), z.lane_id) != lanes.end() ? 1 : 0;
+    }
+    if (!named) {
+      mask.assign(paths.paths.size(), 1);
+    }
   }
-  bool named = false;
-  for (std::size_t j = 0; j < paths.paths.size(); ++j) {
-    const auto& lanes = paths.paths[j].lanes;
-    named = named || !lanes.empty();
-    mask[j] = std::find(lanes.begin(), lanes.end(), z.lane_id) != lanes.end() ? 1 : 0;
-  }
-  if (!named) {
-    mask.assign(paths.paths.size(), 1);
+  if (z.vclass != 0) {
+    for (std::size_t j = 0; j < paths.paths.size(); ++j) {
+      mask[j] = (paths.paths[j].vclasses & z.vclass) != 0 ? mask[j] : 0;
+    }
   }
 }
 

@@ -40,6 +40,7 @@ model::VehicleMeasurement measure(const sumo::VehicleSnapshot& v, const model::M
   out.width_m = v.width_m;
   out.tau_s = v.tau_s;
   out.lane_id = v.lane_id;
+  out.vclass = road::vclass_bit(v.vclass);
   return out;
 }
 

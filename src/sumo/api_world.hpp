@@ -623,10 +623,10 @@ class ApiWorld final : public World {
   static constexpr const char* kView = "View #0";  // sumo-gui's first (main) view
 
   inline static const std::vector<int> kSnapshotVariables = {
-      libsumo::VAR_POSITION,     libsumo::VAR_ANGLE, libsumo::VAR_SPEED,
-      libsumo::VAR_LENGTH,       libsumo::VAR_WIDTH, libsumo::VAR_LANE_ID,
-      libsumo::VAR_ACCELERATION, libsumo::VAR_DECEL, libsumo::VAR_EMERGENCY_DECEL,
-      libsumo::VAR_TAU};
+      libsumo::VAR_POSITION,     libsumo::VAR_ANGLE,       libsumo::VAR_SPEED,
+      libsumo::VAR_LENGTH,       libsumo::VAR_WIDTH,       libsumo::VAR_LANE_ID,
+      libsumo::VAR_ACCELERATION, libsumo::VAR_DECEL,       libsumo::VAR_EMERGENCY_DECEL,
+      libsumo::VAR_TAU,          libsumo::VAR_VEHICLECLASS};
 
   // A SUMO API call; libtraci calls run with SIGPIPE ignored. SUMO's exceptions become
   // core::Error("sumo: <what>: <SUMO's message>"); with libtraci, anything but a TraCIException
@@ -749,7 +749,9 @@ class ApiWorld final : public World {
     };
     const auto* front = dynamic_cast<const libsumo::TraCIPosition*>(&get(libsumo::VAR_POSITION));
     const auto* lane = dynamic_cast<const libsumo::TraCIString*>(&get(libsumo::VAR_LANE_ID));
-    CROSSPLAN_ASSERT(front != nullptr && lane != nullptr, "subscription result of a wrong type");
+    const auto* vclass = dynamic_cast<const libsumo::TraCIString*>(&get(libsumo::VAR_VEHICLECLASS));
+    CROSSPLAN_ASSERT(front != nullptr && lane != nullptr && vclass != nullptr,
+                     "subscription result of a wrong type");
     RemoteVehicle v;
     v.snapshot = make_snapshot(id, front->x, front->y, number(libsumo::VAR_ANGLE),
                                number(libsumo::VAR_SPEED), number(libsumo::VAR_LENGTH),
@@ -758,6 +760,7 @@ class ApiWorld final : public World {
     v.snapshot.decel_mps2 = number(libsumo::VAR_DECEL);
     v.snapshot.emergency_decel_mps2 = number(libsumo::VAR_EMERGENCY_DECEL);
     v.snapshot.tau_s = number(libsumo::VAR_TAU);
+    v.snapshot.vclass = vclass->value;
     return v;
   }
 
@@ -792,6 +795,7 @@ class ApiWorld final : public World {
         s.decel_mps2 = Vehicle::getDecel(id);
         s.emergency_decel_mps2 = Vehicle::getEmergencyDecel(id);
         s.tau_s = Vehicle::getTau(id);
+        s.vclass = Vehicle::getVehicleClass(id);
         return s;
       });
     }

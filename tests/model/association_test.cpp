@@ -92,6 +92,49 @@ TEST(Association, LaneGateKeepsTheMeasuredLanesPaths) {
   EXPECT_NEAR(heading_gate_cos(ModelConfig{}), 0.5, 1e-12);  // 60°
 }
 
+// A bus lane's paths are for buses (road::RoadPath::vclasses): a car on lanes a bus path shares
+// with car paths (Bologna's ring) is never put on the bus path; a bus, or a vehicle of unknown
+// class, may be on either. Without the class gate the cars on Bologna's ring were spread over the
+// bus paths from 77[0]_0 that run along it.
+TEST(Association, ClassGateKeepsCarsOffBusPaths) {
+  auto paths = testing::fork_paths();  // S>N and S>E share their first 90 m
+  paths.paths[1].vclasses = road::vclass_bit("bus");
+  const IntersectionModel model(paths, 0, ModelConfig{});
+  VehicleMeasurement z;
+  z.id = "v";
+  z.position_m = {0.0, -60.0};  // on the shared part
+  z.heading = {0.0, 1.0};
+  z.velocity_mps = {0.0, 8.0};
+  std::vector<char> mask;
+  for (const char* vclass : {"passenger", "bus", ""}) {
+    z.vclass = road::vclass_bit(vclass);
+    const auto p = model.intention_distribution(z);
+    lane_gate(paths, ModelConfig{}, z, mask);
+    const bool car = std::string(vclass) == "passenger";
+    EXPECT_EQ(mask, (std::vector<char>{1, car ? char{0} : char{1}, 1})) << vclass;
+    EXPECT_GT(p[0], 0.0) << vclass;
+    if (car) {
+      EXPECT_EQ(p[1], 0.0);
+    } else {
+      EXPECT_GT(p[1], 0.0) << vclass;
+    }
+  }
+  // The belief's particles of a tracked car stay off the bus path.
+  z.vclass = road::kPassenger;
+  Belief belief(model, 200);
+  core::Rng rng(3);
+  for (int step = 0; step < 5; ++step) {
+    z.position_m.y() += 4.0;
+    belief.update(20.0, 8.0, 0.0, {z}, rng);
+    for (const auto& particle : belief.particles()) {
+      for (int i = 0; i < particle.num_others; ++i) {
+        const auto& v = particle.others[static_cast<std::size_t>(i)];
+        EXPECT_TRUE(!v.active || v.path != 1) << "step " << step;
+      }
+    }
+  }
+}
+
 // No particle ever points against its vehicle's measured heading by more than 90°: a car driving
 // away on the opposite lane past the junction, slowing to a stop, and a car on the ego's lane
 // ahead, standing at times (where velocity says nothing of the direction).

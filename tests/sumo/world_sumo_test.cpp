@@ -514,13 +514,14 @@ TEST(LibsumoWorld, SeedChangesSumosDrivers) {
   EXPECT_NE(a, run(8));
 }
 
-TEST(Worlds, SnapshotsCarryTheVTypeDecelerations) {
+TEST(Worlds, SnapshotsCarryTheVTypeDecelerationsAndClass) {
   // What foe_emergency_brakes compares against: the vType's decel (SUMO's default 4.5, emergency
-  // 9) or the vehicle's own, read alike by the embedded and the remote World.
+  // 9) or the vehicle's own, read alike by the embedded and the remote World; and the vClass the
+  // association's class gate reads (SUMO's default passenger).
   TempDir dir("decel");
   const auto cfg = write_lines_net(
       dir,
-      R"(<vType id="soft" decel="2.5" emergencyDecel="7.5"/><vehicle id="w" type="soft" route="r" depart="0" departPos="60" departSpeed="10"/>)");
+      R"(<vType id="soft" vClass="bus" decel="2.5" emergencyDecel="7.5"/><vehicle id="w" type="soft" route="r" depart="0" departPos="60" departSpeed="10"/>)");
   for (auto* make : {&make_libsumo_world, &make_libtraci_world}) {
     const std::unique_ptr<World> world = make();
     world->start({cfg, 0.1, 1, {}});
@@ -533,6 +534,9 @@ TEST(Worlds, SnapshotsCarryTheVTypeDecelerations) {
     EXPECT_DOUBLE_EQ(w->decel_mps2, 2.5);
     EXPECT_DOUBLE_EQ(w->emergency_decel_mps2, 7.5);
     EXPECT_DOUBLE_EQ(world->vehicles().back().decel_mps2, 2.5);
+    EXPECT_EQ(v->vclass, "passenger");
+    EXPECT_EQ(w->vclass, "bus");
+    EXPECT_EQ(world->vehicles().back().vclass, "bus");
     world->close();
   }
 }

@@ -28,8 +28,10 @@ inline bool passes_heading_gate(const core::Vec2& direction, double hx, double h
          (direction.x() == 0.0 && direction.y() == 0.0);
 }
 
-// Per path 1 if the path may carry a vehicle measured on z.lane_id (it runs on that lane), else 0;
-// all 1 when the lane is unknown, association_by_lane is 0, or the path set names no lanes.
+// Per path 1 if the path may carry the vehicle measured as z, else 0. Class gate (always on): the
+// path allows z's vehicle class (a car is never on a bus lane's path; an unknown class passes).
+// Lane gate: the path runs on z.lane_id; every path passes it when the lane is unknown,
+// association_by_lane is 0, or the path set names no lanes.
 void lane_gate(const road::PathSet& paths, const ModelConfig& config, const VehicleMeasurement& z,
                std::vector<char>& mask);
 

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "crossplan/core/vec2.hpp"
+#include "crossplan/road/vclass.hpp"
 
 namespace crossplan::model {
 
@@ -14,8 +15,9 @@ struct VehicleMeasurement {
   core::Vec2 heading = core::Vec2::UnitX();      // unit heading (normalised by the belief)
   double length_m = 0.0;                         // box; 0 = ModelConfig::default_length_m
   double width_m = 0.0;                          // 0 = ModelConfig::default_width_m
-  double tau_s = 0.0;   // the driver's time headway (SUMO's vType tau, s); 0 = unknown
-  std::string lane_id;  // SUMO lane it is on; "" = unknown
+  double tau_s = 0.0;         // the driver's time headway (SUMO's vType tau, s); 0 = unknown
+  std::string lane_id;        // SUMO lane it is on; "" = unknown
+  road::VClasses vclass = 0;  // its SUMO vehicle class (one bit, road/vclass.hpp); 0 = unknown
 };
 
 }  // namespace crossplan::model

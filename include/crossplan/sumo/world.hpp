@@ -33,6 +33,7 @@ struct VehicleSnapshot {
   // Its vType's tau (s): the driver's desired time headway in every SUMO car-following model
   // (Krauss, IDM, ...); 0 = unknown.
   double tau_s = 0.0;
+  std::string vclass;  // its vType's vClass ("passenger", "bus", ...); "" = unknown
 };
 
 // A collision SUMO registered during the last step (--collision.action warn: the embedded World
