@@ -54,5 +54,20 @@ TEST(MustRelease, OnlyWhenTheEgoMadeTheRecordedMoveUnsafe) {
   EXPECT_FALSE(must_release(follower, ego_far, car(60.0, 9.0)));
 }
 
+// Bologna XXI_Aprile_12_169 replay seed 3 (issue 9): our ego creeps (2.5 m/s) from its yield line
+// into the ring merge 4 m ahead of a ring car (priority) while SUMO's recorded ego still stood at
+// the yield line behind it; the ring car's recorded braking was for the queue ahead of it on the
+// ring, not for any ego. That is the ego taking a gap the priority car never gave: the paper's
+// protocol (replayed cars ignore the ego) counts it against the planner, so it is not released,
+// whatever the angle at which the ego is merging. Release is for a vehicle that runs into the ego
+// in its own lane because the recording had the ego elsewhere.
+TEST(MustRelease, NotForAPriorityCarTheEgoMergesInFrontOf) {
+  const auto ring_car = car(0.0, 3.7);  // its recorded pose after the step, on the ring (east)
+  const auto recorded_ego = car(3.0, 0.0, 1.1, -6.0);  // standing at its yield line, 60° off
+  for (const double heading : {1.35, 1.1, 0.9}) {      // 77°..52° into the merge
+    EXPECT_FALSE(must_release(ring_car, car(5.0, 2.5, heading, -1.5), recorded_ego)) << heading;
+  }
+}
+
 }  // namespace
 }  // namespace crossplan::sim
