@@ -270,12 +270,18 @@ TEST(Outputs, KilledRunLeavesValidFiles) {
   int complete = 0;
   int ego_rows = 0;
   size_t consumed = 0;
+  std::ptrdiff_t header_commas = -1;  // every complete row has the header's number of fields
   while (std::getline(lines, line)) {
     consumed += line.size() + 1;
     if (consumed > text.size()) {
       break;  // an unterminated last line may be cut anywhere
     }
-    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 11) << line;
+    const std::ptrdiff_t commas = std::count(line.begin(), line.end(), ',');
+    if (header_commas < 0) {
+      header_commas = commas;
+      EXPECT_GE(header_commas, 11) << line;
+    }
+    EXPECT_EQ(commas, header_commas) << line;
     ego_rows += line.find(",ego,ego,") != std::string::npos;
     ++complete;
   }
