@@ -60,7 +60,7 @@ std::vector<std::map<std::string, std::string>> valid_rows(const std::filesystem
   const auto rows = read_csv(dir / "trajectory.csv");
   double t = -1.0;
   for (const auto& row : rows) {
-    EXPECT_EQ(row.size(), 12u);
+    EXPECT_EQ(row.size(), 13u);  // TrajectoryWriter::header()'s columns
     const double time = std::stod(row.at("time_s"));
     EXPECT_GE(time, t);
     EXPECT_LE(time, last_time_s + 1e-9);
