@@ -316,6 +316,7 @@ void Belief::initialise_slot(int slot, const VehicleMeasurement& z,
   const float length = static_cast<float>(z.length_m > 0.0 ? z.length_m : config.default_length_m);
   const float width = static_cast<float>(z.width_m > 0.0 ? z.width_m : config.default_width_m);
   const float tau = headway_of(z, config);
+  const double sd_f = config.others_speed_factor_sd;
   for (auto& s : particles_) {
     const std::size_t mu = draw(intention, rng.uniform());
     OtherVehicle& v = s.others[static_cast<std::size_t>(slot)];
@@ -326,6 +327,8 @@ void Belief::initialise_slot(int slot, const VehicleMeasurement& z,
     v.length_m = length;
     v.width_m = width;
     v.tau_s = tau;
+    v.speed_factor =
+        sd_f > 0.0 ? static_cast<float>(1.0 + sd_f * std::clamp(rng.normal(), -2.0, 2.0)) : 1.0f;
     v.active = true;
   }
   auto& w = weights_[static_cast<std::size_t>(slot)];

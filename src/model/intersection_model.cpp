@@ -65,6 +65,15 @@ std::vector<double> desired_speed_profile(const geometry::Path& path, double a_l
   return out;
 }
 
+// The speed limit of the lane of `path` at arc length p_m (RoadPath::lane_speed_mps; the last
+// lane starting at or before p_m).
+double lane_speed_at(const road::RoadPath& path, double p_m) {
+  const auto after = std::upper_bound(path.lane_start_m.begin(), path.lane_start_m.end(), p_m);
+  const auto k = static_cast<std::size_t>(
+      std::max<std::ptrdiff_t>(0, std::distance(path.lane_start_m.begin(), after) - 1));
+  return path.lane_speed_mps[std::min(k, path.lane_speed_mps.size() - 1)];
+}
+
 // The others' IDM desired speed on `path`'s table grid (ModelConfig::others_v_des_per_lane).
 std::vector<double> others_speed_profile(const road::RoadPath& path, const PathTable& table,
                                          const ModelConfig& config) {
@@ -92,16 +101,25 @@ std::vector<double> others_speed_profile(const road::RoadPath& path, const PathT
   for (std::size_t k = 0; k < path.lane_speed_mps.size(); ++k) {
     check(path.lane_speed_mps[k], " on lane " + (k < path.lanes.size() ? path.lanes[k] : "?"));
   }
+  const double brake = std::abs(config.others_a_min_mps2);
+  // With the speed cap (SUMO's speed rules) a lane's limit, and a link's, holds from where the
+  // vehicle's front reaches it, as in SUMO; p is the vehicle's centre (a default-length one's).
+  const double to_front_m = config.others_speed_cap == 1 ? 0.5 * config.default_length_m : 0.0;
   std::vector<double> v(n);
-  std::size_t lane = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const double p = static_cast<double>(i) * table.step_m();
-    while (lane + 1 < path.lane_start_m.size() && path.lane_start_m[lane + 1] <= p) {
-      ++lane;
+    const double p = static_cast<double>(i) * table.step_m() + to_front_m;
+    v[i] = lane_speed_at(path, p);
+    if (config.others_minor_link_approach == 1) {
+      // Before a link that must yield, no faster than lets it stop at the link, until within
+      // the link's visibility distance (SUMO's minor-link approach).
+      for (const road::RoadPath::MinorLink& link : path.minor_links) {
+        if (p <= link.at_m - link.visibility_m) {
+          v[i] = std::min(v[i], std::sqrt(2.0 * brake * (link.at_m - p)));
+        }
+      }
     }
-    v[i] = path.lane_speed_mps[lane];
   }
-  const double dv2 = 2.0 * std::abs(config.others_a_min_mps2) * table.step_m();
+  const double dv2 = 2.0 * brake * table.step_m();
   for (std::size_t i = n - 1; i-- > 0;) {
     v[i] = std::min(v[i], std::sqrt(v[i + 1] * v[i + 1] + dv2));
   }
@@ -126,6 +144,8 @@ IntersectionModel::IntersectionModel(const road::PathSet& paths, int ego_path, M
                       std::to_string(paths_.overlap_coefficient.size()) +
                       " overlap coefficients for " + std::to_string(m) + " paths");
   }
+  speed_cap_ = config_.others_speed_cap == 1 && config_.others_desired_speed_mps == 0.0 &&
+               config_.others_v_des_per_lane == 1;
   idm_ = IdmParameters{config_.others_a_max_mps2, config_.others_a_min_mps2, config_.tau_s,
                        config_.delta, config_.d_min_m};
   idm_inv_two_sqrt_ab_ =
@@ -344,12 +364,14 @@ bool IntersectionModel::waits_for_approaching(const Body& me, const Body& o,
     return false;  // it cannot stop before the zone comfortably any more: it goes
   }
   const double a = config_.others_a_max_mps2;
-  const double arrival_s = time_to_cover_s(r.other_from_m - (o.p_m + o.half_length_m), o.v_mps, a,
-                                           std::max(o.v_mps, others_v_des(o.path, o.p_m)));
+  const double arrival_s =
+      time_to_cover_s(r.other_from_m - (o.p_m + o.half_length_m), o.v_mps, a,
+                      std::max(o.v_mps, o.speed_factor * others_v_des(o.path, o.p_m)));
   // Cleared: its rear past the crossing, or past the merge start (then it leads on the lane).
   const double clear_to_m = r.kind == road::ConflictKind::kCross ? r.own_to_m : r.own_from_m;
-  const double clear_s = time_to_cover_s(clear_to_m - (me.p_m - me.half_length_m), me.v_mps, a,
-                                         std::max(me.v_mps, others_v_des(me.path, me.p_m)));
+  const double clear_s =
+      time_to_cover_s(clear_to_m - (me.p_m - me.half_length_m), me.v_mps, a,
+                      std::max(me.v_mps, me.speed_factor * others_v_des(me.path, me.p_m)));
   return arrival_s < clear_s + config_.others_yield_gap_s;
 }
 
@@ -361,9 +383,10 @@ int fill_bodies(const State& s, int ego_path, double ego_length_m, Body* bodies)
   const int n = s.num_others;
   for (int i = 0; i < n; ++i) {
     const OtherVehicle& v = s.others[static_cast<std::size_t>(i)];
-    bodies[i] = Body{v.p_m, v.v_mps, 0.5 * static_cast<double>(v.length_m), v.active ? v.path : -1};
+    bodies[i] = Body{v.p_m, v.v_mps, 0.5 * static_cast<double>(v.length_m), v.active ? v.path : -1,
+                     static_cast<double>(v.speed_factor)};
   }
-  bodies[n] = Body{s.ego_p_m, s.ego_v_mps, 0.5 * ego_length_m, ego_path};
+  bodies[n] = Body{s.ego_p_m, s.ego_v_mps, 0.5 * ego_length_m, ego_path, 1.0};
   return n + 1;
 }
 
@@ -431,9 +454,27 @@ bool IntersectionModel::is_legal(const State& s, pomdp::Action a) const {
 double IntersectionModel::other_mean_accel_mps2(const State& s, int other) const {
   const Lead lead = find_lead(s, other);
   const OtherVehicle& v = s.others[static_cast<std::size_t>(other)];
+  const double factor = static_cast<double>(v.speed_factor);
   const double rho =
-      idm_rho(v.v_mps, others_v_des(v.path, v.p_m), lead.gap_m, lead.v_mps, idm_of(v));
-  return std::max(config_.others_a_max_mps2 * rho, -config_.others_emergency_decel_mps2);
+      idm_rho(v.v_mps, factor * others_v_des(v.path, v.p_m), lead.gap_m, lead.v_mps, idm_of(v));
+  return others_accel(v.path, v.p_m, v.v_mps, factor, rho);
+}
+
+double IntersectionModel::others_accel(int path, double p_m, double v_mps, double speed_factor,
+                                       double rho) const {
+  const double floor = -config_.others_emergency_decel_mps2;
+  const double idm = std::max(config_.others_a_max_mps2 * rho, floor);
+  if (!speed_cap_) {
+    return idm;
+  }
+  // SUMO's drivers never exceed the speed from which they can still reach the limit of a
+  // slower lane ahead at its start with their decel (others_v_des's ramp): the acceleration
+  // that puts v at that speed where the vehicle will be one step on (one fixed-point pass).
+  const double dt = config_.dt_s;
+  const double v_cap = speed_factor * others_v_des(path, p_m + v_mps * dt);
+  const double v_next =
+      speed_factor * others_v_des(path, p_m + 0.5 * (v_mps + std::min(v_mps, v_cap)) * dt);
+  return std::min(idm, std::max((v_next - v_mps) / dt, floor));
 }
 
 void IntersectionModel::integrate(double& p_m, double& v_mps, double accel_mps2) const {
@@ -463,9 +504,11 @@ State IntersectionModel::propagate(const State& s, double ego_accel_mps2, core::
     }
     const Lead lead = find_lead(bodies, count, i);
     const double rho =
-        idm_rho(bodies[i].v_mps, others_v_des(bodies[i].path, bodies[i].p_m), lead.gap_m,
+        idm_rho(bodies[i].v_mps,
+                bodies[i].speed_factor * others_v_des(bodies[i].path, bodies[i].p_m), lead.gap_m,
                 lead.v_mps, idm_of(s.others[static_cast<std::size_t>(i)]), idm_inv_two_sqrt_ab_);
-    accel[i] = std::max(config_.others_a_max_mps2 * rho, -config_.others_emergency_decel_mps2);
+    accel[i] =
+        others_accel(bodies[i].path, bodies[i].p_m, bodies[i].v_mps, bodies[i].speed_factor, rho);
     if (lead.vehicle == kEgo && !lead.yielding) {
       // The deceleration it can apply: a standing car's IDM may ask for -9 m/s² behind an ego
       // passing close ahead, but it only stays where it is (an entry car waiting at a merge).

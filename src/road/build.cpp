@@ -183,7 +183,8 @@ struct Builder {
                              .lane_start_m = {},
                              .lane_speed_mps = {},
                              .leaves_area = leaves_area,
-                             .vclasses = classes},
+                             .vclasses = classes,
+                             .minor_links = {}},
                     {},
                     links};
     // Lane boundaries on the spline: the arc length of each piece's first vertex.
@@ -196,6 +197,13 @@ struct Builder {
       built.road.lane_start_m.push_back(pieces[k].from_m);
       built.road.lanes.push_back(net.lanes[static_cast<size_t>(pieces[k].lane)].id);
       built.road.lane_speed_mps.push_back(net.lanes[static_cast<size_t>(pieces[k].lane)].speed_mps);
+    }
+    for (const PathLink& link : links) {
+      const Connection& connection = net.connections[static_cast<size_t>(link.connection)];
+      if (!connection.has_priority()) {
+        built.road.minor_links.push_back(
+            {built.road.lane_start_m[link.first_lane], connection.visibility_m});
+      }
     }
     built.pieces = std::move(pieces);
     built.road.area_entry_m = built.pieces[1].from_m;

@@ -319,6 +319,10 @@ Net read_net(const std::filesystem::path& file) {
     const std::string state = c.attribute("state").as_string();
     connection.dir = dir.empty() ? 's' : dir[0];
     connection.state = state.empty() ? 'M' : state[0];
+    connection.visibility_m = c.attribute("visibility").as_double(Connection::kDefaultVisibility_m);
+    if (!(connection.visibility_m >= 0.0) || !std::isfinite(connection.visibility_m)) {
+      reader.fail(c, "visibility must be a number >= 0");
+    }
     const auto from = net.edge_index.find(connection.from_edge);
     const auto to = net.edge_index.find(connection.to_edge);
     if (from == net.edge_index.end() || to == net.edge_index.end()) {

@@ -64,6 +64,64 @@ TEST(OthersSpeed, SlowsBeforeASlowerLaneAtTheComfortableDeceleration) {
   EXPECT_LT(model.other_mean_accel_mps2(lone_car(90.0, kApproach_mps), 0), -1.0);
 }
 
+// SUMO's speed rules (model.others_speed_cap = 1): the limits hold from where the front (half a
+// default length ahead of the centre) reaches them.
+TEST(OthersSpeed, WithSumosRulesTheLimitsHoldFromTheFront) {
+  ModelConfig config = testing::noise_free_config();
+  config.others_speed_cap = 1;
+  const IntersectionModel model(crossing_with_lane_speeds(), 0, config);
+  const double b = 4.5;
+  const double front = 2.5;
+  for (double d = 0.5; d < 20.0; d += 0.5) {
+    const double to_lane = std::max(0.0, d - front);
+    const double expected =
+        std::min(kApproach_mps, std::sqrt(kTurn_mps * kTurn_mps + 2 * b * to_lane));
+    EXPECT_NEAR(model.others_v_des(1, 95.0 - d), expected, 0.35) << "d = " << d;
+  }
+}
+
+// A car that brakes for the slower lane as SUMO's drivers do (on the ramp, at its decel) is
+// predicted to brake so (others_speed_cap): the IDM alone, which takes v_des as a wish, predicts
+// a fraction of it (it needs v = 1.29 v_des to brake at 4.5 m/s²).
+TEST(OthersSpeed, OnTheRampItBrakesAtItsDecel) {
+  const double b = 4.5;
+  ModelConfig config = testing::noise_free_config();
+  config.others_speed_cap = 1;
+  const IntersectionModel model(crossing_with_lane_speeds(), 0, config);
+  config.others_speed_cap = 0;
+  const IntersectionModel lagging(crossing_with_lane_speeds(), 0, config);
+  for (const double p : {80.0, 84.0, 88.0}) {
+    const double v = model.others_v_des(1, p);
+    ASSERT_LT(v, kApproach_mps - 1.0) << "p = " << p;
+    EXPECT_NEAR(model.other_mean_accel_mps2(lone_car(p, v), 0), -b, 0.6) << "p = " << p;
+    EXPECT_GT(lagging.other_mean_accel_mps2(lone_car(p, v), 0), -1.5) << "p = " << p;
+  }
+}
+
+// Before a link that must yield, SUMO's drivers go no faster than lets them stop at it, until
+// their front is within its visibility distance (4.5 m); then they may speed up again.
+TEST(OthersSpeed, ApproachesAMinorLinkSoAsToStopAtIt) {
+  road::PathSet paths = crossing_with_lane_speeds();
+  paths.paths[1].minor_links = {{95.0, 4.5}};
+  const double b = 4.5;
+  const double front = 2.5;
+  ModelConfig config = testing::noise_free_config();
+  config.others_speed_cap = 1;  // limits from the front
+  config.others_minor_link_approach = 1;
+  const IntersectionModel model(paths, 0, config);
+  for (double d = 8.0; d < 30.0; d += 0.5) {  // front more than 4.5 m before the link
+    const double expected = std::min(kApproach_mps, std::sqrt(2 * b * (d - front)));
+    EXPECT_NEAR(model.others_v_des(1, 95.0 - d), expected, 0.35) << "d = " << d;
+  }
+  EXPECT_NEAR(model.others_v_des(1, 95.0 - 7.0), std::sqrt(2 * b * 4.5), 0.35);
+  ModelConfig off = config;
+  off.others_minor_link_approach = 0;
+  const IntersectionModel old(paths, 0, off);
+  EXPECT_DOUBLE_EQ(old.others_v_des(1, 95.0 - 20.0), kApproach_mps);
+  // Within the visibility distance only the lanes' limits hold (the ramp to the 7 m/s lane).
+  EXPECT_DOUBLE_EQ(model.others_v_des(1, 95.0 - 6.0), old.others_v_des(1, 95.0 - 6.0));
+}
+
 TEST(OthersSpeed, RoundaboutApproachAtItsLimit) {
   const auto net = road::read_net(std::filesystem::path(CROSSPLAN_SOURCE_DIR) /
                                   "sumo_scenarios/roundabout/roundabout.net.xml");
@@ -97,6 +155,41 @@ TEST(OthersSpeed, FilterFollowsAConstantSpeedApproachWithoutRebuilding) {
     rebuilt += belief.last_update().rebuilt;
   }
   EXPECT_EQ(rebuilt, 0);
+}
+
+// A driver cruising below the road's limit (SUMO's speedFactor 0.9: 9 m/s on a 10 m/s road)
+// behind nobody: with the drivers' speed factors in the particles the belief learns to predict
+// it holding its speed; with every driver at the limit (others_speed_factor_sd = 0) the IDM
+// predicts it to accelerate at ~0.9 m/s² at every step (0.45 m/s per step, against a velocity
+// noise of 0.1 m/s).
+TEST(OthersSpeed, BeliefLearnsADriverCruisingBelowTheLimit) {
+  const road::PathSet paths = testing::crossing_paths();  // 10 m/s, no lane speeds
+  const auto predicted_accel = [&](double sd) {
+    ModelConfig config;  // Table 1, σ_ω = 1
+    config.others_speed_factor_sd = sd;
+    const IntersectionModel model(paths, 1, config);  // the ego stands at the start of S>N
+    Belief belief(model, 300);
+    core::Rng rng(11);
+    const geometry::Path& line = paths.paths[0].centreline;
+    const double v = 9.0;
+    for (int k = 0; k < 20; ++k) {  // 0.5 s apart: W>E p = 5 .. 90.5 m
+      const double p = 5.0 + v * config.dt_s * k;
+      VehicleMeasurement z;
+      z.id = "cruise";
+      z.position_m = line.position(p);
+      z.heading = line.heading(p);
+      z.velocity_mps = v * z.heading;
+      belief.update(0.0, 0.0, 0.0, {z}, rng);
+    }
+    double sum = 0.0;
+    const std::vector<State> particles = belief.particles();
+    for (const State& s : particles) {
+      sum += model.other_mean_accel_mps2(s, 0);
+    }
+    return sum / static_cast<double>(particles.size());
+  };
+  EXPECT_LT(std::abs(predicted_accel(0.1)), 0.3);
+  EXPECT_GT(predicted_accel(0.0), 0.6);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <set>
+#include <tuple>
 
 #include "crossplan/core/error.hpp"
 #include "crossplan/road/build.hpp"
@@ -288,6 +289,29 @@ TEST(OverlapCoefficient, EqualSplitPerEntryLane) {
   EXPECT_DOUBLE_EQ(q[1], 1.0 / 3.0);
   EXPECT_DOUBLE_EQ(q[2], 1.0);
   EXPECT_DOUBLE_EQ(q[3], 1.0 / 3.0);
+}
+
+// The links that must yield (state m: the minor road's turns and the major road's left turn)
+// are each path's minor links, at the start of the link's internal lane, with SUMO's default
+// visibility of 4.5 m (the net sets none); the major road's straight and right turn have none.
+TEST(PathSet, MinorLinksAreTheLinksThatMustYield) {
+  const PathSet set = build_path_set(threeway(), {"C"});
+  for (const auto& [from, to, minor] :
+       std::vector<std::tuple<std::string, std::string, bool>>{{"E_in", "W_out", false},
+                                                               {"E_in", "S_out", true},
+                                                               {"S_in", "E_out", true},
+                                                               {"S_in", "W_out", true},
+                                                               {"W_in", "S_out", false},
+                                                               {"W_in", "E_out", false}}) {
+    const RoadPath& path = set.paths[static_cast<size_t>(find_path(set, from, to))];
+    if (!minor) {
+      EXPECT_TRUE(path.minor_links.empty()) << path.id;
+      continue;
+    }
+    ASSERT_EQ(path.minor_links.size(), 1u) << path.id;
+    EXPECT_DOUBLE_EQ(path.minor_links[0].at_m, path.area_entry_m) << path.id;
+    EXPECT_DOUBLE_EQ(path.minor_links[0].visibility_m, 4.5) << path.id;
+  }
 }
 
 }  // namespace

@@ -182,6 +182,11 @@ class IntersectionModel {
   bool commitment_allows(const State& s, pomdp::Action a, const Lead& lead) const;
   // a_max ρ_IDM for others[other] in s, floored at -emergency decel (no noise).
   double other_mean_accel_mps2(const State& s, int other) const;
+  // An other vehicle's mean acceleration from its IDM term ρ at (path, p, v) with its driver's
+  // speed factor: a_max ρ floored at -others_emergency_decel_mps2 and, with
+  // ModelConfig::others_speed_cap, no more than keeps it at or below its desired speed
+  // (speed_factor × others_v_des) one step on.
+  double others_accel(int path, double p_m, double v_mps, double speed_factor, double rho) const;
 
   bool crashed(const State& s) const;  // ego box overlaps an active other's box now
   // The goal, the one definition the model's episodes and the closed loop share: the ego's box
@@ -316,6 +321,7 @@ class IntersectionModel {
     double v_mps;
     double half_length_m;
     int path;
+    double speed_factor;  // OtherVehicle::speed_factor (1 for the ego)
   };
 
   // following_only: only vehicles ahead on the own, shared or merged lanes (no yielding leads).
@@ -346,6 +352,7 @@ class IntersectionModel {
   IdmParameters idm_;
   double idm_inv_two_sqrt_ab_ = 0.0;
   std::vector<PathTable> tables_;
+  bool speed_cap_ = false;         // ModelConfig::others_speed_cap in effect
   std::vector<double> ego_v_des_;  // on tables_[ego_path_]'s grid
   struct VdesSpan {
     std::uint32_t begin;  // into others_v_des_samples_

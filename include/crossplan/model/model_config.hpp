@@ -144,6 +144,30 @@ struct ModelConfig {
   // with their decel); 0 = one constant per path, its lowest lane limit in the area (the old
   // rule: a car at 13.9 m/s on an approach was predicted to brake at -9 m/s²).
   int others_v_des_per_lane = 1;
+  // SUMO's speed rules for the others (README § The intersection POMDP; issue 8, random towns).
+  // All three default to off for now: on the random towns (111 runs) they gave 1 crash and 4
+  // runs with a foe emergency brake against 2 and 6 (and no timeout against 1), but on the 100
+  // generated runs 2 crashes and 8 such runs against 2 and 5 (docs/results.md § 5b).
+  // Drivers' speed factors (OtherVehicle::speed_factor): sd > 0 = each particle of a newly
+  // tracked vehicle draws one from N(1, sd²), clamped to [1 - 2 sd, 1 + 2 sd] (SUMO's default
+  // passenger speedDev is 0.1), and the filter keeps those its motion fits, as it does its path;
+  // 0 = every driver's desired speed is the lanes' limit (a SUMO car cruising at 9 m/s on a
+  // 10 m/s road is predicted to accelerate at 0.9 m/s² at every step, 0.45 m/s per step against
+  // a velocity noise of 0.1 m/s).
+  double others_speed_factor_sd = 0.0;
+  // 1 = with others_v_des_per_lane, that profile (times the speed factor) holds from where the
+  // vehicle's front reaches a limit and is a cap: a vehicle above it brakes to it (down to
+  // -others_emergency_decel_mps2), as SUMO's drivers brake for a slower lane or a minor link
+  // ahead with their decel; 0 = the profile at the centre, as the IDM's desired speed only,
+  // which lags: to brake at 4.5 m/s² the IDM needs v = 1.29 v_des.
+  int others_speed_cap = 0;
+  // 1 = with others_v_des_per_lane, a vehicle approaching a link that must yield
+  // (road::RoadPath::minor_links) goes no faster than lets it stop at the link with
+  // |others_a_min_mps2| until it is within the link's visibility distance (SUMO's drivers on a
+  // minor link: 4.5 m, so they pass that point at <= 6.4 m/s, then speed up if no foe comes);
+  // 0 = only the lane speeds: a car slowing for its minor link was best fitted by the path that
+  // slows there for its own lane, the U-turn (3.65 m/s), and got P = 1 on it (town-228).
+  int others_minor_link_approach = 0;
 
   // Reward weights and the curvature speed limit (paper § Reward Function).
   double r_acc = 1.0;

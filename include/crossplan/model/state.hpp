@@ -24,6 +24,9 @@ struct OtherVehicle {
   // Its IDM's time headway τ (s): the driver's own (ModelConfig::others_tau_from_sumo); 0 =
   // ModelConfig::tau_s.
   float tau_s = 0.0f;
+  // Its driver's factor on the lanes' speed limits (SUMO's speedFactor): its IDM's desired speed
+  // is speed_factor × IntersectionModel::others_v_des (ModelConfig::others_speed_factor_sd).
+  float speed_factor = 1.0f;
   // false once the vehicle has driven past the end of its path: it has left the area and no
   // longer takes part in leads, crashes or observations.
   bool active = true;

@@ -43,6 +43,12 @@ struct Connection {
   std::string via;    // first internal lane id, "" when the net has no internal links
   char dir = 's';     // s t l r L R (straight, turnaround, left, right, partially left/right)
   char state = 'M';   // M major, m minor, = equal, s stop, w allway stop, Z zipper, - dead end, ...
+  // From where before the link a driver who must yield sees whether foes come (m; the attribute
+  // `visibility`, SUMO's default 4.5 m when absent).
+  double visibility_m = kDefaultVisibility_m;
+  static constexpr double kDefaultVisibility_m = 4.5;
+  // SUMO's MSLink::havePriority: upper-case states (M, O, G, ...) have the right of way.
+  bool has_priority() const { return state >= 'A' && state <= 'Z'; }
   // For connections leaving a normal lane: the junction (from_edge's `to`) and the link index
   // into its <request> rows; "" / -1 for connections leaving internal lanes.
   std::string junction;

@@ -40,6 +40,16 @@ struct RoadPath {
   // The vehicle classes allowed on every lane of the path (road_vehicle_classes() at most): a
   // bus-only entry lane has paths of its own, for buses; the ego's path allows passenger cars.
   VClasses vclasses = kAllVClasses;
+  // The links along the path whose connection must yield (not SUMO's havePriority: state m, =,
+  // s, w, ...), in driving order: where the link begins on the centreline (the start of its first
+  // internal lane) and its visibility distance. SUMO's drivers approach such a link no faster
+  // than lets them stop at it, until they are within the visibility distance (then they see
+  // whether a foe comes). Empty in hand-built sets.
+  struct MinorLink {
+    double at_m = 0.0;
+    double visibility_m = 0.0;
+  };
+  std::vector<MinorLink> minor_links = {};
 };
 
 // Where the SUMO junction that `path` is in at arc length p_m begins: the start of the run of
