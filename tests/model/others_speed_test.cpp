@@ -54,8 +54,12 @@ TEST(OthersSpeed, LoneCarAtItsLanesLimitOnTheRunInKeepsItsSpeed) {
   EXPECT_LT(paper.other_mean_accel_mps2(lone_car(20.0, kApproach_mps), 0), -5.0);
 }
 
+// The profile at the vehicle's centre (model.others_speed_cap = 0; the default 1 applies it from
+// the front: WithSumosRulesTheLimitsHoldFromTheFront).
 TEST(OthersSpeed, SlowsBeforeASlowerLaneAtTheComfortableDeceleration) {
-  const IntersectionModel model(crossing_with_lane_speeds(), 0, testing::noise_free_config());
+  ModelConfig config = testing::noise_free_config();
+  config.others_speed_cap = 0;
+  const IntersectionModel model(crossing_with_lane_speeds(), 0, config);
   const double b = 4.5;  // |others_a_min_mps2|
   for (double d = 0.5; d < 20.0; d += 0.5) {
     const double expected = std::min(kApproach_mps, std::sqrt(kTurn_mps * kTurn_mps + 2 * b * d));

@@ -280,18 +280,21 @@ void check(const std::vector<JunctionRun>& runs, const Property& property) {
                                 << list.str();
 }
 
-// Every property is enforced on every run but the named known failures. Measured 22 Dec 04:25 UTC
-// (main 271d4fc, default settings, CI's 20 runs): no crash, every goal within twice SUMO's
-// driver's time; a foe brakes harder than its decel in the run listed below. On the bigger sweep
-// (CROSSPLAN_GENERATED_NETS=5 CROSSPLAN_GENERATED_SEEDS=4, 100 runs): 2 crashes, 5 runs with a
-// foe emergency brake, 97 goals; with model.others_tau_from_sumo=1 1, 3 and 99. Fourway net 2
-// seed 2 (a foe braked at 4.505 m/s2 behind an ego the belief had merging ahead of a car it
-// thought turning) passes since the ego-on-junction rule (771e492), with either tau.
+// Every property is enforced on every run but the named known failures. Measured 22 Dec 07:28 UTC
+// (main 878af28 with the defaults of SUMO's driver rules: others' speed rules, tau from SUMO,
+// yield to approaching; CI's 20 runs): no crash, every goal within twice SUMO's driver's time; a
+// foe brakes harder than its decel in the run listed below. On the bigger sweep
+// (CROSSPLAN_GENERATED_NETS=5 CROSSPLAN_GENERATED_SEEDS=4, 100 runs): 1 crash, 3 runs with a foe
+// emergency brake, 99 goals (the Table 1 rules for the others, model.others_speed_cap=0
+// others_minor_link_approach=0 others_speed_factor_sd=0 others_tau_from_sumo=0
+// others_yield_to_approaching=0: 2, 5 and 97). Roundabout3 net 2 seed 2 (a ring car put on the
+// exit at the ego's arm, P = 1, braked at 9 m/s2) passes since those rules.
 const std::vector<KnownFailure>& emergency_brake_failures() {
   static const std::vector<KnownFailure> all = {
-      {"roundabout3", 2, 2,
-       "the belief put ring car R1_to_R0.1 on the exit at the ego's arm (P = 1) while it stayed "
-       "on the ring; the ego entered ahead of it, which braked at 9 m/s2"}};
+      {"fourway", 2, 2,
+       "the belief put major-road car E_to_W.4, going straight at 13.6 m/s, on its left turn "
+       "(P = 0.87 to 1), which does not meet the ego's path; the ego merged "
+       "into W_out ahead of it, and it braked at 4.77 m/s2"}};
   return all;
 }
 // The ring standoffs that missed the goal in 4 runs (the ego stood on the ring before an entry

@@ -33,11 +33,10 @@ struct ModelConfig {
   double tau_s = 2.0;  // time headway τ
   // 1 = each vehicle's IDM uses its driver's own time headway, SUMO's vType tau read through the
   // World (VehicleMeasurement::tau_s; 1 s for SUMO's default drivers), where known; tau_s for
-  // the rest. 0 (default) = tau_s for every vehicle (Table 1). Opt-in for now: safer on the
-  // generated junctions, but in Attach.TwoClientsCoSimulateAndBothFinish the belief then puts
-  // the ring car another client holds at 5 m/s on an exit before the ego's entry and the ego
-  // enters ahead of it (README).
-  int others_tau_from_sumo = 0;
+  // the rest (default, with SUMO's speed rules below: README § The intersection POMDP). 0 =
+  // tau_s for every vehicle (Table 1's rule; a SUMO driver following at 1 s was predicted to brake
+  // at about 4.7 m/s² at every step, so its paths' weights were decided by noise).
+  int others_tau_from_sumo = 1;
   double delta = 4.0;               // acceleration exponent δ
   double d_min_m = 1.0;             // minimum gap d_min (bumper to bumper)
   double others_a_max_mps2 = 2.6;   // a_max (SUMO's default passenger accel)
@@ -77,12 +76,11 @@ struct ModelConfig {
   // others_a_max_mps2 from its speed up to its desired speed) sooner than others_yield_gap_s after
   // the waiting vehicle has cleared it (rear past the crossing's end, or past a merge's start),
   // as SUMO's drivers at a minor link do (jmTimegapMinor); the ego counts like any priority
-  // vehicle. 0 = the old rule, only the zone occupancy and priority_margin_m: the model lets an
-  // entering car drive off in front of a ring ego standing 3.2 m before the merge, where SUMO's
-  // car waits for it. Default 0 for now: on the generated junctions (20 runs) 1 gave the same
-  // goals but a crash in roundabout4 net 1 seed 1, where the ring car that hit the entering ego
-  // dropped in and out of the tracked set every other step (belief, not this rule; not fixed yet).
-  int others_yield_to_approaching = 0;
+  // vehicle (default, with SUMO's speed rules and headways below). 0 = the old rule, only the
+  // zone occupancy and priority_margin_m: the model lets an entering car (or Bologna's bus at its
+  // yield line) drive off in front of a priority ego standing 3.2 m before the merge, where
+  // SUMO's car waits for it, so the ego crawls (XXI_Aprile_12_169: 4 timeouts in 10 runs).
+  int others_yield_to_approaching = 1;
   double others_yield_gap_s = 1.0;
   // Right of way towards the ego: 1 = a vehicle whose path has priority over the ego's in a
   // kCross zone does not yield to the ego there (it reacts to the ego only as a follower, once
@@ -145,29 +143,30 @@ struct ModelConfig {
   // rule: a car at 13.9 m/s on an approach was predicted to brake at -9 m/s²).
   int others_v_des_per_lane = 1;
   // SUMO's speed rules for the others (README § The intersection POMDP; issue 8, random towns).
-  // All three default to off for now: on the random towns (111 runs) they gave 1 crash and 4
-  // runs with a foe emergency brake against 2 and 6 (and no timeout against 1), but on the 100
-  // generated runs 2 crashes and 8 such runs against 2 and 5 (docs/results.md § 5b).
+  // All three are on by default together with others_tau_from_sumo and
+  // others_yield_to_approaching: alone they were worse on the generated junctions; the five
+  // together give fewer crashes and foe emergency brakes on the generated junctions, the towns
+  // and Bologna (docs/results.md § 5c). 0 / 0.0 restores each old rule.
   // Drivers' speed factors (OtherVehicle::speed_factor): sd > 0 = each particle of a newly
   // tracked vehicle draws one from N(1, sd²), clamped to [1 - 2 sd, 1 + 2 sd] (SUMO's default
   // passenger speedDev is 0.1), and the filter keeps those its motion fits, as it does its path;
   // 0 = every driver's desired speed is the lanes' limit (a SUMO car cruising at 9 m/s on a
   // 10 m/s road is predicted to accelerate at 0.9 m/s² at every step, 0.45 m/s per step against
   // a velocity noise of 0.1 m/s).
-  double others_speed_factor_sd = 0.0;
+  double others_speed_factor_sd = 0.1;
   // 1 = with others_v_des_per_lane, that profile (times the speed factor) holds from where the
   // vehicle's front reaches a limit and is a cap: a vehicle above it brakes to it (down to
   // -others_emergency_decel_mps2), as SUMO's drivers brake for a slower lane or a minor link
   // ahead with their decel; 0 = the profile at the centre, as the IDM's desired speed only,
   // which lags: to brake at 4.5 m/s² the IDM needs v = 1.29 v_des.
-  int others_speed_cap = 0;
+  int others_speed_cap = 1;
   // 1 = with others_v_des_per_lane, a vehicle approaching a link that must yield
   // (road::RoadPath::minor_links) goes no faster than lets it stop at the link with
   // |others_a_min_mps2| until it is within the link's visibility distance (SUMO's drivers on a
   // minor link: 4.5 m, so they pass that point at <= 6.4 m/s, then speed up if no foe comes);
   // 0 = only the lane speeds: a car slowing for its minor link was best fitted by the path that
   // slows there for its own lane, the U-turn (3.65 m/s), and got P = 1 on it (town-228).
-  int others_minor_link_approach = 0;
+  int others_minor_link_approach = 1;
 
   // Reward weights and the curvature speed limit (paper § Reward Function).
   double r_acc = 1.0;

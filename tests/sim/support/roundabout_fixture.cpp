@@ -20,11 +20,11 @@ model::VehicleMeasurement measured_on_path(const road::PathSet& paths, const std
   return z;
 }
 
-RoundaboutFixture RoundaboutFixture::make() {
+RoundaboutFixture RoundaboutFixture::make(const model::ModelConfig& config) {
   const auto spec =
       read_scenario(std::filesystem::path(CROSSPLAN_SOURCE_DIR) / "sumo_scenarios" / "roundabout");
   Area area = build_area(spec, ego_route_edges(spec), RunConfig{});
-  model::IntersectionModel model(area.paths, area.ego_path, model::ModelConfig{});
+  model::IntersectionModel model(area.paths, area.ego_path, config);
   return {std::move(area), std::move(model)};
 }
 

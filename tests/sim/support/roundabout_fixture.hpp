@@ -16,12 +16,13 @@ model::VehicleMeasurement measured_on_path(const road::PathSet& paths, const std
                                            std::size_t index, double p, double v);
 
 // sumo_scenarios/roundabout's area (its scenario.ini, default RunConfig) and the intersection
-// model over it with the default ModelConfig (the model holds its own copy of the paths).
+// model over it with `config` (default: the default ModelConfig; the model holds its own copy of
+// the paths).
 struct RoundaboutFixture {
   Area area;
   model::IntersectionModel model;
 
-  static RoundaboutFixture make();
+  static RoundaboutFixture make(const model::ModelConfig& config = {});
 
   // A path other than the ego's.
   std::size_t other_path() const { return area.ego_path == 0 ? 1u : 0u; }
