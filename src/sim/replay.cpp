@@ -277,7 +277,7 @@ void ReplayWorld::apply(const RecordedStep& next) {
     const RecordedVehicle* was = it == before.end() ? nullptr : it->second;
     // Not recorded now but in the net (SUMO inserted it earlier than in the recording): off track.
     const bool inserted_early = now && !was;
-    if (!inserted_early && on_track(*actual, was, v)) {
+    if (!inserted_early && on_track(*actual, was, v) && ballistic_move(was, v)) {
       // SUMO's own move at the recorded speed (speed mode 32, ballistic) is the recorded move.
       inner_.take_control(v.id, sumo::World::LaneChanges::kNone);
       inner_.set_speed(v.id, v.speed_mps);
@@ -318,6 +318,20 @@ bool ReplayWorld::on_track(const sumo::VehicleSnapshot& actual, const RecordedVe
   const auto links = links_.find(actual.lane_id);
   return internal && links != links_.end() &&
          std::find(links->second.begin(), links->second.end(), next.lane_id) != links->second.end();
+}
+
+bool ReplayWorld::ballistic_move(const RecordedVehicle* was, const RecordedVehicle& next) const {
+  // Chord against arc over one step on a tight curve, and the centre's path against the front's,
+  // stay well below this; a stop within the step (0.56 -> 0 m/s: SUMO's move covers 2.8 cm where
+  // the recorded vehicle, which stood for part of the step, covered 1.7 cm) does not.
+  constexpr double kBallisticToleranceM = 0.004;
+  if (!was || next.speed_mps > 0.0) {
+    return true;  // only a stop within the step is not ballistic (placing more often trips SUMO
+                  // 1.15's assertion in MSVehicle::getBackPositionOnLane)
+  }
+  const double ballistic_m = 0.5 * (was->speed_mps + next.speed_mps) * inner_.step_length_s();
+  const double recorded_m = (next.centre_m - was->centre_m).norm();
+  return std::abs(ballistic_m - recorded_m) <= kBallisticToleranceM;
 }
 
 void ReplayWorld::measure(const RecordedStep& expected) {

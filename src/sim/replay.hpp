@@ -174,6 +174,10 @@ class ReplayWorld final : public sumo::World {
   // the neighbouring lane of a multi-lane internal edge, is not: Bologna, Costa_1_231 seed 2).
   bool on_track(const sumo::VehicleSnapshot& actual, const RecordedVehicle* was,
                 const RecordedVehicle& next) const;
+  // Whether SUMO's ballistic move at the recorded end speed, (v_was + v_next) / 2 × Δt, covers the
+  // recorded move from `was` to `next` (within 4 mm); if not (a stop within the step), the vehicle
+  // is placed. True without a recorded pose now.
+  bool ballistic_move(const RecordedVehicle* was, const RecordedVehicle& next) const;
   void measure(const RecordedStep& expected);
 
   sumo::World& inner_;

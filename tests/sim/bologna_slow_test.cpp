@@ -151,10 +151,10 @@ TEST(Bologna, ReplayFollowsALaneChangeOnAJunction) {
   // The run must last past the lane change for the check to mean anything.
   EXPECT_GT(std::stod(read_csv(out / "trajectory.csv").back().at("time_s")), 636.3) << s.dump();
   // 3.29 m before the fix. Later in this run (once followers are handed to SUMO's driver it
-  // lasts ~55 s) one step is 1.06 cm off: XXI_Aprile_94_166 stops within a step (recorded 0.56
-  // -> 0 m/s after a hard brake, 1.74 cm; SUMO's move at the recorded speed covers 2.8 cm). Not
-  // fixed yet (it would be placed), so the bound is 2 cm here.
-  EXPECT_LT(s["replay_max_error_m"].get<double>(), 0.02) << s.dump();
+  // lasts ~55 s) XXI_Aprile_94_166 stops within a step (recorded 0.56 -> 0 m/s after a hard
+  // brake, 1.74 cm; SUMO's move at the recorded speed covers 2.8 cm): 1.06 cm off until such a
+  // stop was placed (ReplayWorld::ballistic_move), 3.7 mm since.
+  EXPECT_LT(s["replay_max_error_m"].get<double>(), 0.01) << s.dump();
 }
 
 }  // namespace
