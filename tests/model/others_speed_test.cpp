@@ -8,6 +8,7 @@
 #include "crossplan/model/intersection_model.hpp"
 #include "crossplan/road/build.hpp"
 #include "crossplan/road/net.hpp"
+#include "model/support/measured_on_line.hpp"
 #include "model/support/noise_free_config.hpp"
 #include "model/support/synthetic_paths.hpp"
 
@@ -149,12 +150,8 @@ TEST(OthersSpeed, FilterFollowsAConstantSpeedApproachWithoutRebuilding) {
   int rebuilt = 0;
   for (int k = 0; k < 12; ++k) {  // 0.5 s apart: p = 5 .. 81.5 m, all before the slowdown
     const double p = 5.0 + kApproach_mps * config.dt_s * k;
-    VehicleMeasurement z;
-    z.id = "approach";
-    z.position_m = line.position(p);
-    z.heading = line.heading(p);
-    z.velocity_mps = kApproach_mps * z.heading;
-    belief.update(90.0, 0.0, 0.0, {z}, rng);
+    belief.update(90.0, 0.0, 0.0, {testing::measured_on_line(line, "approach", p, kApproach_mps)},
+                  rng);
     ASSERT_EQ(belief.tracked_ids().size(), 1u) << "step " << k;
     rebuilt += belief.last_update().rebuilt;
   }
@@ -178,12 +175,7 @@ TEST(OthersSpeed, BeliefLearnsADriverCruisingBelowTheLimit) {
     const double v = 9.0;
     for (int k = 0; k < 20; ++k) {  // 0.5 s apart: W>E p = 5 .. 90.5 m
       const double p = 5.0 + v * config.dt_s * k;
-      VehicleMeasurement z;
-      z.id = "cruise";
-      z.position_m = line.position(p);
-      z.heading = line.heading(p);
-      z.velocity_mps = v * z.heading;
-      belief.update(0.0, 0.0, 0.0, {z}, rng);
+      belief.update(0.0, 0.0, 0.0, {testing::measured_on_line(line, "cruise", p, v)}, rng);
     }
     double sum = 0.0;
     const std::vector<State> particles = belief.particles();

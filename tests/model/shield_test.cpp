@@ -9,6 +9,7 @@
 
 #include "crossplan/core/error.hpp"
 #include "crossplan/model/shield.hpp"
+#include "model/support/measured_on_line.hpp"
 #include "model/support/noise_free_config.hpp"
 #include "model/support/synthetic_paths.hpp"
 
@@ -38,15 +39,8 @@ std::vector<State> particles(double ego_p_m, double ego_v_mps, int path, double 
 
 // A measurement of a vehicle at arc length p_m on `path`, heading along it at v_mps.
 VehicleMeasurement measured(const IntersectionModel& model, int path, double p_m, double v_mps) {
-  const auto& line = model.path_set().paths[static_cast<std::size_t>(path)].centreline;
-  VehicleMeasurement z;
-  z.id = "car";
-  z.position_m = line.position(p_m);
-  z.heading = line.heading(p_m);
-  z.velocity_mps = v_mps * z.heading;
-  z.length_m = 5.0;
-  z.width_m = 1.8;
-  return z;
+  return testing::measured_on_line(
+      model.path_set().paths[static_cast<std::size_t>(path)].centreline, "car", p_m, v_mps);
 }
 
 // --- leader rule ---

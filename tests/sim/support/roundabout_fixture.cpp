@@ -4,20 +4,13 @@
 #include <utility>
 
 #include "crossplan/sim/scenario.hpp"
+#include "model/support/measured_on_line.hpp"
 
 namespace crossplan::sim::testing {
 
 model::VehicleMeasurement measured_on_path(const road::PathSet& paths, const std::string& id,
                                            std::size_t index, double p, double v) {
-  const auto& path = paths.paths.at(index).centreline;
-  model::VehicleMeasurement z;
-  z.id = id;
-  z.position_m = path.position(p);
-  z.heading = path.heading(p);
-  z.velocity_mps = v * z.heading;
-  z.length_m = 5.0;
-  z.width_m = 1.8;
-  return z;
+  return model::testing::measured_on_line(paths.paths.at(index).centreline, id, p, v);
 }
 
 RoundaboutFixture RoundaboutFixture::make(const model::ModelConfig& config) {

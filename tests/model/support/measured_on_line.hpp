@@ -1,0 +1,25 @@
+#pragma once
+// A vehicle measured exactly on a path's centreline, for the model's and the planner's tests.
+
+#include <string>
+
+#include "crossplan/geometry/path.hpp"
+#include "crossplan/model/measurement.hpp"
+
+namespace crossplan::model::testing {
+
+// A 5 m × 1.8 m vehicle `id` measured exactly at arc length p_m (m) of `line`, moving along it at
+// v_mps (m/s); position and velocity in the line's frame (the net's).
+inline VehicleMeasurement measured_on_line(const geometry::Path& line, const std::string& id,
+                                           double p_m, double v_mps) {
+  VehicleMeasurement z;
+  z.id = id;
+  z.position_m = line.position(p_m);
+  z.heading = line.heading(p_m);
+  z.velocity_mps = v_mps * z.heading;
+  z.length_m = 5.0;
+  z.width_m = 1.8;
+  return z;
+}
+
+}  // namespace crossplan::model::testing
