@@ -407,6 +407,12 @@ IntersectionModel::Lead IntersectionModel::ego_leader(const State& s) const {
 
 bool IntersectionModel::can_stop_behind(double gap_m, double leader_v_mps, double ego_v_mps,
                                         double accel_mps2) const {
+  const double ego_brake = -config_.actions_mps2[static_cast<std::size_t>(strongest_brake_action_)];
+  return can_stop_behind(gap_m, leader_v_mps, ego_v_mps, accel_mps2, ego_brake);
+}
+
+bool IntersectionModel::can_stop_behind(double gap_m, double leader_v_mps, double ego_v_mps,
+                                        double accel_mps2, double ego_brake) const {
   double ego_p = 0.0;
   double ego_v = ego_v_mps;
   integrate(ego_p, ego_v, accel_mps2);
@@ -414,7 +420,6 @@ bool IntersectionModel::can_stop_behind(double gap_m, double leader_v_mps, doubl
   double leader_p = 0.0;
   double leader_v = leader_v_mps;
   integrate(leader_p, leader_v, -leader_brake);
-  const double ego_brake = -config_.actions_mps2[static_cast<std::size_t>(strongest_brake_action_)];
   if (!(ego_brake > 0.0)) {
     return false;  // an action set without braking cannot stop behind anything
   }

@@ -135,18 +135,8 @@ std::vector<Shield::Leader> Shield::possible_leaders(
 }
 
 bool Shield::safe_behind(const Leader& leader, double ego_v_mps, double accel_mps2) const {
-  const double dt = model_.config().dt_s;
-  double ego_p = 0.0;
-  double ego_v = ego_v_mps;
-  advance(ego_p, ego_v, accel_mps2, dt);
-  const double leader_brake = std::abs(model_.config().others_a_min_mps2);
-  double leader_p = 0.0;
-  double leader_v = leader.v_mps;
-  advance(leader_p, leader_v, -leader_brake, dt);
-  const double gap_after = leader.gap_m + leader_p - ego_p;
-  return gap_after - ego_v * ego_v / (2.0 * settings_.ego_decel_mps2) +
-             leader_v * leader_v / (2.0 * leader_brake) >=
-         model_.config().leader_min_gap_m;
+  return model_.can_stop_behind(leader.gap_m, leader.v_mps, ego_v_mps, accel_mps2,
+                                settings_.ego_decel_mps2);
 }
 
 double Shield::leader_cap_mps2(double ego_p_m, double ego_v_mps, double planned_mps2,

@@ -158,6 +158,10 @@ class IntersectionModel {
   // ego at ego_v_mps applying accel_mps2 for one step (see Leader safety).
   bool can_stop_behind(double gap_m, double leader_v_mps, double ego_v_mps,
                        double accel_mps2) const;
+  // The same with the ego braking at ego_brake_mps2 (> 0) afterwards instead of the action set's
+  // strongest braking (the safety shield: the ego's vType decel).
+  bool can_stop_behind(double gap_m, double leader_v_mps, double ego_v_mps, double accel_mps2,
+                       double ego_brake_mps2) const;
   // The ego's crossing zones as arc-length intervals on its path (see Commitment), sorted.
   struct Zone {
     double from_m = 0.0;
