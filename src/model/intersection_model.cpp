@@ -10,6 +10,7 @@
 #include "crossplan/core/error.hpp"
 #include "crossplan/model/fast_normal.hpp"
 #include "crossplan/model/intention.hpp"
+#include "crossplan/model/krauss.hpp"
 #include "crossplan/model/reward.hpp"
 
 namespace crossplan::model {
@@ -460,15 +461,33 @@ double IntersectionModel::other_mean_accel_mps2(const State& s, int other) const
   const Lead lead = find_lead(s, other);
   const OtherVehicle& v = s.others[static_cast<std::size_t>(other)];
   const double factor = static_cast<double>(v.speed_factor);
-  const double rho =
-      idm_rho(v.v_mps, factor * others_v_des(v.path, v.p_m), lead.gap_m, lead.v_mps, idm_of(v));
-  return others_accel(v.path, v.p_m, v.v_mps, factor, rho);
+  const double a = following_accel(v.v_mps, factor * others_v_des(v.path, v.p_m), lead, v);
+  return others_accel(v.path, v.p_m, v.v_mps, factor, a);
+}
+
+double IntersectionModel::following_accel(double v_mps, double v_des_mps, const Lead& lead,
+                                          const OtherVehicle& v) const {
+  const IdmParameters idm = idm_of(v);
+  if (config_.others_follow_krauss == 0 || lead.gap_m == kNoLead) {
+    return config_.others_a_max_mps2 *
+           idm_rho(v_mps, v_des_mps, lead.gap_m, lead.v_mps, idm, idm_inv_two_sqrt_ab_);
+  }
+  const double free_road = config_.others_a_max_mps2 *
+                           idm_rho(v_mps, v_des_mps, kNoLead, 0.0, idm, idm_inv_two_sqrt_ab_);
+  // A lead vehicle is followed at SUMO's minGap after the driver's headway; a point it waits at
+  // is a stop point d_min_m before the zone (SUMO's stopSpeed: no headway).
+  const bool stop_point = lead.yielding;
+  const double gap_m = lead.gap_m - (stop_point ? config_.d_min_m : config_.others_min_gap_m);
+  const double follow =
+      krauss_accel_mps2(gap_m, v_mps, lead.v_mps, std::abs(config_.others_a_min_mps2),
+                        stop_point ? 0.0 : idm.tau_s, config_.dt_s);
+  return std::min(free_road, follow);
 }
 
 double IntersectionModel::others_accel(int path, double p_m, double v_mps, double speed_factor,
-                                       double rho) const {
+                                       double accel_mps2) const {
   const double floor = -config_.others_emergency_decel_mps2;
-  const double idm = std::max(config_.others_a_max_mps2 * rho, floor);
+  const double idm = std::max(accel_mps2, floor);
   if (!speed_cap_) {
     return idm;
   }
@@ -508,12 +527,11 @@ State IntersectionModel::propagate(const State& s, double ego_accel_mps2, core::
       continue;
     }
     const Lead lead = find_lead(bodies, count, i);
-    const double rho =
-        idm_rho(bodies[i].v_mps,
-                bodies[i].speed_factor * others_v_des(bodies[i].path, bodies[i].p_m), lead.gap_m,
-                lead.v_mps, idm_of(s.others[static_cast<std::size_t>(i)]), idm_inv_two_sqrt_ab_);
+    const double a = following_accel(
+        bodies[i].v_mps, bodies[i].speed_factor * others_v_des(bodies[i].path, bodies[i].p_m), lead,
+        s.others[static_cast<std::size_t>(i)]);
     accel[i] =
-        others_accel(bodies[i].path, bodies[i].p_m, bodies[i].v_mps, bodies[i].speed_factor, rho);
+        others_accel(bodies[i].path, bodies[i].p_m, bodies[i].v_mps, bodies[i].speed_factor, a);
     if (lead.vehicle == kEgo && !lead.yielding) {
       // The deceleration it can apply: a standing car's IDM may ask for -9 m/s² behind an ego
       // passing close ahead, but it only stays where it is (an entry car waiting at a merge).

@@ -8,7 +8,9 @@
 // gets through, only the goal counts).
 //
 // CI runs kNetsPerLayout x kSeedsPerNet per layout (a few minutes on 2 cores). A bigger local
-// sweep: CROSSPLAN_GENERATED_NETS=5 CROSSPLAN_GENERATED_SEEDS=10; CROSSPLAN_GENERATED_SET=
+// sweep: CROSSPLAN_GENERATED_NETS=5 CROSSPLAN_GENERATED_SEEDS=10; CROSSPLAN_GENERATED_FIRST_SEED=N
+// starts the SUMO seeds of every net at N (default 1; e.g. 101 for traffic no one has tuned on,
+// the nets stay the same) and CROSSPLAN_GENERATED_FIRST_NET=N the nets; CROSSPLAN_GENERATED_SET=
 // "planner.dt_s=1;planner.episodes=1000" passes settings to every run; CROSSPLAN_GENERATED_KEEP=DIR
 // keeps every scenario and run there (default: only the table, in the test's output). The known
 // failures (below) name runs of the CI set at default settings; they are excepted whatever the
@@ -120,14 +122,16 @@ JunctionRun run_one(const JunctionLayout& layout, int net, int seed, const fs::p
 std::vector<JunctionRun> sweep() {
   const int nets = env_count("CROSSPLAN_GENERATED_NETS", kNetsPerLayout);
   const int seeds = env_count("CROSSPLAN_GENERATED_SEEDS", kSeedsPerNet);
+  const int first_net = env_count("CROSSPLAN_GENERATED_FIRST_NET", 1);
+  const int first_seed = env_count("CROSSPLAN_GENERATED_FIRST_SEED", 1);
   const char* keep = std::getenv("CROSSPLAN_GENERATED_KEEP");
   const fs::path root = keep != nullptr && *keep != '\0' ? fs::path(keep) : fresh_dir("generated");
   std::vector<JunctionRun> runs;
   for (const auto& layout : layouts()) {
-    for (int net = 1; net <= nets; ++net) {
+    for (int net = first_net; net < first_net + nets; ++net) {
       const fs::path scenario = root / (layout.name() + "_net" + std::to_string(net));
       generate_junction(layout, net, scenario);
-      for (int seed = 1; seed <= seeds; ++seed) {
+      for (int seed = first_seed; seed < first_seed + seeds; ++seed) {
         runs.push_back(
             run_one(layout, net, seed, scenario, scenario / ("run_seed" + std::to_string(seed))));
       }

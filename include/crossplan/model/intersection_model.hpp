@@ -186,11 +186,20 @@ class IntersectionModel {
   bool commitment_allows(const State& s, pomdp::Action a, const Lead& lead) const;
   // a_max ρ_IDM for others[other] in s, floored at -emergency decel (no noise).
   double other_mean_accel_mps2(const State& s, int other) const;
-  // An other vehicle's mean acceleration from its IDM term ρ at (path, p, v) with its driver's
-  // speed factor: a_max ρ floored at -others_emergency_decel_mps2 and, with
-  // ModelConfig::others_speed_cap, no more than keeps it at or below its desired speed
-  // (speed_factor × others_v_des) one step on.
-  double others_accel(int path, double p_m, double v_mps, double speed_factor, double rho) const;
+  // An other vehicle's mean acceleration from its car-following acceleration accel_mps2
+  // (following_accel) at (path, p, v) with its driver's speed factor: accel_mps2 floored at
+  // -others_emergency_decel_mps2 and, with ModelConfig::others_speed_cap, no more than keeps it
+  // at or below its desired speed (speed_factor × others_v_des) one step on.
+  double others_accel(int path, double p_m, double v_mps, double speed_factor,
+                      double accel_mps2) const;
+  // The car-following acceleration of vehicle v at speed v_mps, desired speed v_des_mps, behind
+  // `lead` (unfloored): a_max ρ_IDM (Table 1) or, with ModelConfig::others_follow_krauss, the
+  // IDM's free-road term a_max (1 - (v / v_des)^δ) limited by SUMO's Krauss safe speed over the
+  // step (krauss.hpp), braking at |others_a_min_mps2|: behind a lead vehicle at the gap less
+  // others_min_gap_m after v's headway τ; before a point it waits at (a yielding lead) at the
+  // gap less d_min_m without headway.
+  double following_accel(double v_mps, double v_des_mps, const Lead& lead,
+                         const OtherVehicle& v) const;
 
   bool crashed(const State& s) const;  // ego box overlaps an active other's box now
   // The goal, the one definition the model's episodes and the closed loop share: the ego's box

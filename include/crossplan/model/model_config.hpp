@@ -167,6 +167,20 @@ struct ModelConfig {
   // 0 = only the lane speeds: a car slowing for its minor link was best fitted by the path that
   // slows there for its own lane, the U-turn (3.65 m/s), and got P = 1 on it (town-228).
   int others_minor_link_approach = 1;
+  // Car following of the others (IntersectionModel::following_accel): 1 = SUMO's Krauss rule, as
+  // SUMO's drivers follow: the IDM's free-road term, but behind a lead vehicle no faster than the
+  // safe speed from which the driver, after its headway τ, can stop behind it braking as hard as
+  // itself (|others_a_min_mps2|), others_min_gap_m (SUMO's minGap) short of it, and before a
+  // point it waits at no faster than lets it stop d_min_m before it; 0 = the IDM's interaction
+  // term (Table 1). With τ = 1 s the IDM brakes at 1-1.9 m/s² 13-22 m behind a lead where SUMO's
+  // driver holds its speed, so the filter, which weights a vehicle's paths by how well they
+  // predict its speed (σ_v = 0.1 m/s), favours the path on which it has no lead (generated
+  // roundabout5 net 5 seed 1: a ring car 20 m behind another got P = 0.97 on the exit before the
+  // ego's entry, and hit the ego). Default 0 for now: on the 100 generated runs 0 crashes and 1
+  // foe-emergency-brake run against 1 and 3, but on the random towns 2 crashes against 1, and a
+  // ring standoff at Δt = 0.25 s (README § The intersection POMDP).
+  int others_follow_krauss = 0;
+  double others_min_gap_m = 2.5;
 
   // Reward weights and the curvature speed limit (paper § Reward Function).
   double r_acc = 1.0;

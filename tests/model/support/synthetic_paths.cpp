@@ -94,6 +94,33 @@ road::PathSet fork_paths() {
   return set;
 }
 
+road::PathSet join_and_leave_paths() {
+  road::PathSet set;
+  set.junctions = {"R"};
+  auto visit = straight({-60.0, -100.0}, {-60.0, -10.0});
+  append_arc(visit, 10.0, -0.5 * std::numbers::pi);
+  // Exactly on path 0's line (append_straight would follow the arc's last chord, 0.5° off).
+  const auto along = straight({-kLeave_m + kJoin_m, 0.0}, {0.0, 0.0});
+  visit.insert(visit.end(), along.begin() + 1, along.end());
+  append_arc(visit, 10.0, -0.5 * std::numbers::pi);
+  append_straight(visit, 50.0);
+  set.paths.push_back(make_path("W>E", straight({-100.0, 0.0}, {100.0, 0.0})));
+  set.paths.push_back(make_path("S>S", visit));
+  set.paths.push_back(make_path("far", straight({-100.0, 500.0}, {100.0, 500.0})));
+  const double joined_m = 90.0 + 5.0 * std::numbers::pi;  // path 1 at (-50, 0)
+  road::Conflict c;
+  c.a = 0;
+  c.b = 1;
+  c.kind = road::ConflictKind::kMerge;
+  c.a_from_m = kJoin_m;
+  c.a_to_m = kLeave_m;
+  c.b_from_m = joined_m;
+  c.b_to_m = joined_m + (kLeave_m - kJoin_m);
+  set.conflicts.push_back(c);
+  set.overlap_coefficient = {1.0, 1.0, 1.0};
+  return set;
+}
+
 road::PathSet merge_paths() {
   road::PathSet set;
   set.junctions = {"M"};

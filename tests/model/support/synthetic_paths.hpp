@@ -47,4 +47,13 @@ road::PathSet ring_entry_paths();
 inline constexpr double kEntryJunction_m = 90.0;
 road::PathSet ring_entry_paths_with_lanes();
 
+// Join and leave, as two paths on a roundabout ring: path 0 "W>E" (-100, 0) -> (100, 0) (200 m);
+// path 1 "S>S" from (-60, -100) north to (-60, -10), right on a 10 m radius onto path 0's lane
+// at (-50, 0), along it to (0, 0), then right on a 10 m radius and south to (10, -60): it shares
+// [kJoin_m, kLeave_m] of path 0 (one kMerge conflict, no priority) and leaves it at x = 0.
+// Path 2 "far" is an unrelated straight road at y = 500. q = {1, 1, 1}. Speed limits 10 m/s.
+inline constexpr double kJoin_m = 50.0;
+inline constexpr double kLeave_m = 100.0;
+road::PathSet join_and_leave_paths();
+
 }  // namespace crossplan::model::testing
