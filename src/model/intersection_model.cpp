@@ -215,6 +215,10 @@ IntersectionModel::IntersectionModel(const road::PathSet& paths, int ego_path, M
     return std::min(from_m,
                     road::junction_entry_m(paths_.paths[static_cast<std::size_t>(path)], from_m));
   };
+  // The stop line before a zone starting at from_m on `path`: its junction's entry.
+  const auto stop_line = [&](int path, double from_m) {
+    return road::junction_entry_m(paths_.paths[static_cast<std::size_t>(path)], from_m);
+  };
   // Conflicts as per-(own, other) relation lists.
   std::vector<std::vector<Relation>> buckets(static_cast<std::size_t>(m * m));
   for (const auto& c : paths_.conflicts) {
@@ -230,10 +234,10 @@ IntersectionModel::IntersectionModel(const road::PathSet& paths, int ego_path, M
     const bool b_first = c.priority == road::Priority::kB;
     buckets[static_cast<std::size_t>(c.a * m + c.b)].push_back(
         {c.kind, c.a_from_m, c.a_to_m, c.b_from_m, c.b_to_m, b_margin, lead_from(c.b, c.b_from_m),
-         a_first, b_first});
+         a_first, b_first, stop_line(c.a, c.a_from_m)});
     buckets[static_cast<std::size_t>(c.b * m + c.a)].push_back(
         {c.kind, c.b_from_m, c.b_to_m, c.a_from_m, c.a_to_m, a_margin, lead_from(c.a, c.a_from_m),
-         b_first, a_first});
+         b_first, a_first, stop_line(c.b, c.b_from_m)});
   }
   relation_spans_.resize(buckets.size());
   for (std::size_t i = 0; i < buckets.size(); ++i) {
@@ -286,6 +290,7 @@ IntersectionModel::Lead IntersectionModel::find_lead(const Body* bodies, int cou
     }
   };
   const bool ignore_ego_in_crossings = config_.priority_ignores_ego == 1;
+  const bool wait_beside = config_.others_wait_beside_merge_lead == 1;
   const bool yield_to_approaching = !following_only && config_.others_yield_to_approaching == 1;
   // A priority vehicle approaching the zone of r, not yet within its margin, that `me` waits for.
   const auto approaching_first = [&](const Body& o, const Relation& r) {
@@ -325,7 +330,15 @@ IntersectionModel::Lead IntersectionModel::find_lead(const Body* bodies, int cou
             const double projected = r->own_to_m - (r->other_to_m - o.p_m);
             if (projected > me.p_m) {
               ahead = true;
-              consider(projected - me.p_m - me.half_length_m - o.half_length_m, o.v_mps, who);
+              const double rear_m = projected - o.half_length_m;
+              if (wait_beside && rear_m < front_m && front_m < r->own_from_m) {
+                // beside it, not behind it: the lanes are apart before the merge start; it
+                // stops at its stop line, or at the merge start once past that line
+                consider((front_m <= r->own_stop_m ? r->own_stop_m : r->own_from_m) - front_m, 0.0,
+                         who);
+              } else {
+                consider(rear_m - front_m, o.v_mps, who);
+              }
             }
           }
           // A priority vehicle at (or within the margin before) the merge, not ahead of i: i

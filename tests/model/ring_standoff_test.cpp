@@ -48,17 +48,23 @@ State standoff() {
   return s;
 }
 
+// Arc length on the entry path of a point at ring_p_m on the merged lanes (the zones end together).
+double on_entry_m(double ring_p_m) {
+  return ring_p_m - (200.0 - 195.708);
+}
+
 TEST(RingStandoff, StandingEntryCarBehindThePassingEgoCostsNoCourtesy) {
   const auto paths = ring_entry_paths();
   const IntersectionModel model(paths, 0, quiet());
   State s = standoff();
-  // The ego's front 1 m into the merge: projected onto the entry path (aligned at the merge's
-  // end) it is 0.6 m "into" the entry car, which follows it.
-  s.ego_p_m = kRingMerge_m - 1.5;
+  // On the merged lanes, the entry car's front 0.3 m behind the ego's rear.
+  s.ego_p_m = kRingMerge_m + 20.0;
   s.ego_v_mps = 3.5;
+  s.others[0].p_m = on_entry_m(s.ego_p_m) - 5.0 - 0.3;
   const auto lead = model.find_lead(s, 0);
   ASSERT_EQ(lead.vehicle, IntersectionModel::kEgo);
   ASSERT_FALSE(lead.yielding);
+  ASSERT_NEAR(lead.gap_m, 0.3, 1e-3);
   ASSERT_LT(model.other_mean_accel_mps2(s, 0), -4.5);  // its IDM asks for hard braking ...
   core::Rng rng(3);
   const auto r = model.step(s, 3, rng);
@@ -70,13 +76,104 @@ TEST(RingStandoff, StandingEntryCarBehindThePassingEgoCostsNoCourtesy) {
   EXPECT_EQ(model.step(s, 3, rng).next_state.courtesy_excess2, 0.0);
   s.others[0].v_mps = 1.0;
   EXPECT_NEAR(model.step(s, 3, rng).next_state.courtesy_excess2, 4.5 * 4.5, 1e-9);
-  // At 6 m/s it can brake at the full -9 m/s²: 4.5 beyond comfort, as before.
-  s.others[0].p_m = s.ego_p_m - 6.0 - 2.5 - 2.5;  // on the merged lane, 6 m behind
-  s.others[0].p_m = kEntryMerge_m + (s.others[0].p_m - kRingMerge_m);
+  // At 6 m/s, 6.9 m behind, it can brake at the full -9 m/s²: 4.5 beyond comfort, as before.
+  s.others[0].p_m = on_entry_m(s.ego_p_m) - 5.0 - 6.9;
   s.others[0].v_mps = 6.0;
   ASSERT_EQ(model.find_lead(s, 0).vehicle, IntersectionModel::kEgo);
   ASSERT_EQ(model.other_mean_accel_mps2(s, 0), -9.0);
   EXPECT_NEAR(model.step(s, 3, rng).next_state.courtesy_excess2, 4.5 * 4.5, 1e-9);
+}
+
+// roundabout_random seed 1 at Δt 0.25 s: the ego stood on the ring with its front at the merge
+// start of an entry where a car stood at its stop line, for 70 s. In the model the entry car,
+// yielding at the merge start, rolled up to it, and once the ego's front passed the merge start
+// it became the ego's follower with the ego's rear projected onto the entry lane 3 m behind its
+// front: -9 m/s², about 2000 of courtesy cost at every attempt to drive on. The ego is beside it
+// then, not ahead on its lane: it waits at the merge start, as SUMO's drivers stop at their stop
+// line for a link leader at a negative gap (ModelConfig::others_wait_beside_merge_lead).
+TEST(RingStandoff, EntryCarBesideAnEgoPassingTheMergeWaitsAtTheMergeStart) {
+  const auto paths = ring_entry_paths();
+  const IntersectionModel model(paths, 0, quiet());
+  State s = standoff();
+  s.others[0].v_mps = 0.8;  // rolling towards its yield point
+  s.ego_v_mps = 1.25;
+  const double front_m = s.others[0].p_m + 2.5;
+  const double to_merge_m = kEntryMerge_m - front_m;
+  // The ego's front from 0.3 m before the merge start to 1 m past it (its rear projected behind
+  // the entry car's front): a standing lead at the merge start all along, yielding, then beside.
+  for (const double into_m : {-0.3, -0.1, 0.1, 0.3, 0.5, 1.0}) {
+    s.ego_p_m = kRingMerge_m + into_m - 2.5;
+    ASSERT_LT(on_entry_m(s.ego_p_m) - 2.5, front_m);
+    const auto lead = model.find_lead(s, 0);
+    ASSERT_EQ(lead.vehicle, IntersectionModel::kEgo) << into_m;
+    EXPECT_NEAR(lead.gap_m, to_merge_m, 1e-9) << into_m;
+    EXPECT_EQ(lead.v_mps, 0.0) << into_m;
+    EXPECT_EQ(lead.yielding, into_m < 0.0) << into_m;
+    EXPECT_GT(model.other_mean_accel_mps2(s, 0), -1.0) << into_m;
+    core::Rng rng(3);
+    EXPECT_EQ(model.step(s, 3, rng).next_state.courtesy_excess2, 0.0) << into_m;
+  }
+  // Once the ego's rear (projected) is ahead of the entry car's front, it follows the ego, at the
+  // projected gap even where that is shorter than the way to the merge start (SUMO's followSpeed
+  // behind a link leader).
+  for (const double ahead_m : {0.5, 8.0}) {
+    s.ego_p_m = kRingMerge_m - on_entry_m(kRingMerge_m) + front_m + ahead_m + 2.5;
+    const auto lead = model.find_lead(s, 0);
+    ASSERT_EQ(lead.vehicle, IntersectionModel::kEgo) << ahead_m;
+    EXPECT_NEAR(lead.gap_m, ahead_m, 1e-3) << ahead_m;  // 195.708: the zone end, rounded
+    EXPECT_EQ(lead.v_mps, 1.25) << ahead_m;
+  }
+  // The earlier rule: it follows the projection, 1.6 m behind the ego's rear, at -9 m/s².
+  ModelConfig old = quiet();
+  old.others_wait_beside_merge_lead = 0;
+  const IntersectionModel old_model(paths, 0, old);
+  s.ego_p_m = kRingMerge_m + 1.0 - 2.5;
+  EXPECT_LT(old_model.find_lead(s, 0).gap_m, 0.0);
+  EXPECT_EQ(old_model.other_mean_accel_mps2(s, 0), -9.0);
+  // The same for the ego following a ring car that has merged with its front only: from the
+  // entry, it may drive up to the merge start.
+  const IntersectionModel entry_ego(paths, 1, quiet());
+  State e;
+  e.ego_p_m = kEntryMerge_m - 2.0 - 2.5;
+  e.num_others = 1;
+  e.others[0].path = 0;
+  e.others[0].p_m = kRingMerge_m + 1.0 - 2.5;
+  e.others[0].v_mps = 3.0;
+  const auto leader = entry_ego.ego_leader(e);
+  ASSERT_EQ(leader.vehicle, 0);
+  EXPECT_NEAR(leader.gap_m, 2.0, 1e-9);
+}
+
+// With SUMO lanes (the ring's junction from 95 m, the merge from 102.7 m): a ring car beside an
+// entering ego whose front is just on the junction (a link leader, others_follow_ego_on_junction;
+// its rear projected onto the ring at 89.6 m) waits at its stop line, as SUMO's drivers do; once
+// past the line (on the junction), at the merge start. Before, it followed the projection at a
+// negative gap, -9 m/s² at any distance from the merge.
+TEST(RingStandoff, RingCarBesideAnEgoOnTheJunctionWaitsAtItsStopLine) {
+  const IntersectionModel model(testing::ring_entry_paths_with_lanes(), 1, quiet());
+  State s;
+  s.ego_p_m = testing::kEntryJunction_m + 0.3 - 2.5;
+  s.ego_v_mps = 1.0;
+  s.num_others = 1;
+  s.others[0].path = 0;
+  s.others[0].v_mps = 5.0;
+  s.others[0].p_m = 95.0 - 3.0 - 2.5;  // its front 3 m before its stop line
+  auto lead = model.find_lead(s, 0);
+  ASSERT_EQ(lead.vehicle, IntersectionModel::kEgo);
+  EXPECT_NEAR(lead.gap_m, 3.0, 1e-9);
+  EXPECT_EQ(lead.v_mps, 0.0);
+  // The ego 5 m onto its junction (its rear projected at 94.3 m), the ring car's front on its
+  // junction at 96 m, 6.7 m before the merge.
+  s.ego_p_m = testing::kEntryJunction_m + 5.0 - 2.5;
+  s.others[0].p_m = 96.0 - 2.5;
+  lead = model.find_lead(s, 0);
+  ASSERT_EQ(lead.vehicle, IntersectionModel::kEgo);
+  EXPECT_NEAR(lead.gap_m, kRingMerge_m - 96.0, 1e-9);
+  EXPECT_EQ(lead.v_mps, 0.0);
+  ModelConfig old = quiet();
+  old.others_wait_beside_merge_lead = 0;
+  EXPECT_LT(IntersectionModel(testing::ring_entry_paths_with_lanes(), 1, old).find_lead(s, 0).gap_m,
+            0.0);
 }
 
 TEST(RingStandoff, EntryCarWaitsForAStandingPriorityEgoCloseToTheMerge) {

@@ -10,7 +10,14 @@
 // The lead of another vehicle i on path μ_i is the one with the smallest bumper gap among:
 //   - vehicles ahead on μ_i itself;
 //   - vehicles inside a kShare or kMerge zone of μ_i with their path, projected onto μ_i (share:
-//     aligned at the zone start, merge: aligned at the zone end) and ahead of i;
+//     aligned at the zone start, merge: aligned at the zone end) and ahead of i; but when such a
+//     merge lead's projected rear is behind i's front while i is still before the merge start,
+//     it is beside i, not ahead on i's lane: i waits at its stop line (the entry of the SUMO
+//     junction the merge starts in; the merge start once past it or without lanes), a standing
+//     lead there, as SUMO's drivers stop at their stop line for a link leader at a negative gap
+//     (MSVehicle::adaptToJunctionLeader; ModelConfig::others_wait_beside_merge_lead). An entry
+//     car waiting at a ring entry is thus not asked for -9 m/s² when a ring car passes the
+//     merge point in front of it;
 //   - vehicles whose box occupies a kCross zone that i has not entered yet (front bumper before
 //     the zone start): a standing lead (v = 0) at the zone start. A vehicle whose path has
 //     priority over μ_i in the zone occupies it already when its box is within
@@ -323,6 +330,9 @@ class IntersectionModel {
     double ego_lead_from_m = 0.0;
     bool own_priority = false;    // the own path has priority over the other here
     bool other_priority = false;  // the other path has priority over the own here
+    // The own path's stop line before the zone: the entry of the SUMO junction own_from_m lies
+    // in (road::junction_entry_m; own_from_m without lanes or on a normal lane).
+    double own_stop_m = 0.0;
   };
   struct Span {
     std::uint32_t begin = 0;

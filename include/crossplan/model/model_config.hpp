@@ -69,6 +69,15 @@ struct ModelConfig {
   // "follow" the projection of a ring ego still metres before the merge, into the merge ahead of
   // it). 0 = only inside the merge zone (the earlier rule).
   int others_follow_ego_on_junction = 1;
+  // A vehicle before a kMerge zone whose lead in the zone has its rear, projected onto the
+  // vehicle's path, behind the vehicle's front (it is beside it: its front only has passed the
+  // merge point) waits at its stop line (the merge start once past it), as SUMO's drivers stop
+  // at their stop line for a link leader at a negative gap (MSVehicle::adaptToJunctionLeader).
+  // roundabout_random seed 1 at Δt 0.25 s: an entry car rolling to its yield point was predicted to
+  // brake at -9 m/s² behind the ring ego's projection the moment the ego's front passed the merge
+  // start, ~2000 of courtesy cost for driving on, and the ego stood before the entry for 70 s. 0 =
+  // follow the projection at any gap (the earlier rule).
+  int others_wait_beside_merge_lead = 1;
   // Gap acceptance of the others towards an approaching priority vehicle (issue 8 item 8): 1 = a
   // vehicle before a kCross or kMerge zone where the other path has priority, and able to stop
   // before it at its comfortable |others_a_min_mps2|, also waits at the zone start for a priority
