@@ -19,12 +19,20 @@ bool finite(const core::Vec2& v) {
 
 bool usable(const VehicleMeasurement& z) {
   return finite(z.position_m) && finite(z.velocity_mps) && finite(z.heading) &&
-         std::isfinite(z.length_m) && std::isfinite(z.width_m) && std::isfinite(z.tau_s);
+         std::isfinite(z.length_m) && std::isfinite(z.width_m) && std::isfinite(z.tau_s) &&
+         std::isfinite(z.decel_mps2);
 }
 
 // The time headway a vehicle's particles carry (OtherVehicle::tau_s; 0 = ModelConfig::tau_s).
 float headway_of(const VehicleMeasurement& z, const ModelConfig& config) {
   return config.others_tau_from_sumo == 1 && z.tau_s > 0.0 ? static_cast<float>(z.tau_s) : 0.0f;
+}
+
+// The comfortable deceleration a vehicle's particles carry (OtherVehicle::decel_mps2; 0 =
+// |ModelConfig::others_a_min_mps2|).
+float decel_of(const VehicleMeasurement& z, const ModelConfig& config) {
+  return config.others_decel_from_sumo == 1 && z.decel_mps2 > 0.0 ? static_cast<float>(z.decel_mps2)
+                                                                  : 0.0f;
 }
 
 // Index drawn from a discrete distribution (weights summing to ~1) by inverse CDF.
@@ -259,10 +267,12 @@ void Belief::update(double ego_p_m, double ego_v_mps, double applied_accel_mps2,
       initialise_slot(k, z, c.association, rng);
     } else {
       const float tau = headway_of(z, config);
+      const float decel = decel_of(z, config);
       for (auto& s : particles_) {
         s.others[static_cast<std::size_t>(k)].length_m = length;
         s.others[static_cast<std::size_t>(k)].width_m = width;
         s.others[static_cast<std::size_t>(k)].tau_s = tau;
+        s.others[static_cast<std::size_t>(k)].decel_mps2 = decel;
       }
       path_masses(k, masses_before_);
       if (!weight_slot(k, z)) {
@@ -327,6 +337,7 @@ void Belief::initialise_slot(int slot, const VehicleMeasurement& z,
     v.length_m = length;
     v.width_m = width;
     v.tau_s = tau;
+    v.decel_mps2 = decel_of(z, config);
     v.speed_factor =
         sd_f > 0.0 ? static_cast<float>(1.0 + sd_f * std::clamp(rng.normal(), -2.0, 2.0)) : 1.0f;
     v.active = true;

@@ -552,7 +552,10 @@ State IntersectionModel::propagate(const State& s, double ego_accel_mps2, core::
       // kBrakeInterval_s, so a car at 3 m/s braking at -9 m/s² counts fully.
       const double decel =
           std::min(-accel[i], bodies[i].v_mps / std::min(config_.dt_s, kBrakeInterval_s));
-      const double excess = decel + config_.others_a_min_mps2;  // beyond |a_min|
+      const float own = s.others[static_cast<std::size_t>(i)].decel_mps2;
+      const double comfort =
+          own > 0.0f ? static_cast<double>(own) : -config_.others_a_min_mps2;  // |a_min|
+      const double excess = decel - comfort;
       if (excess > 0.0) {
         courtesy += excess * excess;
       }

@@ -101,6 +101,7 @@ constexpr IntKey kIntKeys[] = {
     {"mix_shared_intentions", &ModelConfig::mix_shared_intentions, 0, 1},
     {"tie_path_odds", &ModelConfig::tie_path_odds, 0, 1},
     {"others_tau_from_sumo", &ModelConfig::others_tau_from_sumo, 0, 1},
+    {"others_decel_from_sumo", &ModelConfig::others_decel_from_sumo, 0, 1},
 };
 
 // model.actions_mps2: 1..kMaxActions accelerations, each within +-kMaxAccelMps2.

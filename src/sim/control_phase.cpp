@@ -39,6 +39,7 @@ model::VehicleMeasurement measure(const sumo::VehicleSnapshot& v, const model::M
   out.length_m = v.length_m;
   out.width_m = v.width_m;
   out.tau_s = v.tau_s;
+  out.decel_mps2 = v.decel_mps2;
   out.lane_id = v.lane_id;
   out.vclass = road::vclass_bit(v.vclass);
   return out;

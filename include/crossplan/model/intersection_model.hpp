@@ -40,10 +40,10 @@
 // inactive. The others' IDM desired speed: others_v_des(path, p).
 //
 // Reward of a step (s, a) -> s': reward() = r_vel(v_des(p'_0), v'_0) + r_acc(a) + r_courtesy
-// term (followers of the ego braking beyond |others_a_min|, by the deceleration they can apply
-// down to a stop within a 0.1 s SUMO step, not more) + r_crash(s'). Crash (the ego's box
-// overlaps an active other's, checked crash_checks_per_step times within the step) and goal
-// (at_goal) are terminal.
+// term (followers of the ego braking beyond their comfortable deceleration,
+// OtherVehicle::decel_mps2 or |others_a_min|, by the deceleration they can apply down to a stop
+// within a 0.1 s SUMO step, not more) + r_crash(s'). Crash (the ego's box overlaps an active
+// other's, checked crash_checks_per_step times within the step) and goal (at_goal) are terminal.
 //
 // Observation: per active other z_i = [φ_μ(p), v ψ_μ(p), ψ_μ(p)] + N(0, R) from s'. Its key:
 // per vehicle the world-grid cell of the observed position (key_position_bin_m) and the bin of

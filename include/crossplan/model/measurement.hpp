@@ -16,6 +16,7 @@ struct VehicleMeasurement {
   double length_m = 0.0;                         // box; 0 = ModelConfig::default_length_m
   double width_m = 0.0;                          // 0 = ModelConfig::default_width_m
   double tau_s = 0.0;         // the driver's time headway (SUMO's vType tau, s); 0 = unknown
+  double decel_mps2 = 0.0;    // its comfortable deceleration (SUMO's vType decel); 0 = unknown
   std::string lane_id;        // SUMO lane it is on; "" = unknown
   road::VClasses vclass = 0;  // its SUMO vehicle class (one bit, road/vclass.hpp); 0 = unknown
 };

@@ -100,6 +100,13 @@ struct ModelConfig {
   // predicted deceleration exceeds its comfortable |others_a_min_mps2| costs r_courtesy per
   // (m/s²)² of the excess per step (0 = off, the paper's reward).
   double r_courtesy = 100.0;
+  // 1 = a vehicle's comfortable deceleration in the courtesy cost is its driver's own, SUMO's
+  // vType decel read through the World (VehicleMeasurement::decel_mps2; braking harder is SUMO's
+  // emergency braking, foe_emergency_brakes), where known; |others_a_min_mps2| for the rest.
+  // roundabout_random (its cars' decel 2.5 m/s²) at Δt 1 s, seed 1: the ego entered ahead of a
+  // ring car that the model had braking at 2.5-4.5 m/s² for it, within the 4.5 it took for
+  // comfort, and SUMO's car braked at 2.7 m/s², beyond its decel. 0 = |others_a_min_mps2| for all.
+  int others_decel_from_sumo = 1;
   // Leader safety (intersection_model.hpp § Leader safety): 1 = an action is legal only if the
   // ego can still stop behind its leader after it (at its strongest braking action, the leader
   // braking at |others_a_min_mps2|, leader_min_gap_m kept); 0 = every action is legal (the

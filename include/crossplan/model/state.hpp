@@ -27,6 +27,9 @@ struct OtherVehicle {
   // Its driver's factor on the lanes' speed limits (SUMO's speedFactor): its IDM's desired speed
   // is speed_factor × IntersectionModel::others_v_des (ModelConfig::others_speed_factor_sd).
   float speed_factor = 1.0f;
+  // Its comfortable deceleration (m/s², > 0) in the courtesy cost: the driver's own
+  // (ModelConfig::others_decel_from_sumo); 0 = |ModelConfig::others_a_min_mps2|.
+  float decel_mps2 = 0.0f;
   // false once the vehicle has driven past the end of its path: it has left the area and no
   // longer takes part in leads, crashes or observations.
   bool active = true;
