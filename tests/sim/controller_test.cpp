@@ -47,6 +47,27 @@ TEST(Controller, ReusesTheTreeWhileTheVehiclesStayTheSame) {
   EXPECT_EQ(controller.decisions(), 3);
 }
 
+// Across a change of the tracked set the tree is advanced to the child nearest the kept vehicles'
+// cells, as without a change (planner.match_cells): with drivers' speed factors the kept car's
+// predicted cells spread and its exact cell was often missing, so the tree started empty.
+TEST(Controller, ReusesTheTreeAcrossANewVehicleWhenTheKeptOnesCellsSpread) {
+  for (const double sd : {0.0, 0.1, 0.2}) {
+    model::ModelConfig config;
+    config.others_speed_factor_sd = sd;
+    const Fixture f = Fixture::make(config);
+    PlannerConfig planner = small_planner();
+    planner.episodes = 400;
+    Controller controller(f.model, planner, 1, 2);
+    const size_t k = f.other_path();
+    controller.decide(10.0, 8.0, {f.on_path("a", k, 20.0, 6.0)});
+    controller.decide(14.0, 8.0, {f.on_path("a", k, 23.0, 6.0)});
+    const Decision third =
+        controller.decide(18.0, 8.0, {f.on_path("a", k, 26.0, 6.0), f.on_path("b", k, 5.0, 6.0)});
+    EXPECT_FALSE(third.tree_reset) << "speed factor sd " << sd;
+    EXPECT_FALSE(third.tree_empty_start) << "speed factor sd " << sd;
+  }
+}
+
 // plan_cpu_ms is the decision's own CPU time: positive, and never more than its wall time (one
 // thread), however loaded the machine is.
 TEST(Controller, TimesEachDecisionInWallAndThreadCpuTime) {
