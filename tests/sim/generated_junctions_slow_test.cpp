@@ -292,13 +292,21 @@ void check(const std::vector<JunctionRun>& runs, const Property& property) {
 // emergency brake, 99 goals (the Table 1 rules for the others, model.others_speed_cap=0
 // others_minor_link_approach=0 others_speed_factor_sd=0 others_tau_from_sumo=0
 // others_yield_to_approaching=0: 2, 5 and 97). Roundabout3 net 2 seed 2 (a ring car put on the
-// exit at the ego's arm, P = 1, braked at 9 m/s2) passes since those rules.
+// exit at the ego's arm, P = 1, braked at 9 m/s2) passes since those rules. The 100 runs' others
+// (22 Dec 09:00, main afcce52): the crash, roundabout5 net 5 seed 1, is a ring car 20 m behind
+// another that the IDM predicts to brake where SUMO's driver holds its speed, so the filter put
+// P = 0.97 on its exit before the ego's entry (passes with model.others_follow_krauss=1, see
+// model_config.hpp); roundabout4 net 5 seed 3 (5.7 m/s2) is a ring car slower than any particle's
+// speed factor lets it be on the ring (8.5 of 11.1 m/s, the clamp is 0.8), believed to exit
+// before the ego (P = 1), which stayed behind the 7.5 m/s ego and braked for it and its exit.
 const std::vector<KnownFailure>& emergency_brake_failures() {
   static const std::vector<KnownFailure> all = {
       {"fourway", 2, 2,
        "the belief put major-road car E_to_W.4, going straight at 13.6 m/s, on its left turn "
        "(P = 0.87 to 1), which does not meet the ego's path; the ego merged "
-       "into W_out ahead of it, and it braked at 4.77 m/s2"}};
+       "into W_out ahead of it, and it braked at 4.77 m/s2. It braked at 1.9 m/s2 as the ego's "
+       "front entered the junction 25 m ahead of it; following the ego there the model's straight "
+       "car brakes at 4.8-5.4 (IDM; 8.9 with others_follow_krauss), so its braking fit the turn"}};
   return all;
 }
 // The ring standoffs that missed the goal in 4 runs (the ego stood on the ring before an entry
