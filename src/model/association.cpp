@@ -64,13 +64,24 @@ IntersectionModel::Association IntersectionModel::associate(const VehicleMeasure
   const core::Vec2 direction = measured_direction(z);
   const bool has_heading = direction.norm() > 0.5;
   const double gate_cos = heading_gate_cos(config_);
+  // With sumo_bodies SUMO's measured centre is the midpoint of the chord from the back to the
+  // front, which lies inside a curve (PathTable::body_pose); the front is on the lane: the
+  // vehicle is where its front projects, half its length back.
+  const double half_length = config_.sumo_bodies == 1
+                                 ? 0.5 * (z.length_m > 0.0 ? z.length_m : config_.default_length_m)
+                                 : 0.0;
+  const core::Vec2 front = z.position_m + half_length * direction;
   bool any = false;
   for (std::size_t j = 0; j < m; ++j) {
     const geometry::Path& path = paths_.paths[j].centreline;
-    const geometry::Projection proj = path.project(z.position_m);
-    const core::Vec2 h = path.heading(proj.p_m);
+    const geometry::Projection proj = path.project(front);
+    const double p = std::clamp(proj.p_m - half_length, 0.0, path.length());
+    const PathPose body =
+        body_pose(static_cast<int>(j), p, z.length_m > 0.0 ? z.length_m : config_.default_length_m);
+    const core::Vec2 h =
+        config_.sumo_bodies == 1 ? core::Vec2(body.hx, body.hy) : path.heading(proj.p_m);
     distance[j] = proj.distance_m;
-    out.p_m[j] = proj.p_m;
+    out.p_m[j] = p;
     alpha[j] = has_heading ? direction.dot(h) : 1.0;
     const bool gated = proj.distance_m <= config_.max_path_distance_m && on_lane[j] != 0 &&
                        passes_heading_gate(direction, h.x(), h.y(), gate_cos);

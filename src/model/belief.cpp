@@ -360,7 +360,7 @@ bool Belief::weight_slot(int slot, const VehicleMeasurement& z) {
     const OtherVehicle& v = particles_[k].others[static_cast<std::size_t>(slot)];
     double d2 = std::numeric_limits<double>::infinity();
     if (v.active && w[k] > 0.0 && lane_mask_[static_cast<std::size_t>(v.path)] != 0) {
-      const PathPose pose = model_.table(v.path).pose(v.p_m);
+      const PathPose pose = model_.body_pose(v.path, v.p_m, static_cast<double>(v.length_m));
       if (passes_heading_gate(direction, pose.hx, pose.hy, gate_cos)) {
         d2 = model_.mahalanobis2(z, v);
       }

@@ -23,9 +23,11 @@ constexpr std::uint32_t kSpeedMax = 127;  // 7 bits of speed bin
 constexpr std::uint32_t kPresentBit = 1u << 31;
 constexpr int kCellYShift = 12;  // key cell: present bit | speed bin | grid y cell | grid x cell
 constexpr int kSpeedShift = 24;
-// The interval over which the courtesy cost measures a deceleration (s): SUMO's default step
-// (run.sumo_step_s), over which the run's foe_emergency_brakes measures it.
-constexpr double kBrakeInterval_s = 0.1;
+// SUMO's default step (run.sumo_step_s), at which its drivers decide their speed.
+constexpr double kSumoStep_s = 0.1;
+// The interval over which the courtesy cost measures a deceleration (s): SUMO's step, over which
+// the run's foe_emergency_brakes measures it.
+constexpr double kBrakeInterval_s = kSumoStep_s;
 
 // v_des along a path on the grid p = i * step (i < count), see ModelConfig: the curve speed of
 // the mean |κ| over the window, capped at v_lim, then limited so that going from any point to
@@ -75,10 +77,29 @@ double lane_speed_at(const road::RoadPath& path, double p_m) {
   return path.lane_speed_mps[std::min(k, path.lane_speed_mps.size() - 1)];
 }
 
-// The others' IDM desired speed on `path`'s table grid (ModelConfig::others_v_des_per_lane).
-std::vector<double> others_speed_profile(const road::RoadPath& path, const PathTable& table,
-                                         const ModelConfig& config) {
+// The two parts of the others' desired speed on `path`'s table grid (OthersSpeedProfile).
+struct OthersSpeedParts {
+  std::vector<double> lanes;  // the lanes' limits and the ramps down to them
+  std::vector<double> stop;   // the minor links' stop envelopes (infinite where none holds)
+};
+
+// The limit of every p on the grid from the earliest limit ahead that it must still reach at
+// brake_mps2: v[i] = min over j >= i of sqrt(v[j]² + 2 brake (j - i) step).
+void ramp_down_to_limits_ahead(std::vector<double>& v, double brake_mps2, double step_m) {
+  if (v.empty()) {
+    return;
+  }
+  const double dv2 = 2.0 * brake_mps2 * step_m;
+  for (std::size_t i = v.size() - 1; i-- > 0;) {
+    v[i] = std::min(v[i], std::sqrt(v[i + 1] * v[i + 1] + dv2));
+  }
+}
+
+// The others' desired speed on `path`'s table grid (ModelConfig::others_v_des_per_lane).
+OthersSpeedParts others_speed_profile(const road::RoadPath& path, const PathTable& table,
+                                      const ModelConfig& config) {
   const std::size_t n = table.samples().size();
+  constexpr double kNoStop = std::numeric_limits<double>::infinity();
   const bool per_lane = config.others_desired_speed_mps == 0.0 &&
                         config.others_v_des_per_lane == 1 && !path.lane_speed_mps.empty();
   const auto check = [&](double v, const std::string& where) {
@@ -92,7 +113,7 @@ std::vector<double> others_speed_profile(const road::RoadPath& path, const PathT
     const double v = config.others_desired_speed_mps > 0.0 ? config.others_desired_speed_mps
                                                            : path.speed_limit_mps;
     check(v, "");
-    return std::vector<double>(n, v);
+    return {std::vector<double>(n, v), std::vector<double>(n, kNoStop)};
   }
   if (path.lane_speed_mps.size() != path.lane_start_m.size()) {
     throw core::Error("IntersectionModel: path " + path.id + " has " +
@@ -106,25 +127,30 @@ std::vector<double> others_speed_profile(const road::RoadPath& path, const PathT
   // With the speed cap (SUMO's speed rules) a lane's limit, and a link's, holds from where the
   // vehicle's front reaches it, as in SUMO; p is the vehicle's centre (a default-length one's).
   const double to_front_m = config.others_speed_cap == 1 ? 0.5 * config.default_length_m : 0.0;
-  std::vector<double> v(n);
+  OthersSpeedParts out{std::vector<double>(n), std::vector<double>(n, kNoStop)};
   for (std::size_t i = 0; i < n; ++i) {
     const double p = static_cast<double>(i) * table.step_m() + to_front_m;
-    v[i] = lane_speed_at(path, p);
+    out.lanes[i] = lane_speed_at(path, p);
     if (config.others_minor_link_approach == 1) {
       // Before a link that must yield, no faster than lets it stop at the link, until within
       // the link's visibility distance (SUMO's minor-link approach).
       for (const road::RoadPath::MinorLink& link : path.minor_links) {
         if (p <= link.at_m - link.visibility_m) {
-          v[i] = std::min(v[i], std::sqrt(2.0 * brake * (link.at_m - p)));
+          out.stop[i] = std::min(out.stop[i], std::sqrt(2.0 * brake * (link.at_m - p)));
         }
       }
     }
   }
-  const double dv2 = 2.0 * brake * table.step_m();
-  for (std::size_t i = n - 1; i-- > 0;) {
-    v[i] = std::min(v[i], std::sqrt(v[i + 1] * v[i + 1] + dv2));
+  if (config.others_cap_as_sumo == 0) {
+    // The old profile: the stop envelope a part of the lanes' limits, so the factor scales it.
+    for (std::size_t i = 0; i < n; ++i) {
+      out.lanes[i] = std::min(out.lanes[i], out.stop[i]);
+      out.stop[i] = kNoStop;
+    }
   }
-  return v;
+  ramp_down_to_limits_ahead(out.lanes, brake, table.step_m());
+  ramp_down_to_limits_ahead(out.stop, brake, table.step_m());
+  return out;
 }
 
 }  // namespace
@@ -145,6 +171,7 @@ IntersectionModel::IntersectionModel(const road::PathSet& paths, int ego_path, M
                       std::to_string(paths_.overlap_coefficient.size()) +
                       " overlap coefficients for " + std::to_string(m) + " paths");
   }
+  cap_substeps_ = std::max(1, static_cast<int>(std::lround(config_.dt_s / kSumoStep_s)));
   speed_cap_ = config_.others_speed_cap == 1 && config_.others_desired_speed_mps == 0.0 &&
                config_.others_v_des_per_lane == 1;
   idm_ = IdmParameters{config_.others_a_max_mps2, config_.others_a_min_mps2, config_.tau_s,
@@ -162,11 +189,13 @@ IntersectionModel::IntersectionModel(const road::PathSet& paths, int ego_path, M
       grid_x0_m_ = std::min(grid_x0_m_, pose.x_m);
       grid_y0_m_ = std::min(grid_y0_m_, pose.y_m);
     }
-    const std::vector<double> v_des = others_speed_profile(path, tables_.back(), config_);
+    const OthersSpeedParts v_des = others_speed_profile(path, tables_.back(), config_);
     others_v_des_.push_back({static_cast<std::uint32_t>(others_v_des_samples_.size()),
-                             static_cast<std::uint32_t>(v_des.size() - 1),
+                             static_cast<std::uint32_t>(v_des.lanes.size() - 1),
                              1.0 / tables_.back().step_m()});
-    others_v_des_samples_.insert(others_v_des_samples_.end(), v_des.begin(), v_des.end());
+    for (std::size_t i = 0; i < v_des.lanes.size(); ++i) {
+      others_v_des_samples_.push_back({v_des.lanes[i], v_des.stop[i]});
+    }
   }
   grid_x0_m_ -= kGridMargin_m;
   grid_y0_m_ -= kGridMargin_m;
@@ -380,12 +409,12 @@ bool IntersectionModel::waits_for_approaching(const Body& me, const Body& o,
   const double a = config_.others_a_max_mps2;
   const double arrival_s =
       time_to_cover_s(r.other_from_m - (o.p_m + o.half_length_m), o.v_mps, a,
-                      std::max(o.v_mps, o.speed_factor * others_v_des(o.path, o.p_m)));
+                      std::max(o.v_mps, others_v_des(o.path, o.p_m, o.speed_factor)));
   // Cleared: its rear past the crossing, or past the merge start (then it leads on the lane).
   const double clear_to_m = r.kind == road::ConflictKind::kCross ? r.own_to_m : r.own_from_m;
   const double clear_s =
       time_to_cover_s(clear_to_m - (me.p_m - me.half_length_m), me.v_mps, a,
-                      std::max(me.v_mps, me.speed_factor * others_v_des(me.path, me.p_m)));
+                      std::max(me.v_mps, others_v_des(me.path, me.p_m, me.speed_factor)));
   return arrival_s < clear_s + config_.others_yield_gap_s;
 }
 
@@ -474,7 +503,7 @@ double IntersectionModel::other_mean_accel_mps2(const State& s, int other) const
   const Lead lead = find_lead(s, other);
   const OtherVehicle& v = s.others[static_cast<std::size_t>(other)];
   const double factor = static_cast<double>(v.speed_factor);
-  const double a = following_accel(v.v_mps, factor * others_v_des(v.path, v.p_m), lead, v);
+  const double a = following_accel(v.v_mps, others_v_des(v.path, v.p_m, factor), lead, v);
   return others_accel(v.path, v.p_m, v.v_mps, factor, a);
 }
 
@@ -505,13 +534,32 @@ double IntersectionModel::others_accel(int path, double p_m, double v_mps, doubl
     return idm;
   }
   // SUMO's drivers never exceed the speed from which they can still reach the limit of a
-  // slower lane ahead at its start with their decel (others_v_des's ramp): the acceleration
-  // that puts v at that speed where the vehicle will be one step on (one fixed-point pass).
+  // slower lane ahead at its start with their decel, nor a minor link's stop envelope before its
+  // visibility point (others_v_des): the acceleration that puts v at the cap's speed one step
+  // on.
   const double dt = config_.dt_s;
-  const double v_cap = speed_factor * others_v_des(path, p_m + v_mps * dt);
-  const double v_next =
-      speed_factor * others_v_des(path, p_m + 0.5 * (v_mps + std::min(v_mps, v_cap)) * dt);
-  return std::min(idm, std::max((v_next - v_mps) / dt, floor));
+  if (config_.others_cap_as_sumo == 0) {
+    // The cap where the vehicle will be one step on (one fixed-point pass).
+    const double v_cap = others_v_des(path, p_m + v_mps * dt, speed_factor);
+    const double v_next =
+        others_v_des(path, p_m + 0.5 * (v_mps + std::min(v_mps, v_cap)) * dt, speed_factor);
+    return std::min(idm, std::max((v_next - v_mps) / dt, floor));
+  }
+  // Followed over SUMO's steps within the step, each at most the desired speed one SUMO step on
+  // and at most a_max faster than the last, so that a limit the vehicle passes within the step
+  // still holds up to where it ends: a car braking for its minor link keeps braking to the
+  // visibility point and only then speeds up (town-116: a cap read only one whole step on, past
+  // that point, let every path but the U-turn's predict no braking there).
+  const double h = dt / static_cast<double>(cap_substeps_);
+  const double a_max = config_.others_a_max_mps2;
+  double p = p_m;
+  double v = v_mps;
+  for (int k = 0; k < cap_substeps_; ++k) {
+    const double v1 = std::min(v + a_max * h, others_v_des(path, p + v * h, speed_factor));
+    p += 0.5 * (v + v1) * h;
+    v = v1;
+  }
+  return std::min(idm, std::max((v - v_mps) / dt, floor));
 }
 
 void IntersectionModel::integrate(double& p_m, double& v_mps, double accel_mps2) const {
@@ -541,7 +589,7 @@ State IntersectionModel::propagate(const State& s, double ego_accel_mps2, core::
     }
     const Lead lead = find_lead(bodies, count, i);
     const double a = following_accel(
-        bodies[i].v_mps, bodies[i].speed_factor * others_v_des(bodies[i].path, bodies[i].p_m), lead,
+        bodies[i].v_mps, others_v_des(bodies[i].path, bodies[i].p_m, bodies[i].speed_factor), lead,
         s.others[static_cast<std::size_t>(i)]);
     accel[i] =
         others_accel(bodies[i].path, bodies[i].p_m, bodies[i].v_mps, bodies[i].speed_factor, a);
@@ -596,16 +644,15 @@ bool IntersectionModel::boxes_overlap(const PathPose& a, double a_len, double a_
 // linearly; fraction 1 is next itself).
 bool IntersectionModel::crashed_at(const State& s, double fraction, const State& next) const {
   const auto lerp = [fraction](double a, double b) { return a + fraction * (b - a); };
-  const PathPose ego =
-      tables_[static_cast<std::size_t>(ego_path_)].pose(lerp(s.ego_p_m, next.ego_p_m));
+  const PathPose ego = body_pose(ego_path_, lerp(s.ego_p_m, next.ego_p_m), config_.ego_length_m);
   for (int i = 0; i < next.num_others; ++i) {
     const OtherVehicle& v0 = s.others[static_cast<std::size_t>(i)];
     const OtherVehicle& v1 = next.others[static_cast<std::size_t>(i)];
     if (!v1.active && !(fraction < 1.0 && v0.active)) {
       continue;
     }
-    const PathPose other = tables_[static_cast<std::size_t>(v1.path)].pose(lerp(v0.p_m, v1.p_m));
     const double len = static_cast<double>(v1.length_m);
+    const PathPose other = body_pose(v1.path, lerp(v0.p_m, v1.p_m), len);
     const double wid = static_cast<double>(v1.width_m);
     const double reach = ego_half_diagonal_m_ + 0.5 * std::sqrt(len * len + wid * wid);
     const double dx = ego.x_m - other.x_m;
@@ -661,7 +708,7 @@ double IntersectionModel::crash_reward(const State& s) const {
 }
 
 geometry::OrientedBox IntersectionModel::ego_box(const State& s) const {
-  const PathPose pose = tables_[static_cast<std::size_t>(ego_path_)].pose(s.ego_p_m);
+  const PathPose pose = body_pose(ego_path_, s.ego_p_m, config_.ego_length_m);
   return {{pose.x_m, pose.y_m},
           std::atan2(pose.hy, pose.hx),
           config_.ego_length_m,
@@ -669,7 +716,7 @@ geometry::OrientedBox IntersectionModel::ego_box(const State& s) const {
 }
 
 geometry::OrientedBox IntersectionModel::other_box(const OtherVehicle& v) const {
-  const PathPose pose = tables_[static_cast<std::size_t>(v.path)].pose(v.p_m);
+  const PathPose pose = body_pose(v.path, v.p_m, static_cast<double>(v.length_m));
   return {{pose.x_m, pose.y_m},
           std::atan2(pose.hy, pose.hx),
           static_cast<double>(v.length_m),
@@ -716,7 +763,7 @@ State IntersectionModel::sample_initial_state(core::Rng& /*rng*/) const {
 }
 
 Kinematics IntersectionModel::kinematics(const OtherVehicle& v) const {
-  const PathPose pose = tables_[static_cast<std::size_t>(v.path)].pose(v.p_m);
+  const PathPose pose = body_pose(v.path, v.p_m, static_cast<double>(v.length_m));
   Kinematics k;
   k.position_m = {pose.x_m, pose.y_m};
   k.heading = {pose.hx, pose.hy};

@@ -86,6 +86,8 @@ constexpr IntKey kIntKeys[] = {
     {"goal_at_area_exit", &ModelConfig::goal_at_area_exit, 0, 1},
     {"others_v_des_per_lane", &ModelConfig::others_v_des_per_lane, 0, 1},
     {"others_speed_cap", &ModelConfig::others_speed_cap, 0, 1},
+    {"others_cap_as_sumo", &ModelConfig::others_cap_as_sumo, 0, 1},
+    {"sumo_bodies", &ModelConfig::sumo_bodies, 0, 1},
     {"others_minor_link_approach", &ModelConfig::others_minor_link_approach, 0, 1},
     {"others_follow_krauss", &ModelConfig::others_follow_krauss, 0, 1},
     {"association_by_lane", &ModelConfig::association_by_lane, 0, 1},

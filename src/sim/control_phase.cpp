@@ -65,7 +65,7 @@ class EgoPlanner {
         std::make_unique<Controller>(*model_, config_.planner, solver_seed(config_.planner, seed_),
                                      seed_ * 0xd1b54a32d192ed03ULL + 17);
     controller_->set_ego_decel_mps2(ego_decel_mps2_);
-    progress_ = std::make_unique<EgoProgress>(area_, path);
+    progress_ = std::make_unique<EgoProgress>(area_, path, model_config_.sumo_bodies == 1);
   }
   // The ego's vType decel for the safety shield (Controller::set_ego_decel_mps2).
   void set_ego_decel_mps2(double decel_mps2) {

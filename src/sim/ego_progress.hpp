@@ -18,12 +18,16 @@ std::optional<double> distance_to_entry_m(const sumo::World& world, const Area& 
 class EgoProgress {
  public:
   // path: index into area.paths.paths. (The goal test is the model's: IntersectionModel::at_goal.)
-  EgoProgress(const Area& area, int path);
+  // from_front: model::ModelConfig::sumo_bodies (the ego half its length behind its front's
+  // projection; else its centre's projection).
+  EgoProgress(const Area& area, int path, bool from_front);
 
   // Arc length of the ego's centre along its path. Before the area's entry: the path's entry arc
   // length minus the remaining route distance to the entry (negative upstream of the path's
   // start, where SUMO's driver may have brought it from far away). Inside: the projection onto
-  // the centreline, extrapolated along the end tangent past the end.
+  // the centreline, extrapolated along the end tangent past the end; with from_front that of the
+  // front, half its length back (the front is on the lane; the centre of a box in a curve is
+  // not: model::PathTable::body_pose).
   double progress_m(const sumo::World& world, const sumo::VehicleSnapshot& ego) const;
 
   // Whether the ego is inside the area (on one of its path's lanes after the entry lane): from
@@ -35,6 +39,7 @@ class EgoProgress {
  private:
   const Area& area_;
   int path_;
+  bool from_front_;
 };
 
 }  // namespace crossplan::sim

@@ -208,7 +208,7 @@ class SumoDriverGoal {
   SumoDriverGoal(const sumo::World& world, const Area& area, const RunConfig& config)
       : world_(world), area_(area), config_(config), path_(area.ego_path) {}
   bool operator()(const sumo::VehicleSnapshot& ego) {
-    if (!EgoProgress(area_, path_).entered(ego)) {
+    if (!EgoProgress(area_, path_, config_.model.sumo_bodies == 1).entered(ego)) {
       path_ = path_for_lane(area_, ego.lane_id, path_);
     }
     model::ModelConfig model_config = config_.model;
@@ -217,7 +217,8 @@ class SumoDriverGoal {
       model_ = std::make_shared<model::IntersectionModel>(area_.paths, path_, model_config);
       model_path_ = path_;
     }
-    return model_->at_goal(EgoProgress(area_, path_).progress_m(world_, ego));
+    return model_->at_goal(
+        EgoProgress(area_, path_, config_.model.sumo_bodies == 1).progress_m(world_, ego));
   }
 
  private:

@@ -35,6 +35,34 @@ TEST(Observation, MeanIsPathPositionVelocityHeading) {
   EXPECT_TRUE(z.present);
 }
 
+// With model.sumo_bodies = 1 the mean is the vehicle's body as SUMO places it (body_pose): the
+// midpoint of the chord from its back to its front on the path, pointing along the chord. On the
+// fork's 15 m radius that centre lies 5² / (8 * 15) = 0.21 m inside the centreline (the paper's
+// φ(p), which SUMO's measured centre of a 5 m car in that turn never is).
+TEST(Observation, MeanIsTheBodysPositionVelocityHeading) {
+  const auto paths = testing::fork_paths();
+  ModelConfig config;
+  config.sumo_bodies = 1;
+  const IntersectionModel model(paths, 2, config);
+  const OtherVehicle v = on_fork_turn(100.0, 6.0);
+  const auto z = model.expected_observation(v);
+  const auto& line = paths.paths[1].centreline;
+  const core::Vec2 front = line.position(100.0 + 2.5);
+  const core::Vec2 back = line.position(100.0 - 2.5);
+  const core::Vec2 centre = 0.5 * (front + back);
+  const core::Vec2 chord = (front - back).normalized();
+  // The model's table interpolates linearly between samples 0.5 m apart: on the 15 m radius
+  // the chord error is at most 0.5² / (8 * 15) = 2.1 mm.
+  EXPECT_NEAR(z.x_m, centre.x(), 2.2e-3);
+  EXPECT_NEAR(z.y_m, centre.y(), 2.2e-3);
+  EXPECT_GT((line.position(100.0) - centre).norm(), 0.19);
+  EXPECT_NEAR(z.vx_mps, 6.0 * chord.x(), 1e-3);
+  EXPECT_NEAR(z.vy_mps, 6.0 * chord.y(), 1e-3);
+  EXPECT_NEAR(z.hx, chord.x(), 1e-3);
+  EXPECT_NEAR(z.hy, chord.y(), 1e-3);
+  EXPECT_TRUE(z.present);
+}
+
 TEST(Observation, NoiseHasCovarianceR) {
   const auto paths = testing::crossing_paths();
   const IntersectionModel model(paths, 0, ModelConfig{});

@@ -127,6 +127,75 @@ TEST(OthersSpeed, ApproachesAMinorLinkSoAsToStopAtIt) {
   EXPECT_DOUBLE_EQ(model.others_v_des(1, 95.0 - 6.0), old.others_v_des(1, 95.0 - 6.0));
 }
 
+// A driver's speed factor scales the lanes' limits, not the stop envelope before a minor link
+// (SUMO: speedFactor multiplies the lane speed; the stop speed for the link does not depend on
+// it): a fast driver (factor 1.1) at the envelope brakes there as a driver at the limit does.
+// Scaled, the fast driver's particles braked 4.5 m later than SUMO's (town-116: car 115 at
+// 14.3 m/s, factor ~1.03, lost its true path to the path class whose particles happened to carry
+// the lower factors).
+TEST(OthersSpeed, TheMinorLinkEnvelopeIsTheSameForEveryDriver) {
+  road::PathSet paths = crossing_with_lane_speeds();
+  paths.paths[1].minor_links = {{95.0, 4.5}};
+  const double b = 4.5;
+  const double front = 2.5;
+  ModelConfig config = testing::noise_free_config();
+  config.others_speed_cap = 1;
+  config.others_minor_link_approach = 1;
+  config.others_cap_as_sumo = 1;
+  const IntersectionModel model(paths, 0, config);
+  const double fast = 1.1;
+  EXPECT_DOUBLE_EQ(model.others_v_des(1, 20.0, fast), fast * kApproach_mps);
+  for (double d = 8.0; d < 20.0; d += 0.5) {  // on the envelope, below both drivers' limits
+    const double envelope = std::sqrt(2 * b * (d - front));
+    EXPECT_NEAR(model.others_v_des(1, 95.0 - d, fast), envelope, 0.35) << "d = " << d;
+    EXPECT_DOUBLE_EQ(model.others_v_des(1, 95.0 - d, fast), model.others_v_des(1, 95.0 - d))
+        << "d = " << d;
+  }
+  for (const double d : {14.0, 17.0, 20.0}) {
+    State s = lone_car(95.0 - d, std::sqrt(2 * b * (d - front)));
+    const double at_limit = model.other_mean_accel_mps2(s, 0);
+    s.others[0].speed_factor = static_cast<float>(fast);
+    EXPECT_LT(at_limit, -3.0) << "d = " << d;
+    EXPECT_NEAR(model.other_mean_accel_mps2(s, 0), at_limit, 0.1) << "d = " << d;
+  }
+}
+
+// SUMO's driver brakes along the envelope up to the visibility point and only then speeds up,
+// at 0.1 s steps: a car that reaches that point within the model's step (0.5 s) is predicted to
+// arrive there at the envelope's speed, not to stop braking because the position one step on is
+// past it (town-116: car 115 measured at 6.3 m/s where every path but the slow U-turn predicted
+// about 8, and the U-turn took P = 0.68).
+TEST(OthersSpeed, KeepsBrakingForAMinorLinkUpToItsVisibilityPointWithinTheStep) {
+  road::PathSet paths = crossing_with_lane_speeds();
+  paths.paths[1].minor_links = {{95.0, 4.5}};
+  const double b = 4.5;
+  const double front = 2.5;
+  ModelConfig config = testing::noise_free_config();
+  config.others_speed_cap = 1;
+  config.others_minor_link_approach = 1;
+  config.others_cap_as_sumo = 1;
+  ASSERT_DOUBLE_EQ(config.dt_s, 0.5);
+  const IntersectionModel model(paths, 0, config);
+  const double visible_at = 95.0 - 4.5 - front;  // the centre's position there
+  const double v_visible = std::sqrt(2 * b * 4.5);
+  for (const double before : {2.0, 3.0, 3.5}) {  // reached within the step
+    const double p = visible_at - before;
+    const double v = std::sqrt(2 * b * (95.0 - front - p));
+    const double a = model.other_mean_accel_mps2(lone_car(p, v), 0);
+    // About the envelope's speed at the visibility point, plus a_max over what is left of the
+    // step once it is there (at most 0.5 s - the time to brake there).
+    const double braking_s = (v - v_visible) / b;
+    const double expected = v_visible + config.others_a_max_mps2 * (config.dt_s - braking_s);
+    EXPECT_NEAR(v + a * config.dt_s, expected, 0.4) << "before = " << before;
+    EXPECT_LT(a, -1.0) << "before = " << before;
+  }
+  // model.others_cap_as_sumo = 0: the cap read one step on, past the point: no braking.
+  config.others_cap_as_sumo = 0;
+  const IntersectionModel old(paths, 0, config);
+  const double p = visible_at - 3.0;
+  EXPECT_GT(old.other_mean_accel_mps2(lone_car(p, std::sqrt(2 * b * (95.0 - front - p))), 0), -0.5);
+}
+
 TEST(OthersSpeed, RoundaboutApproachAtItsLimit) {
   const auto net = road::read_net(std::filesystem::path(CROSSPLAN_SOURCE_DIR) /
                                   "sumo_scenarios/roundabout/roundabout.net.xml");

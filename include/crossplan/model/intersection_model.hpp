@@ -45,7 +45,10 @@
 // within a 0.1 s SUMO step, not more) + r_crash(s'). Crash (the ego's box overlaps an active
 // other's, checked crash_checks_per_step times within the step) and goal (at_goal) are terminal.
 //
-// Observation: per active other z_i = [φ_μ(p), v ψ_μ(p), ψ_μ(p)] + N(0, R) from s'. Its key:
+// Observation: per active other z_i = [φ_μ(p), v ψ_μ(p), ψ_μ(p)] + N(0, R) from s'; with
+// ModelConfig::sumo_bodies φ and ψ are those of its body (PathTable::body_pose: the chord from its
+// back to its front on the path, as SUMO places a vehicle; the paper's centreline pose on
+// straight lanes), and the boxes of the crash check are the same bodies. Its key:
 // per vehicle the world-grid cell of the observed position (key_position_bin_m) and the bin of
 // the observed speed |v| (key_speed_bin_mps). The grid is world-fixed rather than along each
 // particle's path, so particles with different (hidden) paths that are at the same place give
@@ -99,6 +102,7 @@
 // Leaf heuristic: lookahead_steps (3) more steps with the ego at lookahead_accel_mps2 (0: hold
 // the current speed), summing the rewards undiscounted, stopping at a terminal state.
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -196,7 +200,7 @@ class IntersectionModel {
   // An other vehicle's mean acceleration from its car-following acceleration accel_mps2
   // (following_accel) at (path, p, v) with its driver's speed factor: accel_mps2 floored at
   // -others_emergency_decel_mps2 and, with ModelConfig::others_speed_cap, no more than keeps it
-  // at or below its desired speed (speed_factor × others_v_des) one step on.
+  // at or below its desired speed (others_v_des with its speed factor) one step on.
   double others_accel(int path, double p_m, double v_mps, double speed_factor,
                       double accel_mps2) const;
   // The car-following acceleration of vehicle v at speed v_mps, desired speed v_des_mps, behind
@@ -231,7 +235,7 @@ class IntersectionModel {
   geometry::OrientedBox other_box(const OtherVehicle& v) const;
 
   // The observation model is observation_model.hpp; these apply it to the model's vehicles.
-  // Noise-free kinematics of one vehicle at its path pose (the mean of z_i).
+  // Noise-free kinematics of one vehicle at its body_pose (the mean of z_i).
   Kinematics kinematics(const OtherVehicle& v) const;
   // The same as a VehicleObservation (default, not present, if v is inactive).
   VehicleObservation expected_observation(const OtherVehicle& v) const;
@@ -250,7 +254,10 @@ class IntersectionModel {
   // The same, with the arc length of the measured position's projection onto every path.
   struct Association {
     std::vector<double> intention;  // P(i, μ), per path
-    std::vector<double> p_m;        // projection of the measured position, per path
+    // The centre's arc length per path, in [0, the path's length]: the measured centre's
+    // projection; with ModelConfig::sumo_bodies half the length behind the measured front's
+    // projection (PathTable::body_pose).
+    std::vector<double> p_m;
   };
   Association associate(const VehicleMeasurement& z) const;
 
@@ -293,16 +300,30 @@ class IntersectionModel {
   // entries (path itself first) and returns how many. Allocation-free.
   int indistinguishable_paths(int path, double p_m, int* paths, double* p_on_m, int capacity) const;
 
-  // Desired speed of the IDM for a vehicle at arc length p_m on this path (m/s; the profile of
-  // ModelConfig::others_v_des_per_lane, sampled on the path's table grid, p clamped to the path).
-  double others_v_des(int path, double p_m) const {
+  // Desired speed of the IDM for a vehicle at arc length p_m on this path whose driver has
+  // speed factor `speed_factor` (m/s; the profile of ModelConfig::others_v_des_per_lane, sampled
+  // on the path's table grid, p clamped to the path): the factor scales the lanes' limits (and
+  // the ramps down to them) but not the stop envelope before a minor link
+  // (ModelConfig::others_minor_link_approach), as in SUMO, where a driver's speedFactor scales
+  // the lanes' limits and its stop speed before a link does not depend on it.
+  double others_v_des(int path, double p_m, double speed_factor) const {
     const VdesSpan& span = others_v_des_[static_cast<std::size_t>(path)];
     const double s = p_m * span.inv_step;
     const std::uint32_t i =
         s <= 0.0
             ? 0u
             : (s >= static_cast<double>(span.last) ? span.last : static_cast<std::uint32_t>(s));
-    return others_v_des_samples_[span.begin + i];
+    const VdesSample& v = others_v_des_samples_[span.begin + i];
+    return std::min(speed_factor * v.lanes_mps, v.stop_mps);
+  }
+  // The same for a driver at the limits (speed factor 1).
+  double others_v_des(int path, double p_m) const { return others_v_des(path, p_m, 1.0); }
+
+  // The pose of the box of a vehicle of length_m with its centre at p_m on `path`: with
+  // ModelConfig::sumo_bodies PathTable::body_pose (SUMO's chord), else the centreline pose.
+  PathPose body_pose(int path, double p_m, double length_m) const {
+    const PathTable& t = tables_[static_cast<std::size_t>(path)];
+    return config_.sumo_bodies == 1 ? t.body_pose(p_m, length_m) : t.pose(p_m);
   }
 
   const road::PathSet& path_set() const { return paths_; }
@@ -376,16 +397,21 @@ class IntersectionModel {
   double idm_inv_two_sqrt_ab_ = 0.0;
   std::vector<PathTable> tables_;
   bool speed_cap_ = false;         // ModelConfig::others_speed_cap in effect
+  int cap_substeps_ = 1;           // SUMO steps per step over which others_accel's cap is followed
   std::vector<double> ego_v_des_;  // on tables_[ego_path_]'s grid
   struct VdesSpan {
     std::uint32_t begin;  // into others_v_des_samples_
     std::uint32_t last;   // index of the path's last sample
     double inv_step;      // 1 / the table step
   };
-  std::vector<VdesSpan> others_v_des_;        // per path
-  std::vector<double> others_v_des_samples_;  // every path's profile, concatenated
-  std::vector<Relation> relations_;           // grouped by (own, other)
-  std::vector<Span> relation_spans_;          // [own * num_paths + other]
+  struct VdesSample {
+    double lanes_mps;  // the lanes' limits with the ramps down to them (times the speed factor)
+    double stop_mps;   // the stop envelope before minor links (infinite where none holds)
+  };
+  std::vector<VdesSpan> others_v_des_;            // per path
+  std::vector<VdesSample> others_v_des_samples_;  // every path's profile, concatenated
+  std::vector<Relation> relations_;               // grouped by (own, other)
+  std::vector<Span> relation_spans_;              // [own * num_paths + other]
   struct SharePartner {
     int path;
     double own_from_m;

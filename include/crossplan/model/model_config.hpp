@@ -181,7 +181,8 @@ struct ModelConfig {
   // |others_a_min_mps2| until it is within the link's visibility distance (SUMO's drivers on a
   // minor link: 4.5 m, so they pass that point at <= 6.4 m/s, then speed up if no foe comes);
   // 0 = only the lane speeds: a car slowing for its minor link was best fitted by the path that
-  // slows there for its own lane, the U-turn (3.65 m/s), and got P = 1 on it (town-228).
+  // slows there for its own lane, the U-turn (3.65 m/s), and got P = 1 on it (town-228). The
+  // envelope is the same for every driver (SUMO's stop speed does not depend on speedFactor).
   int others_minor_link_approach = 1;
   // Car following of the others (IntersectionModel::following_accel): 1 = SUMO's Krauss rule, as
   // SUMO's drivers follow: the IDM's free-road term, but behind a lead vehicle no faster than the
@@ -197,6 +198,15 @@ struct ModelConfig {
   // ring standoff at Δt = 0.25 s (README § The intersection POMDP).
   int others_follow_krauss = 0;
   double others_min_gap_m = 2.5;
+  // 1 = the cap (others_speed_cap) as SUMO's drivers follow it: a driver's speed factor scales
+  // the lanes' limits but not the stop envelope before a minor link (SUMO's stop speed does not
+  // depend on speedFactor), and the cap is followed over SUMO's 0.1 s steps within the step, so
+  // a car reaching the visibility point within the step brakes up to it (town-116: scaled, the
+  // particles of fast drivers braked 4.5 m late; read one whole step on, every path but the slow
+  // U-turn predicted no braking in that step); 0 = the profile times the factor, read one step
+  // on. Default 0 for now (docs/results.md § 5e: the towns unchanged, the generated junctions
+  // worse).
+  int others_cap_as_sumo = 0;
 
   // Reward weights and the curvature speed limit (paper § Reward Function).
   double r_acc = 1.0;
@@ -220,6 +230,14 @@ struct ModelConfig {
   // nothing there rewards driving on (the ego stopped on a roundabout ring at Δt = 1 s).
   int goal_at_area_exit = 1;
 
+  // 1 = vehicle bodies as SUMO places them (PathTable::body_pose: the box on the chord from the
+  // back to the front on the path) for the crash check, the expected observation and the heading
+  // gate, and vehicles placed half a length behind their front's projection (measurements, and
+  // the ego in the closed loop); 0 = the paper's box centred on the centreline, tangent to it,
+  // and the centre's projection. In a turn of radius r SUMO's centre lies L²/(8r) inside the
+  // centreline (0.3 m on 10 m, a metre and more on a U-turn: town-228). Default 0 for now
+  // (docs/results.md § 5e: no set worse, but a new foe emergency brake in the CI subset).
+  int sumo_bodies = 0;
   // Vehicle boxes (m). The ego's (a run takes them from the ego's vehicle in SUMO); others'
   // when a measurement does not give them.
   double ego_length_m = 5.0;

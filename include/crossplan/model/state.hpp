@@ -25,7 +25,8 @@ struct OtherVehicle {
   // ModelConfig::tau_s.
   float tau_s = 0.0f;
   // Its driver's factor on the lanes' speed limits (SUMO's speedFactor): its IDM's desired speed
-  // is speed_factor × IntersectionModel::others_v_des (ModelConfig::others_speed_factor_sd).
+  // is IntersectionModel::others_v_des(path, p, speed_factor): the lanes' limits times the factor,
+  // the stop envelope before a minor link unscaled (ModelConfig::others_speed_factor_sd).
   float speed_factor = 1.0f;
   // Its comfortable deceleration (m/s², > 0) in the courtesy cost: the driver's own
   // (ModelConfig::others_decel_from_sumo); 0 = |ModelConfig::others_a_min_mps2|.
