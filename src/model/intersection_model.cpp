@@ -319,7 +319,8 @@ IntersectionModel::Lead IntersectionModel::find_lead(const Body* bodies, int cou
     }
   };
   const bool ignore_ego_in_crossings = config_.priority_ignores_ego == 1;
-  const bool wait_beside = config_.others_wait_beside_merge_lead == 1;
+  // Others only: the ego's leader (following_only) beside it stays at its projected gap.
+  const bool wait_beside = !following_only && config_.others_wait_beside_merge_lead == 1;
   const bool yield_to_approaching = !following_only && config_.others_yield_to_approaching == 1;
   // A priority vehicle approaching the zone of r, not yet within its margin, that `me` waits for.
   const auto approaching_first = [&](const Body& o, const Relation& r) {
@@ -360,9 +361,11 @@ IntersectionModel::Lead IntersectionModel::find_lead(const Body* bodies, int cou
             if (projected > me.p_m) {
               ahead = true;
               const double rear_m = projected - o.half_length_m;
-              if (wait_beside && rear_m < front_m && front_m < r->own_from_m) {
+              if (wait_beside && !r->own_priority && rear_m < front_m && front_m < r->own_from_m) {
                 // beside it, not behind it: the lanes are apart before the merge start; it
-                // stops at its stop line, or at the merge start once past that line
+                // stops at its stop line, or at the merge start once past that line. Not a
+                // vehicle with priority here: it does not yield to the merging one (issue 8
+                // item 7) and follows the projection, braking hard if it must
                 consider((front_m <= r->own_stop_m ? r->own_stop_m : r->own_from_m) - front_m, 0.0,
                          who);
               } else {

@@ -69,9 +69,10 @@ struct ModelConfig {
   // "follow" the projection of a ring ego still metres before the merge, into the merge ahead of
   // it). 0 = only inside the merge zone (the earlier rule).
   int others_follow_ego_on_junction = 1;
-  // A vehicle before a kMerge zone whose lead in the zone has its rear, projected onto the
-  // vehicle's path, behind the vehicle's front (it is beside it: its front only has passed the
-  // merge point) waits at its stop line (the merge start once past it), as SUMO's drivers stop
+  // A vehicle (not the ego; not one with priority over the lead's path there) before a kMerge
+  // zone whose lead in the zone has its rear, projected onto the vehicle's path, behind the
+  // vehicle's front (it is beside it: its front only has passed the merge point) waits at its
+  // stop line (the merge start once past it), as SUMO's drivers stop
   // at their stop line for a link leader at a negative gap (MSVehicle::adaptToJunctionLeader).
   // roundabout_random seed 1 at Δt 0.25 s: an entry car rolling to its yield point was predicted to
   // brake at -9 m/s² behind the ring ego's projection the moment the ego's front passed the merge
