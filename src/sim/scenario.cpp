@@ -178,6 +178,12 @@ ScenarioSpec read_scenario(const fs::path& dir_or_ini) {
   const fs::path ini = fs::is_directory(dir_or_ini, ec) ? dir_or_ini / "scenario.ini" : dir_or_ini;
   ScenarioSpec spec;
   spec.ini_file = existing_file(ini, "scenario file");
+  if (spec.ini_file.extension() == ".sumocfg") {
+    // A SUMO configuration given where a scenario is expected: say how to run it.
+    throw core::Error(spec.ini_file.string() +
+                      " is a SUMO configuration, not a scenario.ini: run it with --sumocfg " +
+                      spec.ini_file.string() + " --ego VEHICLE_ID");
+  }
   spec.dir = spec.ini_file.parent_path();
   spec.name = spec.dir.filename().string();
   const std::string& file = spec.ini_file.string();

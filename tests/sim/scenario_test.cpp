@@ -123,6 +123,13 @@ TEST_F(ScenarioTest, ErrorsNameTheCulprit) {
   write("scenario.ini", "[planner]\nepisodes = 3\n");
   EXPECT_NE(error_of(dir_).find("no [scenario]"), std::string::npos);
 
+  // A .sumocfg where a scenario is expected: the way to run it, not an ini parse error.
+  EXPECT_NE(error_of(dir_ / "sumo/x.sumocfg")
+                .find("is a SUMO configuration, not a scenario.ini: run "
+                      "it with --sumocfg"),
+            std::string::npos)
+      << error_of(dir_ / "sumo/x.sumocfg");
+
   write("sumo/x.sumocfg", "<configuration><input><route-files value=\"a.rou.xml\"/></input>");
   write("scenario.ini", "[scenario]\nsumocfg = sumo/x.sumocfg\nego = ego\n");
   EXPECT_NE(error_of(dir_).find("malformed XML"), std::string::npos) << error_of(dir_);
