@@ -361,11 +361,9 @@ IntersectionModel::Lead IntersectionModel::find_lead(const Body* bodies, int cou
             if (projected > me.p_m) {
               ahead = true;
               const double rear_m = projected - o.half_length_m;
-              if (wait_beside && !r->own_priority && rear_m < front_m && front_m < r->own_from_m) {
+              if (wait_beside && rear_m < front_m && front_m < r->own_from_m) {
                 // beside it, not behind it: the lanes are apart before the merge start; it
-                // stops at its stop line, or at the merge start once past that line. Not a
-                // vehicle with priority here: it does not yield to the merging one (issue 8
-                // item 7) and follows the projection, braking hard if it must
+                // stops at its stop line, or at the merge start once past that line
                 consider((front_m <= r->own_stop_m ? r->own_stop_m : r->own_from_m) - front_m, 0.0,
                          who);
               } else {

@@ -15,8 +15,6 @@
 //   particles that stayed is enough).
 #include <gtest/gtest.h>
 
-#include <utility>
-
 #include "crossplan/model/belief.hpp"
 #include "crossplan/model/intersection_model.hpp"
 #include "crossplan/pomdp/abt_solver.hpp"
@@ -151,34 +149,34 @@ TEST(RingStandoff, EntryCarBesideAnEgoPassingTheMergeWaitsAtTheMergeStart) {
 
 // With SUMO lanes (the ring's junction from 95 m, the merge from 102.7 m): a ring car beside an
 // entering ego whose front is just on the junction (a link leader, others_follow_ego_on_junction;
-// its rear projected onto the ring behind the car's front) has priority there and does not wait
-// at its stop line for it (issue 8 item 7): it follows the projection at a negative gap, as
-// without others_wait_beside_merge_lead, so the ego's entry beside it costs courtesy. Predicted
-// to wait, it would make entering in front of a priority car look free.
-TEST(RingStandoff, RingCarBesideAnEgoOnTheJunctionDoesNotYieldToIt) {
-  ModelConfig old = quiet();
-  old.others_wait_beside_merge_lead = 0;
-  const auto paths = testing::ring_entry_paths_with_lanes();
-  const IntersectionModel model(paths, 1, quiet());
-  const IntersectionModel old_model(paths, 1, old);
+// its rear projected onto the ring at 89.6 m) waits at its stop line, as SUMO's drivers do; once
+// past the line (on the junction), at the merge start. Before, it followed the projection at a
+// negative gap, -9 m/s² at any distance from the merge.
+TEST(RingStandoff, RingCarBesideAnEgoOnTheJunctionWaitsAtItsStopLine) {
+  const IntersectionModel model(testing::ring_entry_paths_with_lanes(), 1, quiet());
   State s;
+  s.ego_p_m = testing::kEntryJunction_m + 0.3 - 2.5;
   s.ego_v_mps = 1.0;
   s.num_others = 1;
   s.others[0].path = 0;
   s.others[0].v_mps = 5.0;
-  // Its front 3 m before its stop line, the ego's front 0.3 m onto its junction; then its front
-  // on its junction at 96 m, 6.7 m before the merge, the ego 5 m onto its junction.
-  for (const auto& [ego_into_m, other_front_m] : {std::pair{0.3, 92.0}, std::pair{5.0, 96.0}}) {
-    s.ego_p_m = testing::kEntryJunction_m + ego_into_m - 2.5;
-    s.others[0].p_m = other_front_m - 2.5;
-    const auto lead = model.find_lead(s, 0);
-    ASSERT_EQ(lead.vehicle, IntersectionModel::kEgo) << ego_into_m;
-    EXPECT_LT(lead.gap_m, 0.0) << ego_into_m;
-    EXPECT_EQ(lead.v_mps, 1.0) << ego_into_m;
-    EXPECT_EQ(lead.gap_m, old_model.find_lead(s, 0).gap_m) << ego_into_m;
-    core::Rng rng(3);
-    EXPECT_GT(model.step(s, 3, rng).next_state.courtesy_excess2, 0.0) << ego_into_m;
-  }
+  s.others[0].p_m = 95.0 - 3.0 - 2.5;  // its front 3 m before its stop line
+  auto lead = model.find_lead(s, 0);
+  ASSERT_EQ(lead.vehicle, IntersectionModel::kEgo);
+  EXPECT_NEAR(lead.gap_m, 3.0, 1e-9);
+  EXPECT_EQ(lead.v_mps, 0.0);
+  // The ego 5 m onto its junction (its rear projected at 94.3 m), the ring car's front on its
+  // junction at 96 m, 6.7 m before the merge.
+  s.ego_p_m = testing::kEntryJunction_m + 5.0 - 2.5;
+  s.others[0].p_m = 96.0 - 2.5;
+  lead = model.find_lead(s, 0);
+  ASSERT_EQ(lead.vehicle, IntersectionModel::kEgo);
+  EXPECT_NEAR(lead.gap_m, kRingMerge_m - 96.0, 1e-9);
+  EXPECT_EQ(lead.v_mps, 0.0);
+  ModelConfig old = quiet();
+  old.others_wait_beside_merge_lead = 0;
+  EXPECT_LT(IntersectionModel(testing::ring_entry_paths_with_lanes(), 1, old).find_lead(s, 0).gap_m,
+            0.0);
 }
 
 TEST(RingStandoff, EntryCarWaitsForAStandingPriorityEgoCloseToTheMerge) {

@@ -12,8 +12,8 @@
 //   - vehicles inside a kShare or kMerge zone of μ_i with their path, projected onto μ_i (share:
 //     aligned at the zone start, merge: aligned at the zone end) and ahead of i; but when such a
 //     merge lead's projected rear is behind i's front while i is still before the merge start,
-//     it is beside i, not ahead on i's lane: i (if μ_i has no priority there; never for the
-//     ego's own leader) waits at its stop line (the entry of the SUMO
+//     it is beside i, not ahead on i's lane: i (never the ego: its leader keeps the projected
+//     gap) waits at its stop line (the entry of the SUMO
 //     junction the merge starts in; the merge start once past it or without lanes), a standing
 //     lead there, as SUMO's drivers stop at their stop line for a link leader at a negative gap
 //     (MSVehicle::adaptToJunctionLeader; ModelConfig::others_wait_beside_merge_lead). An entry

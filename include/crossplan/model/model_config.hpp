@@ -69,7 +69,7 @@ struct ModelConfig {
   // "follow" the projection of a ring ego still metres before the merge, into the merge ahead of
   // it). 0 = only inside the merge zone (the earlier rule).
   int others_follow_ego_on_junction = 1;
-  // A vehicle (not the ego; not one with priority over the lead's path there) before a kMerge
+  // A vehicle (not the ego: its own leader keeps the projected gap) before a kMerge
   // zone whose lead in the zone has its rear, projected onto the vehicle's path, behind the
   // vehicle's front (it is beside it: its front only has passed the merge point) waits at its
   // stop line (the merge start once past it), as SUMO's drivers stop
