@@ -30,6 +30,22 @@ road::PathSet crossing_with_lane_speeds() {
   return paths;
 }
 
+// crossing_with_lane_speeds with a link that must yield at 95 m on path 1, visible from 4.5 m.
+road::PathSet crossing_with_minor_link() {
+  road::PathSet paths = crossing_with_lane_speeds();
+  paths.paths[1].minor_links = {{95.0, 4.5}};
+  return paths;
+}
+
+// Noise-free, the lanes' limits from the front and the minor-link approach; cap_as_sumo as given.
+ModelConfig minor_link_config(int cap_as_sumo) {
+  ModelConfig config = testing::noise_free_config();
+  config.others_speed_cap = 1;
+  config.others_minor_link_approach = 1;
+  config.others_cap_as_sumo = cap_as_sumo;
+  return config;
+}
+
 State lone_car(double p_m, double v_mps) {
   State s;
   s.ego_p_m = 0.0;  // far from the crossing, standing
@@ -106,13 +122,10 @@ TEST(OthersSpeed, OnTheRampItBrakesAtItsDecel) {
 // Before a link that must yield, SUMO's drivers go no faster than lets them stop at it, until
 // their front is within its visibility distance (4.5 m); then they may speed up again.
 TEST(OthersSpeed, ApproachesAMinorLinkSoAsToStopAtIt) {
-  road::PathSet paths = crossing_with_lane_speeds();
-  paths.paths[1].minor_links = {{95.0, 4.5}};
+  const road::PathSet paths = crossing_with_minor_link();
   const double b = 4.5;
   const double front = 2.5;
-  ModelConfig config = testing::noise_free_config();
-  config.others_speed_cap = 1;  // limits from the front
-  config.others_minor_link_approach = 1;
+  const ModelConfig config = minor_link_config(0);
   const IntersectionModel model(paths, 0, config);
   for (double d = 8.0; d < 30.0; d += 0.5) {  // front more than 4.5 m before the link
     const double expected = std::min(kApproach_mps, std::sqrt(2 * b * (d - front)));
@@ -134,14 +147,10 @@ TEST(OthersSpeed, ApproachesAMinorLinkSoAsToStopAtIt) {
 // 14.3 m/s, factor ~1.03, lost its true path to the path class whose particles happened to carry
 // the lower factors).
 TEST(OthersSpeed, TheMinorLinkEnvelopeIsTheSameForEveryDriver) {
-  road::PathSet paths = crossing_with_lane_speeds();
-  paths.paths[1].minor_links = {{95.0, 4.5}};
+  const road::PathSet paths = crossing_with_minor_link();
   const double b = 4.5;
   const double front = 2.5;
-  ModelConfig config = testing::noise_free_config();
-  config.others_speed_cap = 1;
-  config.others_minor_link_approach = 1;
-  config.others_cap_as_sumo = 1;
+  const ModelConfig config = minor_link_config(1);
   const IntersectionModel model(paths, 0, config);
   const double fast = 1.1;
   EXPECT_DOUBLE_EQ(model.others_v_des(1, 20.0, fast), fast * kApproach_mps);
@@ -166,14 +175,10 @@ TEST(OthersSpeed, TheMinorLinkEnvelopeIsTheSameForEveryDriver) {
 // past it (town-116: car 115 measured at 6.3 m/s where every path but the slow U-turn predicted
 // about 8, and the U-turn took P = 0.68).
 TEST(OthersSpeed, KeepsBrakingForAMinorLinkUpToItsVisibilityPointWithinTheStep) {
-  road::PathSet paths = crossing_with_lane_speeds();
-  paths.paths[1].minor_links = {{95.0, 4.5}};
+  const road::PathSet paths = crossing_with_minor_link();
   const double b = 4.5;
   const double front = 2.5;
-  ModelConfig config = testing::noise_free_config();
-  config.others_speed_cap = 1;
-  config.others_minor_link_approach = 1;
-  config.others_cap_as_sumo = 1;
+  const ModelConfig config = minor_link_config(1);
   ASSERT_DOUBLE_EQ(config.dt_s, 0.5);
   const IntersectionModel model(paths, 0, config);
   const double visible_at = 95.0 - 4.5 - front;  // the centre's position there
@@ -190,8 +195,7 @@ TEST(OthersSpeed, KeepsBrakingForAMinorLinkUpToItsVisibilityPointWithinTheStep) 
     EXPECT_LT(a, -1.0) << "before = " << before;
   }
   // model.others_cap_as_sumo = 0: the cap read one step on, past the point: no braking.
-  config.others_cap_as_sumo = 0;
-  const IntersectionModel old(paths, 0, config);
+  const IntersectionModel old(paths, 0, minor_link_config(0));
   const double p = visible_at - 3.0;
   EXPECT_GT(old.other_mean_accel_mps2(lone_car(p, std::sqrt(2 * b * (95.0 - front - p))), 0), -0.5);
 }
