@@ -196,13 +196,26 @@ void Belief::update(double ego_p_m, double ego_v_mps, double applied_accel_mps2,
   const ModelConfig& config = model_.config();
   const std::size_t n = particles_.size();
   const std::vector<Candidate> candidates = select(measurements, ego_p_m, ego_v_mps);
-  // Predict: every joint particle one step on, the ego at its previous state and applied accel.
+  // Predict: every joint particle one step on, the ego at its previous state and applied accel;
+  // with filter_ego_unaware_p > 0 also each one's alternative with the others unaware of the ego
+  // (the same noise draws, so a vehicle the ego does not influence gets the same state).
+  const bool unaware = config.filter_ego_unaware_p > 0.0;
+  unaware_.assign(unaware ? n : 0, {});
   if (has_ego_) {
-    for (auto& s : particles_) {
+    for (std::size_t k = 0; k < n; ++k) {
+      auto& s = particles_[k];
       s.ego_p_m = ego_p_m_;
       s.ego_v_mps = ego_v_mps_;
       s.crashed = false;
+      core::Rng same_noise = rng;
+      if (unaware) {
+        unaware_[k] = model_.propagate_unaware_of_ego(s, applied_accel_mps2, same_noise).others;
+      }
       s = model_.propagate(s, applied_accel_mps2, rng);
+    }
+  } else if (unaware) {
+    for (std::size_t k = 0; k < n; ++k) {
+      unaware_[k] = particles_[k].others;
     }
   }
 
@@ -231,15 +244,21 @@ void Belief::update(double ego_p_m, double ego_v_mps, double applied_accel_mps2,
   }
   const int slots = static_cast<int>(new_ids.size());
   std::vector<std::vector<double>> new_weights(static_cast<std::size_t>(slots));
-  for (auto& s : particles_) {
+  const auto reorder = [&](std::array<OtherVehicle, kMaxOthers>& vehicles) {
     std::array<OtherVehicle, kMaxOthers> others{};
     for (int k = 0; k < slots; ++k) {
       if (old_slot[static_cast<std::size_t>(k)] >= 0) {
         others[static_cast<std::size_t>(k)] =
-            s.others[static_cast<std::size_t>(old_slot[static_cast<std::size_t>(k)])];
+            vehicles[static_cast<std::size_t>(old_slot[static_cast<std::size_t>(k)])];
       }
     }
-    s.others = others;
+    vehicles = others;
+  };
+  for (auto& others : unaware_) {
+    reorder(others);
+  }
+  for (auto& s : particles_) {
+    reorder(s.others);
     s.num_others = slots;
     s.ego_p_m = ego_p_m;
     s.ego_v_mps = ego_v_mps;
@@ -275,8 +294,8 @@ void Belief::update(double ego_p_m, double ego_v_mps, double applied_accel_mps2,
         s.others[static_cast<std::size_t>(k)].decel_mps2 = decel;
       }
       path_masses(k, masses_before_);
-      if (!weight_slot(k, z)) {
-        initialise_slot(k, z, c.association, rng);
+      if (!weight_slot(k, z, rng)) {
+        initialise_slot(k, z, rebuild_association(c.association, masses_before_), rng);
         ++stats_.rebuilt;
       } else {
         // With tie_path_odds = 1 the tied paths' odds come back before resampling, which
@@ -346,34 +365,94 @@ void Belief::initialise_slot(int slot, const VehicleMeasurement& z,
   w.assign(particles_.size(), 1.0 / static_cast<double>(particles_.size()));
 }
 
-bool Belief::weight_slot(int slot, const VehicleMeasurement& z) {
+IntersectionModel::Association Belief::rebuild_association(
+    const IntersectionModel::Association& association, const std::vector<double>& masses) const {
+  if (model_.config().rebuild_keeps_entry == 0) {
+    return association;
+  }
+  const auto& paths = model_.path_set().paths;
+  const auto from_a_known_entry = [&](std::size_t j) {
+    for (std::size_t i = 0; i < masses.size(); ++i) {
+      if (masses[i] > 0.0 && paths[i].from_edge == paths[j].from_edge) {
+        return true;
+      }
+    }
+    return false;
+  };
+  IntersectionModel::Association kept = association;
+  double sum = 0.0;
+  for (std::size_t j = 0; j < kept.intention.size(); ++j) {
+    if (kept.intention[j] > 0.0 && !from_a_known_entry(j)) {
+      kept.intention[j] = 0.0;
+    }
+    sum += kept.intention[j];
+  }
+  if (!(sum > 0.0)) {
+    return association;  // it fits no path from where it came: what it is now decides
+  }
+  for (double& x : kept.intention) {
+    x /= sum;
+  }
+  return kept;
+}
+
+double Belief::distance2(const OtherVehicle& v, const VehicleMeasurement& z,
+                         const core::Vec2& direction, double gate_cos) const {
+  if (!v.active || lane_mask_[static_cast<std::size_t>(v.path)] == 0) {
+    return std::numeric_limits<double>::infinity();
+  }
+  const PathPose pose = model_.body_pose(v.path, v.p_m, static_cast<double>(v.length_m));
+  if (!passes_heading_gate(direction, pose.hx, pose.hy, gate_cos)) {
+    return std::numeric_limits<double>::infinity();
+  }
+  const double d2 = model_.mahalanobis2(z, v);
+  return std::isfinite(d2) ? d2 : std::numeric_limits<double>::infinity();
+}
+
+bool Belief::weight_slot(int slot, const VehicleMeasurement& z, core::Rng& rng) {
   const ModelConfig& config = model_.config();
   const std::size_t n = particles_.size();
-  auto& w = weights_[static_cast<std::size_t>(slot)];
+  const auto index = static_cast<std::size_t>(slot);
+  auto& w = weights_[index];
   // Association gates (association.hpp): a particle on a path the measured lane rules out, or
   // pointing against the measured heading, is impossible.
   lane_gate(model_.path_set(), config, z, lane_mask_);
   const core::Vec2 direction = measured_direction(z);
   const double gate_cos = heading_gate_cos(config);
-  double best = std::numeric_limits<double>::infinity();
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  // With the alternative unaware of the ego (Reaction to the ego): its distance where it differs.
+  const bool unaware = !unaware_.empty();
+  unaware_d2_.assign(unaware ? n : 0, kInf);
+  double best = kInf;
   for (std::size_t k = 0; k < n; ++k) {
-    const OtherVehicle& v = particles_[k].others[static_cast<std::size_t>(slot)];
-    double d2 = std::numeric_limits<double>::infinity();
-    if (v.active && w[k] > 0.0 && lane_mask_[static_cast<std::size_t>(v.path)] != 0) {
-      const PathPose pose = model_.body_pose(v.path, v.p_m, static_cast<double>(v.length_m));
-      if (passes_heading_gate(direction, pose.hx, pose.hy, gate_cos)) {
-        d2 = model_.mahalanobis2(z, v);
+    const OtherVehicle& v = particles_[k].others[index];
+    scratch_[k] = w[k] > 0.0 ? distance2(v, z, direction, gate_cos) : kInf;
+    best = std::min(best, scratch_[k]);
+    if (unaware && w[k] > 0.0) {
+      const OtherVehicle& u = unaware_[k][index];
+      if (u.p_m != v.p_m || u.v_mps != v.v_mps || u.active != v.active) {
+        unaware_d2_[k] = distance2(u, z, direction, gate_cos);
+        best = std::min(best, unaware_d2_[k]);
       }
     }
-    scratch_[k] = std::isfinite(d2) ? d2 : std::numeric_limits<double>::infinity();
-    best = std::min(best, scratch_[k]);
   }
   if (!(best <= config.collapse_mahalanobis2)) {
     return false;
   }
+  const double p_unaware = config.filter_ego_unaware_p;
   double sum = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
-    w[k] = std::isfinite(scratch_[k]) ? w[k] * std::exp(-0.5 * (scratch_[k] - best)) : 0.0;
+    const double seen = std::isfinite(scratch_[k]) ? std::exp(-0.5 * (scratch_[k] - best)) : 0.0;
+    double likelihood = seen;
+    if (unaware && std::isfinite(unaware_d2_[k])) {
+      // The mixture, and the particle's next state drawn from it as it explains z.
+      const double alone = p_unaware * std::exp(-0.5 * (unaware_d2_[k] - best));
+      likelihood = (1.0 - p_unaware) * seen + alone;
+      if (likelihood > 0.0 && rng.uniform() * likelihood < alone) {
+        particles_[k].others[index] = unaware_[k][index];
+      }
+    }
+    w[k] = likelihood > 0.0 ? w[k] * likelihood : 0.0;
     sum += w[k];
   }
   if (!(sum > 0.0) || !std::isfinite(sum)) {

@@ -577,9 +577,22 @@ void IntersectionModel::integrate(double& p_m, double& v_mps, double accel_mps2)
 }
 
 State IntersectionModel::propagate(const State& s, double ego_accel_mps2, core::Rng& rng) const {
+  return propagate(s, ego_accel_mps2, rng, true);
+}
+
+State IntersectionModel::propagate_unaware_of_ego(const State& s, double ego_accel_mps2,
+                                                  core::Rng& rng) const {
+  return propagate(s, ego_accel_mps2, rng, false);
+}
+
+State IntersectionModel::propagate(const State& s, double ego_accel_mps2, core::Rng& rng,
+                                   bool ego_seen) const {
   const FastNormal& gauss = FastNormal::instance();
   Body bodies[kMaxOthers + 1];
   const int count = fill_bodies(s, ego_path_, config_.ego_length_m, bodies);
+  if (!ego_seen) {
+    bodies[count - 1].path = -1;  // skipped by find_lead like an inactive vehicle
+  }
   double accel[kMaxOthers];
   double courtesy = 0.0;
   const int n = s.num_others;

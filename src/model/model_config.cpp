@@ -76,6 +76,7 @@ constexpr DoubleKey kDoubleKeys[] = {
     {"tracking_hysteresis_s", &ModelConfig::tracking_hysteresis_s, 0.0, 60.0},
     {"ess_threshold", &ModelConfig::ess_threshold, 0.0, 1.0},
     {"collapse_mahalanobis2", &ModelConfig::collapse_mahalanobis2, 0.01, 1e6},
+    {"filter_ego_unaware_p", &ModelConfig::filter_ego_unaware_p, 0.0, 1.0},
     {"init_position_std_m", &ModelConfig::init_position_std_m, 0.0, 10.0},
     {"init_speed_std_mps", &ModelConfig::init_speed_std_mps, 0.0, 10.0},
 };
@@ -102,6 +103,7 @@ constexpr IntKey kIntKeys[] = {
     {"commit_to_merges", &ModelConfig::commit_to_merges, 0, 1},
     {"mix_shared_intentions", &ModelConfig::mix_shared_intentions, 0, 1},
     {"tie_path_odds", &ModelConfig::tie_path_odds, 0, 1},
+    {"rebuild_keeps_entry", &ModelConfig::rebuild_keeps_entry, 0, 1},
     {"others_tau_from_sumo", &ModelConfig::others_tau_from_sumo, 0, 1},
     {"others_decel_from_sumo", &ModelConfig::others_decel_from_sumo, 0, 1},
 };

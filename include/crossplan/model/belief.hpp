@@ -13,8 +13,18 @@
 //     and lane gates; a measurement no path passes is not tracked. A particle whose path fails the
 //     heading gate at its position, or the lane gate, gets weight 0, so no particle points against
 //     its vehicle's measured heading by more than the gate (60° by default).
-//   - When every particle of a vehicle is implausible (best squared Mahalanobis distance above
-//     collapse_mahalanobis2, or every one gated out) its slot is rebuilt from the measurement.
+//   - Collapse: when every particle of a vehicle is implausible (best squared Mahalanobis
+//     distance above collapse_mahalanobis2, or every one gated out) its slot is rebuilt from the
+//     measurement; with rebuild_keeps_entry = 1 on the paths from the entry edges it was on
+//     before (where the measurement fits one of them): a rebuilt vehicle keeps where it came from.
+//   - Reaction to the ego: how another driver reacts to the ego (follows it, yields to it) is the
+//     model's guess, and a driver who does not react as predicted is no evidence of its path.
+//     With filter_ego_unaware_p = π > 0 each particle's prediction is the mixture (1 - π) ×
+//     the model's + π × the same step with the ego left out (propagate_unaware_of_ego): the
+//     weight is multiplied by the mixture's likelihood and the particle's next state drawn from
+//     the component as it explains z. Otherwise a ring car that kept its speed while the ego crept
+//     into its merge fitted only its exit before the merge (the model had it brake behind the ego
+//     on every other path), P = 1 on that exit, and the ego merged ahead of it.
 //   - A tracked vehicle that is not measured (or no longer selected) has left and is dropped.
 //   - Intention on shared lanes: every particle keeps its μ (the paper's rule), so on lanes its
 //     path shares with others (a kShare zone) the measurements weight the paths by how well
@@ -34,6 +44,7 @@
 //     is free, so that it leaves when a newcomer needs its slot (one tree reset, not two).
 // The filter never holds NaN weights and never has an empty particle set.
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -87,7 +98,16 @@ class Belief {
                        const IntersectionModel::Association& association, core::Rng& rng);
   // Bayes update of one slot's weights (no resampling); false when they collapsed (the caller
   // rebuilds).
-  bool weight_slot(int slot, const VehicleMeasurement& z);
+  bool weight_slot(int slot, const VehicleMeasurement& z, core::Rng& rng);
+  // Squared Mahalanobis distance of one particle's vehicle to z; +inf when it fails the lane
+  // gate (lane_mask_, set by weight_slot) or the heading gate, or is inactive.
+  double distance2(const OtherVehicle& v, const VehicleMeasurement& z, const core::Vec2& direction,
+                   double gate_cos) const;
+  // The association a collapsed vehicle is rebuilt from: with rebuild_keeps_entry = 1 only its
+  // paths from the entry edges of the paths it had mass on before (masses, per path), unless
+  // none of those fits z.
+  IntersectionModel::Association rebuild_association(
+      const IntersectionModel::Association& association, const std::vector<double>& masses) const;
   // Systematic indices over one slot's weights with the particles ordered by path.
   void stratified_indices(int slot, const std::vector<double>& w, double offset,
                           std::vector<std::size_t>& indices) const;
@@ -132,6 +152,10 @@ class Belief {
   std::vector<double> masses_before_;  // scratch of update: path masses before weighting
   std::vector<std::size_t> tie_root_;  // scratch of keep_tied_path_odds
   std::vector<OtherVehicle> scratch_vehicles_;
+  // Per particle: the others' next states unaware of the ego (filter_ego_unaware_p > 0), in slot
+  // order, and one slot's distances of them to its measurement (+inf where the same).
+  std::vector<std::array<OtherVehicle, kMaxOthers>> unaware_;
+  std::vector<double> unaware_d2_;
   IntersectionModel::Observation observation_;
   bool has_ego_ = false;
   double ego_p_m_ = 0.0;

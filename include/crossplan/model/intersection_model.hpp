@@ -152,6 +152,10 @@ class IntersectionModel {
   double action_accel_mps2(pomdp::Action a) const;
   // Dynamics only (no reward, no crash flag), with the ego at accel_mps2.
   State propagate(const State& s, double ego_accel_mps2, core::Rng& rng) const;
+  // The same with the others unaware of the ego: it is nobody's leader and nobody yields to it
+  // (the belief's alternative prediction, Belief § Reaction to the ego). With a copy of the same
+  // rng, a vehicle the ego does not influence gets exactly propagate()'s next state.
+  State propagate_unaware_of_ego(const State& s, double ego_accel_mps2, core::Rng& rng) const;
 
   struct Lead {
     double gap_m = kNoLead;  // bumper-to-bumper; kNoLead when there is none
@@ -369,6 +373,8 @@ class IntersectionModel {
     double speed_factor;  // OtherVehicle::speed_factor (1 for the ego)
   };
 
+  // propagate() and propagate_unaware_of_ego(): ego_seen false = the ego takes no part.
+  State propagate(const State& s, double ego_accel_mps2, core::Rng& rng, bool ego_seen) const;
   // following_only: only vehicles ahead on the own, shared or merged lanes (no yielding leads).
   Lead find_lead(const Body* bodies, int count, int self, bool following_only = false) const;
   // Gap acceptance of `me` towards `o`, approaching the zone of r (own = me's path) with priority

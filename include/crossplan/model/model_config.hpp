@@ -299,6 +299,20 @@ struct ModelConfig {
   // A vehicle's weights have collapsed when the best particle's squared Mahalanobis distance to
   // its measurement exceeds this; its particles are then rebuilt from the measurement.
   double collapse_mahalanobis2 = 200.0;
+  // A vehicle rebuilt after a collapse (Belief § Collapse) that was tracked before: 1 = its new
+  // particles are on paths from the entry edges its particles were on (where the measurement
+  // fits any), what is known of where it came from; 0 = on every path the measurement fits, as
+  // a vehicle seen for the first time (Bologna XXI_Aprile_12_169 replay seed 10: a ring car from
+  // 56b was re-created on paths from 127 and 59 as well, its odds of passing the ego's merge
+  // spread over ten paths).
+  int rebuild_keeps_entry = 0;
+  // The belief's prior probability, per step, that a vehicle moves unaware of the ego (Belief
+  // § Reaction to the ego): each particle's prediction is a mixture of the model's (reacting to
+  // the ego: following it, yielding to it) and one with the ego left out, weighted by how well
+  // each fits the measurement. 0 = the model's reaction is certain (the old filter): a ring car
+  // that did not brake for an ego creeping into its merge fitted only the exit before the merge,
+  // P = 1 on it, and the ego merged ahead of it (Bologna XXI_Aprile_12_169 replay seed 10).
+  double filter_ego_unaware_p = 0.0;
   // Spread of particles generated from a measurement (std dev; 0 = from R).
   double init_position_std_m = 0.0;
   double init_speed_std_mps = 0.0;
