@@ -306,7 +306,7 @@ void Belief::update(double ego_p_m, double ego_v_mps, double applied_accel_mps2,
         if (keep_ties && ties_first) {
           keep_tied_path_odds(k, masses_before_);
         }
-        if (resample_slot(k, rng.uniform())) {
+        if (resample_slot(k, rng.uniform(), rng)) {
           ++stats_.resampled;
         }
         if (keep_ties && !ties_first) {
@@ -623,7 +623,18 @@ void Belief::mix_shared_intentions(int slot, core::Rng& rng) {
   }
 }
 
-bool Belief::resample_slot(int slot, double offset) {
+void Belief::jitter_speed_factor(OtherVehicle& v, core::Rng& rng) const {
+  const ModelConfig& config = model_.config();
+  const double sd = config.others_speed_factor_jitter_sd;
+  if (!(sd > 0.0) || !(config.others_speed_factor_sd > 0.0)) {
+    return;
+  }
+  const double bound = 2.0 * config.others_speed_factor_sd;  // the prior's clamp
+  const double f = static_cast<double>(v.speed_factor) + sd * rng.normal();
+  v.speed_factor = static_cast<float>(std::clamp(f, 1.0 - bound, 1.0 + bound));
+}
+
+bool Belief::resample_slot(int slot, double offset, core::Rng& rng) {
   constexpr double kDissolve = 1e-3;  // a path less likely than this gives up its particles
   const ModelConfig& config = model_.config();
   const std::size_t n = particles_.size();
@@ -692,6 +703,7 @@ bool Belief::resample_slot(int slot, double offset) {
     }
     const double per = c.weight / live / static_cast<double>(c.target);
     std::size_t i = c.begin;
+    std::size_t previous = c.end;  // no copy yet
     double cdf = w[order_[i]] / c.weight;
     for (std::size_t k = 0; k < c.target; ++k) {
       const double u = (offset + static_cast<double>(k)) / static_cast<double>(c.target);
@@ -700,6 +712,10 @@ bool Belief::resample_slot(int slot, double offset) {
         cdf += w[order_[i]] / c.weight;
       }
       scratch_vehicles_[out] = particles_[order_[i]].others[index];
+      if (k > 0 && i == previous) {
+        jitter_speed_factor(scratch_vehicles_[out], rng);
+      }
+      previous = i;
       scratch_[out] = per;
       ++out;
     }

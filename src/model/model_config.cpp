@@ -55,6 +55,7 @@ constexpr DoubleKey kDoubleKeys[] = {
     {"others_yield_gap_s", &ModelConfig::others_yield_gap_s, 0.0, 60.0},
     {"others_desired_speed_mps", &ModelConfig::others_desired_speed_mps, 0.0, kMaxSpeedMps},
     {"others_speed_factor_sd", &ModelConfig::others_speed_factor_sd, 0.0, 0.4},
+    {"others_speed_factor_jitter_sd", &ModelConfig::others_speed_factor_jitter_sd, 0.0, 0.4},
     {"r_acc", &ModelConfig::r_acc, 0.0, kMaxWeight},
     {"r_vel", &ModelConfig::r_vel, 0.0, kMaxWeight},
     {"r_crash", &ModelConfig::r_crash, 0.0, 1e9},

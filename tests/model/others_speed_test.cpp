@@ -261,5 +261,41 @@ TEST(OthersSpeed, BeliefLearnsADriverCruisingBelowTheLimit) {
   EXPECT_GT(predicted_accel(0.0), 0.6);
 }
 
+// A driver the model misjudged for a while is followed again. Here it holds 10.8 m/s on a 10 m/s
+// road for 5 s (the filter keeps the particles whose speed factor is near 1.08: every slower one
+// predicts braking), then slows to 9 m/s and holds that. With others_speed_factor_jitter_sd the
+// further copies of resampled particles get their factor moved, so the filter finds the driver's
+// new factor and predicts it holding its speed; without it the factors are those the particles
+// drew at first sight, thinned to the ones near 1.08, and the IDM predicts it to accelerate back
+// to 10.8 m/s (generated tee net 1 seed 102: a factor of 1.19 on the approach, fixed from then
+// on, had a left-turner accelerating through its turn and leaving the ego's lane a metre early).
+TEST(OthersSpeed, BeliefFollowsADriverWhoseSpeedItMisjudged) {
+  const road::PathSet paths = testing::crossing_paths();  // 10 m/s, no lane speeds
+  const auto predicted_accel = [&](double jitter_sd) {
+    ModelConfig config;  // Table 1, σ_ω = 1, speed factors N(1, 0.1²)
+    config.others_speed_factor_jitter_sd = jitter_sd;
+    const IntersectionModel model(paths, 1, config);  // the ego stands at the start of S>N
+    Belief belief(model, 300);
+    core::Rng rng(5);
+    const geometry::Path& line = paths.paths[0].centreline;
+    double p = 5.0;
+    double v = 10.8;
+    for (int k = 0; k < 34; ++k) {  // 0.5 s apart
+      belief.update(0.0, 0.0, 0.0, {testing::measured_on_line(line, "driver", p, v)}, rng);
+      const double next_v = k < 10 ? 10.8 : std::max(9.0, v - 1.0 * config.dt_s);
+      p += 0.5 * (v + next_v) * config.dt_s;
+      v = next_v;
+    }
+    double sum = 0.0;
+    const std::vector<State> particles = belief.particles();
+    for (const State& s : particles) {
+      sum += model.other_mean_accel_mps2(s, 0);
+    }
+    return sum / static_cast<double>(particles.size());
+  };
+  EXPECT_LT(std::abs(predicted_accel(0.05)), 0.4);  // 0.05-0.31 over rng seeds 1-12
+  EXPECT_GT(predicted_accel(0.0), 0.8);             // 1.02-1.35
+}
+
 }  // namespace
 }  // namespace crossplan::model

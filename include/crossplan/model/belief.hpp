@@ -36,6 +36,8 @@
 //     1 restores the old rule: μ re-drawn ∝ q among those paths after every update, P at the prior
 //     until the paths part.
 //   - Resampling is within each μ (resample_slot): it keeps every path's particles and weight.
+//     With ModelConfig::others_speed_factor_jitter_sd > 0 each further copy of a particle gets
+//     its speed factor moved a little, so a vehicle's factors never all descend from one.
 //   - Which vehicles (at most kMaxOthers): the vehicle directly ahead of the ego on its lanes
 //     always; then by IntersectionModel::relevance (time until it reaches a conflict zone with the
 //     ego's path, for its plausible paths), a tracked vehicle counting tracking_hysteresis_s
@@ -132,8 +134,12 @@ class Belief {
   // effective sample size fell below ess_threshold times its particle count, systematic within
   // every class, each keeping its total weight spread evenly over its particles (so resampling
   // never moves P(μ)); a class below 1e-3 gives its particles to the others ∝ their weight.
-  // Returns whether it resampled.
-  bool resample_slot(int slot, double offset);
+  // Every further copy of a particle gets its speed factor jittered
+  // (ModelConfig::others_speed_factor_jitter_sd). Returns whether it resampled.
+  bool resample_slot(int slot, double offset, core::Rng& rng);
+  // A further copy's speed factor moved by N(0, others_speed_factor_jitter_sd²), clamped to the
+  // prior's range; unchanged when either sd is 0.
+  void jitter_speed_factor(OtherVehicle& v, core::Rng& rng) const;
   struct Candidate;
   // The measurements to track this step, in the order above (see "Which vehicles").
   std::vector<Candidate> select(const std::vector<VehicleMeasurement>& measurements, double ego_p_m,

@@ -171,6 +171,16 @@ struct ModelConfig {
   // 10 m/s road is predicted to accelerate at 0.9 m/s² at every step, 0.45 m/s per step against
   // a velocity noise of 0.1 m/s).
   double others_speed_factor_sd = 0.1;
+  // Keeps the speed factors of a vehicle's particles apart (Belief::resample_slot): each further
+  // copy of a particle that resampling duplicates gets its factor moved by N(0, sd²) (clamped to
+  // the prior's ±2 others_speed_factor_sd), as a regularised particle filter does for a constant
+  // parameter. 0 = plain copies: resampling, repeated every step or two, makes every particle of a
+  // vehicle descend from one within a few seconds, so its factor is fixed from then on whatever
+  // the vehicle does (generated tee net 1 seed 102: 1.19 for a driver holding 0.97 of its turn's
+  // limit, predicted to accelerate through the turn and clear the ego's lane early), and paths the
+  // vehicle cannot be told apart on are weighted by which ancestor their particles kept
+  // (roundabout4 net 5 seed 103: P = 1 on the wrong exit on the approach).
+  double others_speed_factor_jitter_sd = 0.0;
   // 1 = with others_v_des_per_lane, that profile (times the speed factor) holds from where the
   // vehicle's front reaches a limit and is a cap: a vehicle above it brakes to it (down to
   // -others_emergency_decel_mps2), as SUMO's drivers brake for a slower lane or a minor link
