@@ -306,6 +306,7 @@ void Belief::update(double ego_p_m, double ego_v_mps, double applied_accel_mps2,
         if (keep_ties && ties_first) {
           keep_tied_path_odds(k, masses_before_);
         }
+        keep_path_floor(k, z, c.association, rng);
         if (resample_slot(k, rng.uniform(), rng)) {
           ++stats_.resampled;
         }
@@ -332,34 +333,32 @@ void Belief::update(double ego_p_m, double ego_v_mps, double applied_accel_mps2,
   ego_v_mps_ = ego_v_mps;
 }
 
-void Belief::initialise_slot(int slot, const VehicleMeasurement& z,
-                             const IntersectionModel::Association& association, core::Rng& rng) {
+void Belief::draw_from_measurement(OtherVehicle& v, int path, double projected_m,
+                                   const VehicleMeasurement& z, core::Rng& rng) const {
   const ModelConfig& config = model_.config();
-  const std::vector<double>& intention = association.intention;
-  const std::vector<double>& projected = association.p_m;  // onto every path
   const double sd_p = config.init_position_std_m > 0.0 ? config.init_position_std_m
                                                        : std::sqrt(config.r_position_m2);
   const double sd_v = config.init_speed_std_mps > 0.0 ? config.init_speed_std_mps
                                                       : std::sqrt(config.r_velocity_m2ps2);
-  const double speed = z.velocity_mps.norm();
-  const float length = static_cast<float>(z.length_m > 0.0 ? z.length_m : config.default_length_m);
-  const float width = static_cast<float>(z.width_m > 0.0 ? z.width_m : config.default_width_m);
-  const float tau = headway_of(z, config);
   const double sd_f = config.others_speed_factor_sd;
+  v.path = static_cast<std::int32_t>(path);
+  v.p_m = std::clamp(projected_m + sd_p * rng.normal(), 0.0, model_.table(path).length_m());
+  v.v_mps = std::max(0.0, z.velocity_mps.norm() + sd_v * rng.normal());
+  v.length_m = static_cast<float>(z.length_m > 0.0 ? z.length_m : config.default_length_m);
+  v.width_m = static_cast<float>(z.width_m > 0.0 ? z.width_m : config.default_width_m);
+  v.tau_s = headway_of(z, config);
+  v.decel_mps2 = decel_of(z, config);
+  v.speed_factor =
+      sd_f > 0.0 ? static_cast<float>(1.0 + sd_f * std::clamp(rng.normal(), -2.0, 2.0)) : 1.0f;
+  v.active = true;
+}
+
+void Belief::initialise_slot(int slot, const VehicleMeasurement& z,
+                             const IntersectionModel::Association& association, core::Rng& rng) {
   for (auto& s : particles_) {
-    const std::size_t mu = draw(intention, rng.uniform());
-    OtherVehicle& v = s.others[static_cast<std::size_t>(slot)];
-    v.path = static_cast<std::int32_t>(mu);
-    v.p_m = std::clamp(projected[mu] + sd_p * rng.normal(), 0.0,
-                       model_.table(static_cast<int>(mu)).length_m());
-    v.v_mps = std::max(0.0, speed + sd_v * rng.normal());
-    v.length_m = length;
-    v.width_m = width;
-    v.tau_s = tau;
-    v.decel_mps2 = decel_of(z, config);
-    v.speed_factor =
-        sd_f > 0.0 ? static_cast<float>(1.0 + sd_f * std::clamp(rng.normal(), -2.0, 2.0)) : 1.0f;
-    v.active = true;
+    const std::size_t mu = draw(association.intention, rng.uniform());
+    draw_from_measurement(s.others[static_cast<std::size_t>(slot)], static_cast<int>(mu),
+                          association.p_m[mu], z, rng);
   }
   auto& w = weights_[static_cast<std::size_t>(slot)];
   w.assign(particles_.size(), 1.0 / static_cast<double>(particles_.size()));
@@ -583,6 +582,58 @@ void Belief::keep_tied_path_odds(int slot, const std::vector<double>& before) {
     for (double& x : w) {
       x /= sum;
     }
+  }
+}
+
+void Belief::keep_path_floor(int slot, const VehicleMeasurement& z,
+                             const IntersectionModel::Association& association, core::Rng& rng) {
+  const double floor = model_.config().path_floor;
+  if (!(floor > 0.0)) {
+    return;
+  }
+  const std::size_t n = particles_.size();
+  const auto per_path = static_cast<std::size_t>(std::max(1.0, std::round(floor * n)));
+  std::vector<double>& masses = floor_masses_;
+  path_masses(slot, masses);
+  std::vector<int>& low = floor_paths_;  // paths z fits now whose mass is below the floor
+  low.clear();
+  for (std::size_t j = 0; j < masses.size(); ++j) {
+    if (association.intention[j] > 0.0 && masses[j] < floor) {
+      low.push_back(static_cast<int>(j));
+    }
+  }
+  const double raised = floor * static_cast<double>(low.size());
+  if (low.empty() || !(raised < 0.5) || 2 * per_path * low.size() > n) {
+    return;  // nothing below the floor, or too many paths for it
+  }
+  // The lightest particles make way for per_path particles from z on each such path.
+  const auto index = static_cast<std::size_t>(slot);
+  auto& w = weights_[index];
+  std::vector<std::size_t>& order = order_;
+  order.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    order[k] = k;
+  }
+  const std::size_t replaced = per_path * low.size();
+  std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(replaced),
+                    order.end(), [&](std::size_t a, std::size_t b) { return w[a] < w[b]; });
+  double kept = 1.0;
+  for (std::size_t r = 0; r < replaced; ++r) {
+    kept -= w[order[r]];
+  }
+  if (!(kept > 0.0)) {
+    return;
+  }
+  const double scale = (1.0 - raised) / kept;
+  for (double& x : w) {
+    x *= scale;
+  }
+  for (std::size_t r = 0; r < replaced; ++r) {
+    const int path = low[r / per_path];
+    const std::size_t k = order[r];
+    draw_from_measurement(particles_[k].others[index], path,
+                          association.p_m[static_cast<std::size_t>(path)], z, rng);
+    w[k] = floor / static_cast<double>(per_path);
   }
 }
 

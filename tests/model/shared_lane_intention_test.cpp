@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <utility>
 
 #include "crossplan/model/belief.hpp"
 #include "crossplan/model/intersection_model.hpp"
@@ -172,6 +173,54 @@ TEST(SharedLaneIntention, DesiredSpeedsApartByLessThanAMeasurementCanResolveStay
     collapsed += lowest_p_turn_braking_for_the_ring(0, seed) < 0.05;
   }
   EXPECT_GT(collapsed, 0);  // the old rule (tie_path_odds = 0) lets noise decide in some seeds
+}
+
+// A car that brakes before the split exactly as the model's turning car, then goes straight on:
+// its braking made the turn near-certain (the model's evidence, right as far as it goes), but
+// with model.path_floor the straight path keeps enough particles and weight to take the car
+// back once it is on its lane, without rebuilding it. Returns {P(straight) at the last update,
+// rebuilds after the split}.
+std::pair<double, int> straight_after_braking_for_the_turn(double path_floor) {
+  const road::PathSet paths = fork_with_lane_speeds();
+  ModelConfig config;
+  config.track_by_relevance = 0;
+  config.others_a_min_mps2 = -3.0;
+  config.path_floor = path_floor;
+  const IntersectionModel model(paths, 2, config);
+  const double dt = model.config().dt_s;
+  Belief belief(model, 300);
+  core::Rng rng(3);
+  core::Rng noise(4);
+  State truth;
+  truth.num_others = 1;
+  truth.others[0].path = 1;  // brakes as the turning car...
+  truth.others[0].p_m = 40.0;
+  truth.others[0].v_mps = kApproach_mps;
+  int rebuilt = 0;
+  double p_straight = 0.0;
+  for (int after = 0; after < 4;) {
+    OtherVehicle& car = truth.others[0];
+    belief.update(10.0, 0.0, 0.0, {measure_on(paths, 0, car.p_m, car.v_mps, noise)}, rng);
+    p_straight = belief.intention_probabilities("car")[0];
+    if (car.p_m >= kSplit_m) {
+      car.path = 0;  // ... and drives on as the model's straight car
+    }
+    const double a = model.other_mean_accel_mps2(truth, 0);
+    car.p_m += car.v_mps * dt + 0.5 * a * dt * dt;  // (measured on the straight path throughout)
+    car.v_mps = std::max(0.0, car.v_mps + a * dt);
+    if (car.p_m > kSplit_m + 3.0) {
+      rebuilt += belief.last_update().rebuilt;
+      ++after;
+    }
+  }
+  return {p_straight, rebuilt};
+}
+
+TEST(SharedLaneIntention, APathFloorTakesBackACarThatBrakedLikeATurn) {
+  EXPECT_GT(straight_after_braking_for_the_turn(0.0).second, 0);  // dissolved: rebuilt
+  const auto [p_straight, rebuilt] = straight_after_braking_for_the_turn(0.01);
+  EXPECT_EQ(rebuilt, 0);
+  EXPECT_GT(p_straight, 0.99);
 }
 
 }  // namespace

@@ -17,6 +17,11 @@
 //     distance above collapse_mahalanobis2, or every one gated out) its slot is rebuilt from the
 //     measurement; with rebuild_keeps_entry = 1 on the paths from the entry edges it was on
 //     before (where the measurement fits one of them): a rebuilt vehicle keeps where it came from.
+//   - Path floor: with path_floor > 0, a path the measurement fits now (it passes the
+//     association's gates) keeps at least that probability, with particles drawn from the
+//     measurement on it when it had less: one mispredicted step cannot make another path certain
+//     (resampling dissolves a path below 1e-3), and the path's particles are where the car is,
+//     not where its dynamics took them.
 //   - Reaction to the ego: how another driver reacts to the ego (follows it, yields to it) is the
 //     model's guess, and a driver who does not react as predicted is no evidence of its path.
 //     With filter_ego_unaware_p = π > 0 each particle's prediction is the mixture (1 - π) ×
@@ -124,6 +129,16 @@ class Belief {
   // the measurement is equally likely under each (only Monte Carlo noise told them apart, and
   // over many updates it would drift P(μ) to one branch). Their group's total is kept.
   void keep_tied_path_odds(int slot, const std::vector<double>& before);
+  // Before resampling (ModelConfig::path_floor; nothing when 0): every path that z fits now
+  // (association) and whose mass is below path_floor gets round(path_floor n_par) particles
+  // drawn from z on it, together weighing path_floor, in place of the lightest particles; the
+  // others' weights shrink in proportion.
+  void keep_path_floor(int slot, const VehicleMeasurement& z,
+                       const IntersectionModel::Association& association, core::Rng& rng);
+  // One particle's vehicle drawn from z on `path` at its projection projected_m (the spread of
+  // ModelConfig::init_*_std, the driver's speed factor drawn).
+  void draw_from_measurement(OtherVehicle& v, int path, double projected_m,
+                             const VehicleMeasurement& z, core::Rng& rng) const;
   // The largest difference of desired speeds (m/s) around v_des_mps that no one measurement can
   // resolve (tie_speed_mps in belief.cpp): the paths' splines through the same lanes put a slow
   // lane's start a few cm apart, so their v_des ramps before it differ by ~0.005 m/s, and an
@@ -162,6 +177,8 @@ class Belief {
   // order, and one slot's distances of them to its measurement (+inf where the same).
   std::vector<std::array<OtherVehicle, kMaxOthers>> unaware_;
   std::vector<double> unaware_d2_;
+  std::vector<double> floor_masses_;  // scratch of keep_path_floor
+  std::vector<int> floor_paths_;      // scratch of keep_path_floor
   IntersectionModel::Observation observation_;
   bool has_ego_ = false;
   double ego_p_m_ = 0.0;

@@ -323,6 +323,11 @@ struct ModelConfig {
   // that did not brake for an ego creeping into its merge fitted only the exit before the merge,
   // P = 1 on it, and the ego merged ahead of it (Bologna XXI_Aprile_12_169 replay seed 10).
   double filter_ego_unaware_p = 0.0;
+  // The least probability a path of a tracked vehicle keeps while the measurement fits it (its
+  // association gates; Belief § Path floor), with particles from the measurement when it had
+  // less: one mispredicted step cannot make another path certain. 0 = none (resampling dissolves
+  // a path below 1e-3; the old filter).
+  double path_floor = 0.0;
   // Spread of particles generated from a measurement (std dev; 0 = from R).
   double init_position_std_m = 0.0;
   double init_speed_std_mps = 0.0;
