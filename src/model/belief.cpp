@@ -351,6 +351,8 @@ void Belief::draw_from_measurement(OtherVehicle& v, int path, double projected_m
   v.speed_factor =
       sd_f > 0.0 ? static_cast<float>(1.0 + sd_f * std::clamp(rng.normal(), -2.0, 2.0)) : 1.0f;
   v.active = true;
+  const double p_unaware = config.others_unaware_of_ego_p;
+  v.unaware_of_ego = p_unaware > 0.0 && rng.uniform() < p_unaware;
 }
 
 void Belief::initialise_slot(int slot, const VehicleMeasurement& z,

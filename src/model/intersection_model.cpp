@@ -306,7 +306,7 @@ const IntersectionModel::Relation* IntersectionModel::relations_end(int own, int
 }
 
 IntersectionModel::Lead IntersectionModel::find_lead(const Body* bodies, int count, int self,
-                                                     bool following_only) const {
+                                                     bool following_only, bool sees_ego) const {
   const Body& me = bodies[self];
   const double front_m = me.p_m + me.half_length_m;
   Lead best;
@@ -353,6 +353,9 @@ IntersectionModel::Lead IntersectionModel::find_lead(const Body* bodies, int cou
           break;
         }
         case road::ConflictKind::kMerge: {
+          if (who == kEgo && !sees_ego) {
+            break;
+          }
           bool ahead = false;
           const double on_from_m =
               who == kEgo && r->own_priority ? r->ego_lead_from_m : r->other_from_m;
@@ -383,8 +386,9 @@ IntersectionModel::Lead IntersectionModel::find_lead(const Body* bodies, int cou
           break;
         }
         case road::ConflictKind::kCross: {
-          if (following_only || (who == kEgo && r->own_priority && ignore_ego_in_crossings)) {
-            break;  // right of way: it does not yield to the ego
+          if (following_only || (who == kEgo && r->own_priority && ignore_ego_in_crossings) ||
+              (who == kEgo && !sees_ego)) {
+            break;  // right of way: it does not yield to the ego (or ignores it)
           }
           if (front_m < r->own_from_m &&
               o.p_m + o.half_length_m >= r->other_from_m - r->other_margin_m &&
@@ -440,7 +444,8 @@ IntersectionModel::Lead IntersectionModel::find_lead(const State& s, int other) 
   CROSSPLAN_ASSERT(other >= 0 && other < s.num_others, "find_lead: no such vehicle");
   Body bodies[kMaxOthers + 1];
   const int count = fill_bodies(s, ego_path_, config_.ego_length_m, bodies);
-  return find_lead(bodies, count, other);
+  return find_lead(bodies, count, other, false,
+                   !s.others[static_cast<std::size_t>(other)].unaware_of_ego);
 }
 
 IntersectionModel::Lead IntersectionModel::ego_leader(const State& s) const {
@@ -601,7 +606,8 @@ State IntersectionModel::propagate(const State& s, double ego_accel_mps2, core::
       accel[i] = 0.0;
       continue;
     }
-    const Lead lead = find_lead(bodies, count, i);
+    const Lead lead =
+        find_lead(bodies, count, i, false, !s.others[static_cast<std::size_t>(i)].unaware_of_ego);
     const double a = following_accel(
         bodies[i].v_mps, others_v_des(bodies[i].path, bodies[i].p_m, bodies[i].speed_factor), lead,
         s.others[static_cast<std::size_t>(i)]);

@@ -78,6 +78,7 @@ constexpr DoubleKey kDoubleKeys[] = {
     {"ess_threshold", &ModelConfig::ess_threshold, 0.0, 1.0},
     {"collapse_mahalanobis2", &ModelConfig::collapse_mahalanobis2, 0.01, 1e6},
     {"filter_ego_unaware_p", &ModelConfig::filter_ego_unaware_p, 0.0, 1.0},
+    {"others_unaware_of_ego_p", &ModelConfig::others_unaware_of_ego_p, 0.0, 1.0},
     {"path_floor", &ModelConfig::path_floor, 0.0, 0.1},
     {"init_position_std_m", &ModelConfig::init_position_std_m, 0.0, 10.0},
     {"init_speed_std_mps", &ModelConfig::init_speed_std_mps, 0.0, 10.0},

@@ -148,6 +148,38 @@ TEST(BeliefRobustness, ACarThatReactsToTheEgoStillTellsItsPath) {
   EXPECT_GT(ring_odds(0.5, true), 0.9);
 }
 
+// A driver unaware of the ego (OtherVehicle::unaware_of_ego) does not follow it into the merge;
+// model.others_unaware_of_ego_p sets the share of such particles at first sight.
+TEST(BeliefRobustness, AnUnawareDriverIgnoresTheEgoOnItsJunction) {
+  const auto paths = ring_with_exit_and_entry();
+  ModelConfig config = every_vehicle_tracked();
+  config.others_unaware_of_ego_p = 0.25;
+  const IntersectionModel model(paths, kEntry, config);
+  IntersectionModel::State s;
+  s.ego_p_m = testing::kEntryJunction_m + 1.0;
+  s.num_others = 1;
+  s.others[0].path = kRing;
+  s.others[0].p_m = 30.0;
+  s.others[0].v_mps = 10.0;
+  EXPECT_EQ(model.find_lead(s, 0).vehicle, IntersectionModel::kEgo);
+  EXPECT_LT(model.other_mean_accel_mps2(s, 0), -4.0);
+  s.others[0].unaware_of_ego = true;
+  EXPECT_EQ(model.find_lead(s, 0).vehicle, IntersectionModel::kNone);
+  core::Rng unused(1);
+  const auto alone = model.propagate_unaware_of_ego(s, 0.0, unused);  // noise-free
+  EXPECT_NEAR(model.other_mean_accel_mps2(s, 0),
+              (alone.others[0].v_mps - s.others[0].v_mps) / config.dt_s, 1e-9);
+  Belief belief(model, 2000);
+  core::Rng rng(9);
+  core::Rng noise(10);
+  belief.update(s.ego_p_m, 0.0, 0.0, {measure(paths, kRing, 30.0, 10.0, "ring", noise)}, rng);
+  int unaware = 0;
+  for (const auto& particle : belief.particles()) {
+    unaware += particle.others[0].unaware_of_ego ? 1 : 0;
+  }
+  EXPECT_NEAR(unaware / 2000.0, 0.25, 0.04);  // binomial sd 0.01
+}
+
 // A car from the entry S, tracked there, jumps onto the ring lane past the merge, which paths
 // from W share: rebuilt, it is still the car that came from S.
 std::vector<double> odds_after_a_jump(int keep_entry, double to_x, double to_y) {

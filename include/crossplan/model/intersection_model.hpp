@@ -376,7 +376,10 @@ class IntersectionModel {
   // propagate() and propagate_unaware_of_ego(): ego_seen false = the ego takes no part.
   State propagate(const State& s, double ego_accel_mps2, core::Rng& rng, bool ego_seen) const;
   // following_only: only vehicles ahead on the own, shared or merged lanes (no yielding leads).
-  Lead find_lead(const Body* bodies, int count, int self, bool following_only = false) const;
+  // sees_ego false: the ego counts only where it is ahead on self's path or lanes it shares from
+  // the start (OtherVehicle::unaware_of_ego).
+  Lead find_lead(const Body* bodies, int count, int self, bool following_only = false,
+                 bool sees_ego = true) const;
   // Gap acceptance of `me` towards `o`, approaching the zone of r (own = me's path) with priority
   // and not yet within its margin (ModelConfig::others_yield_to_approaching): true when me, before
   // the zone and able to stop before it comfortably, would not clear it others_yield_gap_s before

@@ -34,6 +34,11 @@ struct OtherVehicle {
   // false once the vehicle has driven past the end of its path: it has left the area and no
   // longer takes part in leads, crashes or observations.
   bool active = true;
+  // Its driver ignores the ego (does not yield to it, nor follow it into a merge or crossing)
+  // until the ego is ahead on its own lanes (same path or shared lanes), as SUMO's drivers ignore
+  // a yielding foe not yet in their way, and replayed ones the ego altogether
+  // (ModelConfig::others_unaware_of_ego_p: drawn per particle at first sight).
+  bool unaware_of_ego = false;
 };
 
 struct State {
