@@ -302,11 +302,13 @@ void check(const std::vector<JunctionRun>& runs, const Property& property) {
 const std::vector<KnownFailure>& emergency_brake_failures() {
   static const std::vector<KnownFailure> all = {
       {"fourway", 2, 2,
-       "the belief put major-road car E_to_W.4, going straight at 13.6 m/s, on its left turn "
-       "(P = 0.87 to 1), which does not meet the ego's path; the ego merged "
-       "into W_out ahead of it, and it braked at 4.77 m/s2. It braked at 1.9 m/s2 as the ego's "
-       "front entered the junction 25 m ahead of it; following the ego there the model's straight "
-       "car brakes at 4.8-5.4 (IDM; 8.9 with others_follow_krauss), so its braking fit the turn"}};
+       "major-road car E_to_W.4 (straight, 13.6 m/s) braked at its decel, 4.5-4.77 m/s2, from "
+       "0.1 s after the ego's front entered the junction, the car 18 m before its stop line "
+       "(SUMO fcd; SUMO follows a foe on the junction as a link leader, as the model does). "
+       "The model's straight hypothesis predicted that braking (4.8-5.4), but at P(straight) "
+       "= 1/3 when the ego could still stop; the courtesy cost of braking just past decel (100 "
+       "per (m/s2)2) was less than waiting. model.r_courtesy=300 waits, then takes 24.8 s "
+       "(SUMO's driver 8.8)"}};
   return all;
 }
 // The ring standoffs that missed the goal in 4 runs (the ego stood on the ring before an entry
