@@ -248,6 +248,12 @@ IntersectionModel::IntersectionModel(const road::PathSet& paths, int ego_path, M
   const auto stop_line = [&](int path, double from_m) {
     return road::junction_entry_m(paths_.paths[static_cast<std::size_t>(path)], from_m);
   };
+  // Where a vehicle on `path` waits for one it yields to in a zone starting at from_m.
+  const auto wait_point = [&](int path, double from_m) {
+    return config_.others_wait_at_stop_line == 1
+               ? road::link_stop_m(paths_.paths[static_cast<std::size_t>(path)], from_m)
+               : from_m;
+  };
   // Conflicts as per-(own, other) relation lists.
   std::vector<std::vector<Relation>> buckets(static_cast<std::size_t>(m * m));
   for (const auto& c : paths_.conflicts) {
@@ -263,10 +269,10 @@ IntersectionModel::IntersectionModel(const road::PathSet& paths, int ego_path, M
     const bool b_first = c.priority == road::Priority::kB;
     buckets[static_cast<std::size_t>(c.a * m + c.b)].push_back(
         {c.kind, c.a_from_m, c.a_to_m, c.b_from_m, c.b_to_m, b_margin, lead_from(c.b, c.b_from_m),
-         a_first, b_first, stop_line(c.a, c.a_from_m)});
+         a_first, b_first, stop_line(c.a, c.a_from_m), wait_point(c.a, c.a_from_m)});
     buckets[static_cast<std::size_t>(c.b * m + c.a)].push_back(
         {c.kind, c.b_from_m, c.b_to_m, c.a_from_m, c.a_to_m, a_margin, lead_from(c.a, c.a_from_m),
-         b_first, a_first, stop_line(c.b, c.b_from_m)});
+         b_first, a_first, stop_line(c.b, c.b_from_m), wait_point(c.b, c.b_from_m)});
   }
   relation_spans_.resize(buckets.size());
   for (std::size_t i = 0; i < buckets.size(); ++i) {
@@ -323,6 +329,11 @@ IntersectionModel::Lead IntersectionModel::find_lead(const Body* bodies, int cou
   const bool wait_beside = !following_only && config_.others_wait_beside_merge_lead == 1;
   const bool yield_to_approaching = !following_only && config_.others_yield_to_approaching == 1;
   // A priority vehicle approaching the zone of r, not yet within its margin, that `me` waits for.
+  // The gap to where `me` waits for a vehicle it yields to in the zone of r: its wait point
+  // (Relation::own_wait_m) while its front is not past it, else the zone start.
+  const auto yield_gap = [&](const Relation& r) {
+    return (front_m <= r.own_wait_m ? r.own_wait_m : r.own_from_m) - front_m;
+  };
   const auto approaching_first = [&](const Body& o, const Relation& r) {
     return yield_to_approaching && r.other_priority && front_m < r.own_from_m &&
            o.p_m + o.half_length_m < r.other_from_m - r.other_margin_m &&
@@ -379,9 +390,9 @@ IntersectionModel::Lead IntersectionModel::find_lead(const Body* bodies, int cou
           if (!following_only && r->other_margin_m > 0.0 && !ahead && front_m < r->own_from_m &&
               o.p_m + o.half_length_m >= r->other_from_m - r->other_margin_m &&
               o.p_m - o.half_length_m <= r->other_to_m) {
-            consider(r->own_from_m - front_m, 0.0, who, true);
+            consider(yield_gap(*r), 0.0, who, true);
           } else if (approaching_first(o, *r)) {
-            consider(r->own_from_m - front_m, 0.0, who, true);
+            consider(yield_gap(*r), 0.0, who, true);
           }
           break;
         }
@@ -393,9 +404,9 @@ IntersectionModel::Lead IntersectionModel::find_lead(const Body* bodies, int cou
           if (front_m < r->own_from_m &&
               o.p_m + o.half_length_m >= r->other_from_m - r->other_margin_m &&
               o.p_m - o.half_length_m <= r->other_to_m) {
-            consider(r->own_from_m - front_m, 0.0, who, true);
+            consider(yield_gap(*r), 0.0, who, true);
           } else if (approaching_first(o, *r)) {
-            consider(r->own_from_m - front_m, 0.0, who, true);
+            consider(yield_gap(*r), 0.0, who, true);
           }
           break;
         }

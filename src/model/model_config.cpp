@@ -101,6 +101,7 @@ constexpr IntKey kIntKeys[] = {
     {"others_follow_ego_on_junction", &ModelConfig::others_follow_ego_on_junction, 0, 1},
     {"others_wait_beside_merge_lead", &ModelConfig::others_wait_beside_merge_lead, 0, 1},
     {"others_yield_to_approaching", &ModelConfig::others_yield_to_approaching, 0, 1},
+    {"others_wait_at_stop_line", &ModelConfig::others_wait_at_stop_line, 0, 1},
     {"leader_safety", &ModelConfig::leader_safety, 0, 1},
     {"commit_to_crossings", &ModelConfig::commit_to_crossings, 0, 1},
     {"commit_to_merges", &ModelConfig::commit_to_merges, 0, 1},

@@ -359,6 +359,10 @@ class IntersectionModel {
     // The own path's stop line before the zone: the entry of the SUMO junction own_from_m lies
     // in (road::junction_entry_m; own_from_m without lanes or on a normal lane).
     double own_stop_m = 0.0;
+    // Where a vehicle on the own path waits for one it yields to here: the start of the internal
+    // lane own_from_m lies in (road::link_stop_m: the stop line, or an internal junction) with
+    // others_wait_at_stop_line, else own_from_m.
+    double own_wait_m = 0.0;
   };
   struct Span {
     std::uint32_t begin = 0;

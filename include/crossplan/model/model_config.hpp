@@ -67,7 +67,13 @@ struct ModelConfig {
   // leader of everyone behind its projection through a particle's noise; and only for priority
   // vehicles: one that must yield to the ego keeps waiting at the zone for it (it would otherwise
   // "follow" the projection of a ring ego still metres before the merge, into the merge ahead of
-  // it). 0 = only inside the merge zone (the earlier rule).
+  // it). 0 = only inside the merge zone (the earlier rule). This is SUMO 1.15's rule for a foe
+  // whose front is on the junction: MSLink::getLeaderInfo ignores a foe on a merging internal lane
+  // that is not in the way only when it "will not pass", and MSVehicle::planMoveInternal always
+  // requests the exit link of the internal lane a vehicle's front is on (setRequest ... ||
+  // leavingCurrentIntersection), so willPass is true for it, standing or not (spillback aside).
+  // Generated fourway net 2 seed 2 (SUMO fcd at 0.1 s): the major-road car braked at its decel
+  // 4.5-4.77 m/s² from 0.1 s after the ego's front entered the junction 19 m ahead of it.
   int others_follow_ego_on_junction = 1;
   // A vehicle (not the ego: its own leader keeps the projected gap) before a kMerge
   // zone whose lead in the zone has its rear, projected onto the vehicle's path, behind the
@@ -90,6 +96,16 @@ struct ModelConfig {
   // zone occupancy and priority_margin_m: the model lets an entering car (or Bologna's bus at its
   // yield line) drive off in front of a priority ego standing 3.2 m before the merge, where
   // SUMO's car waits for it, so the ego crawls (XXI_Aprile_12_169: 4 timeouts in 10 runs).
+  // Where the others wait for a vehicle they yield to (a priority vehicle in or near a kCross or
+  // kMerge zone, or one they let pass first): 1 = at their link's stop point, the start of the
+  // internal lane the zone begins in (road::link_stop_m: the junction's stop line, or the
+  // internal junction of a major-road left turn), while their front is not past it, as SUMO's
+  // drivers wait at a closed link; 0 = at the zone start (the earlier rule). Generated fourway
+  // net 2 seed 2 with model.r_courtesy=300: S_to_W.0 stood at its stop line for the whole run
+  // (SUMO: waiting for the major flows), while the model had it roll 9 m into the junction to its
+  // zone start for the ego's merge and then follow the passing ego at -9 m/s² (20 (m/s²)² of
+  // courtesy per particle), so the ego crept at its stop line at 0.5 m/s for 5 s.
+  int others_wait_at_stop_line = 0;
   int others_yield_to_approaching = 1;
   double others_yield_gap_s = 1.0;
   // Right of way towards the ego: 1 = a vehicle whose path has priority over the ego's in a

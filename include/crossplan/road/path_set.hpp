@@ -56,6 +56,11 @@ struct RoadPath {
 // consecutive internal lanes (ids starting with ':') containing p_m. p_m itself when p_m is on a
 // normal lane or the path has no lane list (hand-built sets). Defined in road/junction_entry.cpp.
 double junction_entry_m(const RoadPath& path, double p_m);
+// Where a SUMO driver on `path` waits for a foe whose conflict begins at arc length p_m: the start
+// of the internal lane containing p_m (the junction's stop line, or an internal junction such as
+// a major-road left turn's waiting point inside the junction). p_m itself when p_m is on a normal
+// lane or the path has no lane list. Defined in road/junction_entry.cpp.
+double link_stop_m(const RoadPath& path, double p_m);
 
 enum class ConflictKind {
   kCross,  // the paths cross: a zone both occupy briefly, then they diverge again
