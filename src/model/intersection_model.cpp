@@ -364,8 +364,8 @@ IntersectionModel::Lead IntersectionModel::find_lead(const Body* bodies, int cou
           break;
         }
         case road::ConflictKind::kMerge: {
-          if (who == kEgo && !sees_ego) {
-            break;
+          if (who == kEgo && !sees_ego && r->own_priority) {
+            break;  // a priority driver that ignores the yielding ego
           }
           bool ahead = false;
           const double on_from_m =
@@ -398,8 +398,8 @@ IntersectionModel::Lead IntersectionModel::find_lead(const Body* bodies, int cou
         }
         case road::ConflictKind::kCross: {
           if (following_only || (who == kEgo && r->own_priority && ignore_ego_in_crossings) ||
-              (who == kEgo && !sees_ego)) {
-            break;  // right of way: it does not yield to the ego (or ignores it)
+              (who == kEgo && !sees_ego && r->own_priority)) {
+            break;  // right of way: it does not yield to the ego (nor see it when unaware)
           }
           if (front_m < r->own_from_m &&
               o.p_m + o.half_length_m >= r->other_from_m - r->other_margin_m &&

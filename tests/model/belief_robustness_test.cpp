@@ -169,6 +169,15 @@ TEST(BeliefRobustness, AnUnawareDriverIgnoresTheEgoOnItsJunction) {
   const auto alone = model.propagate_unaware_of_ego(s, 0.0, unused);  // noise-free
   EXPECT_NEAR(model.other_mean_accel_mps2(s, 0),
               (alone.others[0].v_mps - s.others[0].v_mps) / config.dt_s, 1e-9);
+  // Where the ego has priority, an unaware driver still reacts to it: the ego on the ring at the
+  // merge, the car on the entry before its stop line.
+  const IntersectionModel ring_ego(paths, kRing, config);
+  IntersectionModel::State yielding = s;
+  yielding.ego_p_m = kRingMerge_m;
+  yielding.others[0].path = kEntry;
+  yielding.others[0].p_m = testing::kEntryJunction_m - 10.0;
+  yielding.others[0].v_mps = 5.0;
+  EXPECT_EQ(ring_ego.find_lead(yielding, 0).vehicle, IntersectionModel::kEgo);
   Belief belief(model, 2000);
   core::Rng rng(9);
   core::Rng noise(10);

@@ -380,8 +380,9 @@ class IntersectionModel {
   // propagate() and propagate_unaware_of_ego(): ego_seen false = the ego takes no part.
   State propagate(const State& s, double ego_accel_mps2, core::Rng& rng, bool ego_seen) const;
   // following_only: only vehicles ahead on the own, shared or merged lanes (no yielding leads).
-  // sees_ego false: the ego counts only where it is ahead on self's path or lanes it shares from
-  // the start (OtherVehicle::unaware_of_ego).
+  // sees_ego false: in a merge or crossing where self has priority over the ego, the ego does not
+  // count (OtherVehicle::unaware_of_ego); it still does ahead on self's own or shared lanes, and
+  // where the ego has priority.
   Lead find_lead(const Body* bodies, int count, int self, bool following_only = false,
                  bool sees_ego = true) const;
   // Gap acceptance of `me` towards `o`, approaching the zone of r (own = me's path) with priority

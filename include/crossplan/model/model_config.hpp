@@ -340,8 +340,8 @@ struct ModelConfig {
   // P = 1 on it, and the ego merged ahead of it (Bologna XXI_Aprile_12_169 replay seed 10).
   double filter_ego_unaware_p = 0.0;
   // The share of a tracked vehicle's particles, drawn at first sight, whose driver ignores the
-  // ego until it is ahead on the driver's own lanes (OtherVehicle::unaware_of_ego), in the filter
-  // and in planning: the planner does not count on every priority driver braking for an ego that
+  // ego where the driver has priority over it (OtherVehicle::unaware_of_ego), in the filter and
+  // in planning: the planner does not count on every priority driver braking for an ego that
   // enters ahead of it (SUMO's drivers ignore a yielding foe until it is in their way; replayed
   // traffic ignores the ego). 0 = every driver reacts as the model says (the old model).
   double others_unaware_of_ego_p = 0.0;

@@ -34,10 +34,11 @@ struct OtherVehicle {
   // false once the vehicle has driven past the end of its path: it has left the area and no
   // longer takes part in leads, crashes or observations.
   bool active = true;
-  // Its driver ignores the ego (does not yield to it, nor follow it into a merge or crossing)
-  // until the ego is ahead on its own lanes (same path or shared lanes), as SUMO's drivers ignore
-  // a yielding foe not yet in their way, and replayed ones the ego altogether
-  // (ModelConfig::others_unaware_of_ego_p: drawn per particle at first sight).
+  // Where it has priority over the ego (a merge or crossing the ego must yield at), its driver
+  // ignores the ego: it does not follow it into the merge nor wait for it in the crossing, as
+  // SUMO's drivers ignore a yielding foe not yet in their way (and replayed ones the ego
+  // altogether); ahead on its own or shared lanes, or where the ego has priority, it reacts as
+  // usual (ModelConfig::others_unaware_of_ego_p: drawn per particle at first sight).
   bool unaware_of_ego = false;
 };
 
