@@ -316,12 +316,14 @@ IntersectionModel::Lead IntersectionModel::find_lead(const Body* bodies, int cou
   const Body& me = bodies[self];
   const double front_m = me.p_m + me.half_length_m;
   Lead best;
-  const auto consider = [&](double gap_m, double v_mps, int who, bool yielding = false) {
+  const auto consider = [&](double gap_m, double v_mps, int who, bool yielding = false,
+                            bool stop_point = false) {
     if (gap_m < best.gap_m) {
       best.gap_m = gap_m;
       best.v_mps = v_mps;
       best.vehicle = who;
       best.yielding = yielding;
+      best.stop_point = yielding || stop_point;
     }
   };
   const bool ignore_ego_in_crossings = config_.priority_ignores_ego == 1;
@@ -379,7 +381,7 @@ IntersectionModel::Lead IntersectionModel::find_lead(const Body* bodies, int cou
                 // beside it, not behind it: the lanes are apart before the merge start; it
                 // stops at its stop line, or at the merge start once past that line
                 consider((front_m <= r->own_stop_m ? r->own_stop_m : r->own_from_m) - front_m, 0.0,
-                         who);
+                         who, false, true);
               } else {
                 consider(rear_m - front_m, o.v_mps, who);
               }
@@ -535,7 +537,7 @@ double IntersectionModel::following_accel(double v_mps, double v_des_mps, const 
                            idm_rho(v_mps, v_des_mps, kNoLead, 0.0, idm, idm_inv_two_sqrt_ab_);
   // A lead vehicle is followed at SUMO's minGap after the driver's headway; a point it waits at
   // is a stop point d_min_m before the zone (SUMO's stopSpeed: no headway).
-  const bool stop_point = lead.yielding;
+  const bool stop_point = lead.stop_point;
   const double gap_m = lead.gap_m - (stop_point ? config_.d_min_m : config_.others_min_gap_m);
   const double follow =
       krauss_accel_mps2(gap_m, v_mps, lead.v_mps, std::abs(config_.others_a_min_mps2),

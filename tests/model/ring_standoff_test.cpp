@@ -15,6 +15,8 @@
 //   particles that stayed is enough).
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "crossplan/model/belief.hpp"
 #include "crossplan/model/intersection_model.hpp"
 #include "crossplan/pomdp/abt_solver.hpp"
@@ -91,9 +93,14 @@ TEST(RingStandoff, StandingEntryCarBehindThePassingEgoCostsNoCourtesy) {
 // front: -9 m/s², about 2000 of courtesy cost at every attempt to drive on. The ego is beside it
 // then, not ahead on its lane: it waits at the merge start, as SUMO's drivers stop at their stop
 // line for a link leader at a negative gap (ModelConfig::others_wait_beside_merge_lead).
-TEST(RingStandoff, EntryCarBesideAnEgoPassingTheMergeWaitsAtTheMergeStart) {
+// With either car-following rule (SUMO's Krauss took the stop line for a lead body: -9 m/s²).
+class EntryCarBeside : public ::testing::TestWithParam<int> {};
+
+TEST_P(EntryCarBeside, WaitsAtTheMergeStartUnderEitherFollowingRule) {
   const auto paths = ring_entry_paths();
-  const IntersectionModel model(paths, 0, quiet());
+  ModelConfig config = quiet();
+  config.others_follow_krauss = GetParam();
+  const IntersectionModel model(paths, 0, config);
   State s = standoff();
   s.others[0].v_mps = 0.8;  // rolling towards its yield point
   s.ego_v_mps = 1.25;
@@ -124,7 +131,7 @@ TEST(RingStandoff, EntryCarBesideAnEgoPassingTheMergeWaitsAtTheMergeStart) {
     EXPECT_EQ(lead.v_mps, 1.25) << ahead_m;
   }
   // The earlier rule: it follows the projection, 1.6 m behind the ego's rear, at -9 m/s².
-  ModelConfig old = quiet();
+  ModelConfig old = config;
   old.others_wait_beside_merge_lead = 0;
   const IntersectionModel old_model(paths, 0, old);
   s.ego_p_m = kRingMerge_m + 1.0 - 2.5;
@@ -134,7 +141,7 @@ TEST(RingStandoff, EntryCarBesideAnEgoPassingTheMergeWaitsAtTheMergeStart) {
   // projected gap (negative here), so only the strongest brake is leader-safe. Letting the ego
   // drive up to the merge start beside a priority car had Bologna's XXI_Aprile_7_173 (seed 7,
   // interactive) turn in 4 m ahead of a car at 10 m/s: a crash.
-  const IntersectionModel entry_ego(paths, 1, quiet());
+  const IntersectionModel entry_ego(paths, 1, config);
   State e;
   e.ego_p_m = kEntryMerge_m - 2.0 - 2.5;
   e.num_others = 1;
@@ -146,6 +153,11 @@ TEST(RingStandoff, EntryCarBesideAnEgoPassingTheMergeWaitsAtTheMergeStart) {
   EXPECT_LT(leader.gap_m, 0.0);
   EXPECT_EQ(leader.v_mps, 3.0);
 }
+
+INSTANTIATE_TEST_SUITE_P(RingStandoff, EntryCarBeside, ::testing::Values(0, 1),
+                         [](const ::testing::TestParamInfo<int>& info) {
+                           return info.param == 1 ? std::string("Krauss") : std::string("Idm");
+                         });
 
 // With SUMO lanes (the ring's junction from 95 m, the merge from 102.7 m): a ring car beside an
 // entering ego whose front is just on the junction (a link leader, others_follow_ego_on_junction;

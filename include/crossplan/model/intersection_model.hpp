@@ -164,6 +164,9 @@ class IntersectionModel {
     // true when the lead is a standing one at a zone the vehicle waits at (it yields), false when
     // it follows the lead vehicle on its own, shared or merged lane
     bool yielding = false;
+    // true when the gap is to a point it stops at, not to a body it follows: a zone it yields at,
+    // or its stop line beside a merging lead (ModelConfig::others_wait_beside_merge_lead)
+    bool stop_point = false;
   };
   static constexpr int kEgo = -1;
   static constexpr int kNone = -2;
