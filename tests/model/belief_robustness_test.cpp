@@ -8,6 +8,7 @@
 #include <string>
 
 #include "crossplan/model/belief.hpp"
+#include "model/support/measured_on_line.hpp"
 #include "model/support/noise_free_config.hpp"
 #include "model/support/synthetic_paths.hpp"
 
@@ -85,14 +86,8 @@ road::PathSet ring_with_exit_and_entry() {
 
 VehicleMeasurement measure(const road::PathSet& paths, int on, double p, double v, const char* id,
                            core::Rng& noise) {
-  constexpr double kSd = 0.1;  // R of the default configuration
-  const geometry::Path& line = paths.paths[static_cast<std::size_t>(on)].centreline;
-  VehicleMeasurement z;
-  z.id = id;
-  z.position_m = line.position(p) + core::Vec2(kSd * noise.normal(), kSd * noise.normal());
-  z.heading = line.heading(p);
-  z.velocity_mps = v * z.heading + core::Vec2(kSd * noise.normal(), kSd * noise.normal());
-  return z;
+  return testing::noisy_measured_on_line(paths.paths[static_cast<std::size_t>(on)].centreline, id,
+                                         p, v, noise);
 }
 
 ModelConfig every_vehicle_tracked() {

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "crossplan/core/error.hpp"
+#include "model/support/measured_on_line.hpp"
 #include "model/support/synthetic_paths.hpp"
 
 namespace crossplan::model {
@@ -16,12 +17,8 @@ namespace {
 // A measurement of a vehicle at arc length p on `path` moving at v, with noise N(0, R).
 VehicleMeasurement measure(const road::PathSet& paths, int path, double p, double v, const char* id,
                            core::Rng& noise, double sd = 0.1) {
-  const geometry::Path& line = paths.paths[static_cast<std::size_t>(path)].centreline;
-  VehicleMeasurement z;
-  z.id = id;
-  z.position_m = line.position(p) + core::Vec2(sd * noise.normal(), sd * noise.normal());
-  z.heading = line.heading(p);
-  z.velocity_mps = v * z.heading + core::Vec2(sd * noise.normal(), sd * noise.normal());
+  VehicleMeasurement z = testing::noisy_measured_on_line(
+      paths.paths[static_cast<std::size_t>(path)].centreline, id, p, v, noise, sd);
   z.length_m = 4.5;
   z.width_m = 1.7;
   return z;

@@ -8,6 +8,7 @@
 
 #include "crossplan/model/belief.hpp"
 #include "crossplan/model/intersection_model.hpp"
+#include "model/support/measured_on_line.hpp"
 #include "model/support/synthetic_paths.hpp"
 
 namespace crossplan::model {
@@ -35,13 +36,8 @@ road::PathSet fork_with_lane_speeds() {
 
 VehicleMeasurement measure_on(const road::PathSet& paths, int path, double p, double v,
                               core::Rng& noise) {
-  const geometry::Path& line = paths.paths[static_cast<std::size_t>(path)].centreline;
-  VehicleMeasurement z;
-  z.id = "car";
-  z.position_m = line.position(p) + 0.1 * core::Vec2(noise.normal(), noise.normal());
-  z.heading = line.heading(p);
-  z.velocity_mps = v * z.heading + 0.1 * core::Vec2(noise.normal(), noise.normal());
-  return z;
+  return testing::noisy_measured_on_line(paths.paths[static_cast<std::size_t>(path)].centreline,
+                                         "car", p, v, noise);
 }
 
 // P(turn) of a car that drives exactly as the model predicts a turning car (IDM towards the

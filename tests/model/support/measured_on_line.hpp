@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include "crossplan/core/rng.hpp"
+#include "crossplan/core/vec2.hpp"
 #include "crossplan/geometry/path.hpp"
 #include "crossplan/model/measurement.hpp"
 
@@ -19,6 +21,17 @@ inline VehicleMeasurement measured_on_line(const geometry::Path& line, const std
   z.velocity_mps = v_mps * z.heading;
   z.length_m = 5.0;
   z.width_m = 1.8;
+  return z;
+}
+
+// The same with noise N(0, sd²) on each position and velocity component (sd = 0.1: the filter's
+// R in the default configuration), drawn from `noise`: position x, y, then velocity x, y.
+inline VehicleMeasurement noisy_measured_on_line(const geometry::Path& line, const std::string& id,
+                                                 double p_m, double v_mps, core::Rng& noise,
+                                                 double sd = 0.1) {
+  VehicleMeasurement z = measured_on_line(line, id, p_m, v_mps);
+  z.position_m = z.position_m + core::Vec2(sd * noise.normal(), sd * noise.normal());
+  z.velocity_mps = z.velocity_mps + core::Vec2(sd * noise.normal(), sd * noise.normal());
   return z;
 }
 
