@@ -51,7 +51,9 @@ OtherVehicle other(int path, double p, double v) {
 }
 
 TEST(LeadSearch, SamePathAndFreeRoad) {
-  const IntersectionModel model(testing::crossing_paths(), 0, quiet_config());
+  ModelConfig idm_following = quiet_config();
+  idm_following.others_follow_krauss = 0;  // the oracle is the IDM's interaction term (Table 1)
+  const IntersectionModel model(testing::crossing_paths(), 0, idm_following);
   State s;
   s.ego_p_m = 10.0;  // far from the crossing
   s.num_others = 2;

@@ -21,7 +21,9 @@ OtherVehicle on_fork_turn(double p, double v) {
 
 TEST(Observation, MeanIsPathPositionVelocityHeading) {
   const auto paths = testing::fork_paths();
-  const IntersectionModel model(paths, 2, ModelConfig{});
+  ModelConfig centreline;
+  centreline.sumo_bodies = 0;  // the paper's pose: the box centred on the centreline, tangent to it
+  const IntersectionModel model(paths, 2, centreline);
   const OtherVehicle v = on_fork_turn(100.0, 6.0);
   const auto z = model.expected_observation(v);
   const auto& line = paths.paths[1].centreline;

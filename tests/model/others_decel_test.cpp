@@ -31,7 +31,9 @@ State closing_follower(float decel_mps2) {
 }
 
 TEST(OthersDecel, CourtesyCountsTheBrakingBeyondTheDriversOwnDecel) {
-  const IntersectionModel model(testing::ring_entry_paths(), 0, testing::noise_free_config());
+  ModelConfig idm_following = testing::noise_free_config();
+  idm_following.others_follow_krauss = 0;  // the IDM's -9 m/s² floor gives the closed forms below
+  const IntersectionModel model(testing::ring_entry_paths(), 0, idm_following);
   ASSERT_EQ(model.other_mean_accel_mps2(closing_follower(0.0f), 0), -9.0);
   core::Rng rng(1);
   // Unknown: |others_a_min| = 4.5 is its comfort, 4.5 m/s² beyond it.

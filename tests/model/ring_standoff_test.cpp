@@ -57,7 +57,9 @@ double on_entry_m(double ring_p_m) {
 
 TEST(RingStandoff, StandingEntryCarBehindThePassingEgoCostsNoCourtesy) {
   const auto paths = ring_entry_paths();
-  const IntersectionModel model(paths, 0, quiet());
+  ModelConfig idm_following = quiet();
+  idm_following.others_follow_krauss = 0;  // the IDM asks a standing car 0.3 m behind to brake
+  const IntersectionModel model(paths, 0, idm_following);
   State s = standoff();
   // On the merged lanes, the entry car's front 0.3 m behind the ego's rear.
   s.ego_p_m = kRingMerge_m + 20.0;

@@ -89,12 +89,13 @@ TEST(SharedLaneIntention, TheOldMixingRuleKeepsThePriorUntilTheSplit) {
 // The lowest probability of either fork path over the belief's updates of a car on path 1,
 // from 20 m at v0_mps until p_end_m, accelerating at accel(p, v) (m/s²) in between.
 template <class Accel>
-double lowest_fork_path_probability(const road::PathSet& paths, int tie_path_odds,
-                                    std::uint64_t seed, double v0_mps, double p_end_m,
-                                    Accel accel) {
+double lowest_fork_path_probability(
+    const road::PathSet& paths, int tie_path_odds, std::uint64_t seed, double v0_mps,
+    double p_end_m, Accel accel, double jitter_sd = ModelConfig{}.others_speed_factor_jitter_sd) {
   ModelConfig config;
   config.track_by_relevance = 0;
   config.tie_path_odds = tie_path_odds;
+  config.others_speed_factor_jitter_sd = jitter_sd;
   const IntersectionModel model(paths, 2, config);
   const double dt = model.config().dt_s;
   Belief belief(model, 300);
@@ -150,10 +151,12 @@ road::PathSet fork_into_a_slow_ring() {
 
 // The lowest P(turn) over the updates before the split of a car that brakes from 13.5 to
 // 7.3 m/s for the slow lane both its paths enter.
-double lowest_p_turn_braking_for_the_ring(int tie_path_odds, std::uint64_t seed) {
+double lowest_p_turn_braking_for_the_ring(
+    int tie_path_odds, std::uint64_t seed,
+    double jitter_sd = ModelConfig{}.others_speed_factor_jitter_sd) {
   return lowest_fork_path_probability(
       fork_into_a_slow_ring(), tie_path_odds, seed, 13.5, kSplit_m - 1.0,
-      [](double p, double v) { return p > 55.0 && v > 7.3 ? -2.5 : 0.0; });
+      [](double p, double v) { return p > 55.0 && v > 7.3 ? -2.5 : 0.0; }, jitter_sd);
 }
 
 // Issue 8, generated roundabout3 net 2 seed 2: the ring car's three paths (exit at the ego's arm,
@@ -161,14 +164,20 @@ double lowest_p_turn_braking_for_the_ring(int tie_path_odds, std::uint64_t seed)
 // from 0.42 to 1 in one update 45 m before the ring, where the paths' v_des ramps differed by
 // 0.005 m/s (an exact comparison did not tie them); the ego entered ahead of the car, which
 // stayed on the ring and braked at 9 m/s². Desired speeds that one measurement cannot tell apart
-// tie the paths (Belief::tie_speed_mps).
+// tie the paths (Belief::tie_speed_mps). The speed-factor jitter (the default) keeps them too:
+// the noise that decided came from particles whose factors all descended from a few ancestors.
 TEST(SharedLaneIntention, DesiredSpeedsApartByLessThanAMeasurementCanResolveStayTied) {
   int collapsed = 0;
+  int collapsed_with_jitter = 0;
   for (std::uint64_t seed = 1; seed <= 8; ++seed) {
     EXPECT_GT(lowest_p_turn_braking_for_the_ring(1, seed), 0.3) << "seed " << seed;
-    collapsed += lowest_p_turn_braking_for_the_ring(0, seed) < 0.05;
+    EXPECT_GT(lowest_p_turn_braking_for_the_ring(1, seed, 0.0), 0.3) << "seed " << seed;
+    collapsed += lowest_p_turn_braking_for_the_ring(0, seed, 0.0) < 0.05;
+    collapsed_with_jitter += lowest_p_turn_braking_for_the_ring(0, seed, 0.05) < 0.05;
   }
-  EXPECT_GT(collapsed, 0);  // the old rule (tie_path_odds = 0) lets noise decide in some seeds
+  // The old rule (tie_path_odds = 0) with plain copies lets noise decide in some seeds.
+  EXPECT_GT(collapsed, 0);
+  EXPECT_EQ(collapsed_with_jitter, 0);
 }
 
 // A car that brakes before the split exactly as the model's turning car, then goes straight on:

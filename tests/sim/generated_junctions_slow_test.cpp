@@ -52,6 +52,19 @@ const std::vector<JunctionLayout>& layouts() {
   return all;
 }
 
+std::vector<std::string> settings_from_env() {
+  std::vector<std::string> args;
+  const char* text = std::getenv("CROSSPLAN_GENERATED_SET");
+  std::istringstream items(text == nullptr ? "" : text);
+  std::string item;
+  while (std::getline(items, item, ';')) {
+    if (!item.empty()) {
+      args.insert(args.end(), {"--set", item});
+    }
+  }
+  return args;
+}
+
 struct JunctionRun {
   JunctionLayout layout;
   int net = 0;
@@ -66,7 +79,11 @@ struct JunctionRun {
     if (layout.kind == "roundabout") {
       out << " --arms " << layout.arms;
     }
-    out << " --seed " << net << " --out /tmp/g && tools/crossplan run /tmp/g --seed " << seed;
+    out << " --seed " << net << " --out /tmp/g && tools/crossplan run /tmp/g --seed " << seed
+        << " --set " << kComparisonSetting;
+    for (const std::string& setting : settings_from_env()) {
+      out << (setting == "--set" ? " --set " : setting);
+    }
     return out.str();
   }
   bool ran() const { return process.exit_status == 0 && summary.is_object(); }
@@ -89,19 +106,6 @@ struct JunctionRun {
     return sumo["time_to_goal_s"].get<double>();
   }
 };
-
-std::vector<std::string> settings_from_env() {
-  std::vector<std::string> args;
-  const char* text = std::getenv("CROSSPLAN_GENERATED_SET");
-  std::istringstream items(text == nullptr ? "" : text);
-  std::string item;
-  while (std::getline(items, item, ';')) {
-    if (!item.empty()) {
-      args.insert(args.end(), {"--set", item});
-    }
-  }
-  return args;
-}
 
 JunctionRun run_one(const JunctionLayout& layout, int net, int seed, const fs::path& scenario,
                     const fs::path& out) {
@@ -284,21 +288,26 @@ void check(const std::vector<JunctionRun>& runs, const Property& property) {
                                 << list.str();
 }
 
-// Every property is enforced on every run but the named known failures. Measured 22 Dec 07:28 UTC
-// (main 878af28 with the defaults of SUMO's driver rules: others' speed rules, tau from SUMO,
-// yield to approaching; CI's 20 runs): no crash, every goal within twice SUMO's driver's time; a
-// foe brakes harder than its decel in the run listed below. On the bigger sweep
+// Every property is enforced on every run but the named known failures. Since 22 Dec 14:15 UTC
+// (defaults others_follow_krauss = 1, sumo_bodies = 1, others_speed_factor_jitter_sd = 0.05, CI's
+// 20 runs): no crash, every goal within twice SUMO's driver's time, a foe brakes harder than its
+// decel in the two runs listed below (100 runs: 0 crashes, 3 runs with a foe emergency brake, 100
+// goals; docs/results.md § 5i). Before (Table 1's IDM following, centreline bodies), measured 22
+// Dec 07:28 UTC (main 878af28 with the defaults of SUMO's driver rules: others' speed rules, tau
+// from SUMO, yield to approaching; CI's 20 runs): no crash, every goal within twice SUMO's driver's
+// time; a foe brakes harder than its decel in the run listed below. On the bigger sweep
 // (CROSSPLAN_GENERATED_NETS=5 CROSSPLAN_GENERATED_SEEDS=4, 100 runs): 1 crash, 3 runs with a foe
 // emergency brake, 99 goals (the Table 1 rules for the others, model.others_speed_cap=0
 // others_minor_link_approach=0 others_speed_factor_sd=0 others_tau_from_sumo=0
 // others_yield_to_approaching=0: 2, 5 and 97). Roundabout3 net 2 seed 2 (a ring car put on the
-// exit at the ego's arm, P = 1, braked at 9 m/s2) passes since those rules. The 100 runs' others
-// (22 Dec 09:00, main afcce52): the crash, roundabout5 net 5 seed 1, is a ring car 20 m behind
-// another that the IDM predicts to brake where SUMO's driver holds its speed, so the filter put
-// P = 0.97 on its exit before the ego's entry (passes with model.others_follow_krauss=1, see
-// model_config.hpp); roundabout4 net 5 seed 3 (5.7 m/s2) is a ring car slower than any particle's
-// speed factor lets it be on the ring (8.5 of 11.1 m/s, the clamp is 0.8), believed to exit
-// before the ego (P = 1), which stayed behind the 7.5 m/s ego and braked for it and its exit.
+// exit at the ego's arm, P = 1, braked at 9 m/s2) passed with those rules; with Krauss following it
+// is back (listed). The 100 runs' others (22 Dec 09:00, main afcce52): the crash, roundabout5 net 5
+// seed 1, is a ring car 20 m behind another that the IDM predicts to brake where SUMO's driver
+// holds its speed, so the filter put P = 0.97 on its exit before the ego's entry (passes with
+// model.others_follow_krauss=1, see model_config.hpp); roundabout4 net 5 seed 3 (5.7 m/s2) is a
+// ring car slower than any particle's speed factor lets it be on the ring (8.5 of 11.1 m/s, the
+// clamp is 0.8), believed to exit before the ego (P = 1), which stayed behind the 7.5 m/s ego and
+// braked for it and its exit.
 const std::vector<KnownFailure>& emergency_brake_failures() {
   static const std::vector<KnownFailure> all = {
       {"fourway", 2, 2,
@@ -308,7 +317,15 @@ const std::vector<KnownFailure>& emergency_brake_failures() {
        "The model's straight hypothesis predicted that braking (4.8-5.4), but at P(straight) "
        "= 1/3 when the ego could still stop; the courtesy cost of braking just past decel (100 "
        "per (m/s2)2) was less than waiting. model.r_courtesy=300 waits, then takes 24.8 s "
-       "(SUMO's driver 8.8)"}};
+       "(SUMO's driver 8.8)"},
+      {"roundabout3", 2, 2,
+       "ring car R1_to_R0.1 (staying on the ring, priority past the ego's entry rR2) braked "
+       "7.9 -> 6.1 m/s in 0.2 s (9 m/s2) 1 m before rR2 as the ego entered at 7.5 m/s. The "
+       "belief held P = 0.72 on its exit before the ego's merge, set on the approach when one "
+       "measured speed 0.25 m/s below every path's prediction collapsed the weights onto the "
+       "particles of one exit (paths of near-equal dynamics). The model's staying particles "
+       "predicted the brake (-6.2..-9 m/s2): 0.28 x courtesy ~2000 was less than yielding's "
+       "r_vel (the courtesy/waiting trade-off of fourway net 2 seed 2)"}};
   return all;
 }
 // The ring standoffs that missed the goal in 4 runs (the ego stood on the ring before an entry

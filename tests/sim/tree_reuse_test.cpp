@@ -91,7 +91,12 @@ TEST(TreeReuse, AVehicleThatAppearsIsRevisedIntoTheTreeNotReset) {
 }
 
 TEST(TreeReuse, AVehicleThatDisappearsIsDroppedFromTheStoredStates) {
-  const Fixture f = Fixture::make();
+  // The others follow by the IDM (Table 1): the measurements below fall into a child of the
+  // applied action that holds episodes under the IDM's prediction of a and b; under Krauss
+  // following (the default) they fall into one that holds none, and nothing is kept to revise.
+  model::ModelConfig idm;
+  idm.others_follow_krauss = 0;
+  const Fixture f = Fixture::make(idm);
   const std::size_t k = f.other_path();
   Loop loop(f, TreeReuse::kRevise);
   loop.period(10.0, {f.on_path("a", k, 20.0, 6.0), f.on_path("b", k, 5.0, 6.0)});

@@ -195,8 +195,9 @@ struct ModelConfig {
   // the vehicle does (generated tee net 1 seed 102: 1.19 for a driver holding 0.97 of its turn's
   // limit, predicted to accelerate through the turn and clear the ego's lane early), and paths the
   // vehicle cannot be told apart on are weighted by which ancestor their particles kept
-  // (roundabout4 net 5 seed 103: P = 1 on the wrong exit on the approach).
-  double others_speed_factor_jitter_sd = 0.0;
+  // (roundabout4 net 5 seed 103: P = 1 on the wrong exit on the approach). Default 0.05 with
+  // Krauss following and SUMO's bodies (docs/results.md § 5i).
+  double others_speed_factor_jitter_sd = 0.05;
   // 1 = with others_v_des_per_lane, that profile (times the speed factor) holds from where the
   // vehicle's front reaches a limit and is a cap: a vehicle above it brakes to it (down to
   // -others_emergency_decel_mps2), as SUMO's drivers brake for a slower lane or a minor link
@@ -220,10 +221,11 @@ struct ModelConfig {
   // driver holds its speed, so the filter, which weights a vehicle's paths by how well they
   // predict its speed (σ_v = 0.1 m/s), favours the path on which it has no lead (generated
   // roundabout5 net 5 seed 1: a ring car 20 m behind another got P = 0.97 on the exit before the
-  // ego's entry, and hit the ego). Default 0 for now: on the 100 generated runs 0 crashes and 1
-  // foe-emergency-brake run against 1 and 3, but on the random towns 2 crashes against 1, and a
-  // ring standoff at Δt = 0.25 s (README § The intersection POMDP).
-  int others_follow_krauss = 0;
+  // ego's entry, and hit the ego). Default 1 together with sumo_bodies = 1 and
+  // others_speed_factor_jitter_sd = 0.05 (docs/results.md § 5i: fewer crashes on every set than
+  // the IDM; alone, Krauss following had 2 town crashes against 1 and a ring standoff at Δt 0.25 s,
+  // since fixed by Lead::stop_point and the jitter).
+  int others_follow_krauss = 1;
   double others_min_gap_m = 2.5;
   // 1 = the cap (others_speed_cap) as SUMO's drivers follow it: a driver's speed factor scales
   // the lanes' limits but not the stop envelope before a minor link (SUMO's stop speed does not
@@ -262,9 +264,9 @@ struct ModelConfig {
   // gate, and vehicles placed half a length behind their front's projection (measurements, and
   // the ego in the closed loop); 0 = the paper's box centred on the centreline, tangent to it,
   // and the centre's projection. In a turn of radius r SUMO's centre lies L²/(8r) inside the
-  // centreline (0.3 m on 10 m, a metre and more on a U-turn: town-228). Default 0 for now
-  // (docs/results.md § 5e: no set worse, but a new foe emergency brake in the CI subset).
-  int sumo_bodies = 0;
+  // centreline (0.3 m on 10 m, a metre and more on a U-turn: town-228). Default 1 with Krauss
+  // following and the speed-factor jitter (docs/results.md § 5i).
+  int sumo_bodies = 1;
   // Vehicle boxes (m). The ego's (a run takes them from the ego's vehicle in SUMO); others'
   // when a measurement does not give them.
   double ego_length_m = 5.0;
