@@ -634,8 +634,9 @@ State IntersectionModel::propagate(const State& s, double ego_accel_mps2, core::
       const double decel =
           std::min(-accel[i], bodies[i].v_mps / std::min(config_.dt_s, kBrakeInterval_s));
       const float own = s.others[static_cast<std::size_t>(i)].decel_mps2;
-      const double comfort =
-          own > 0.0f ? static_cast<double>(own) : -config_.others_a_min_mps2;  // |a_min|
+      const double comfort = std::max(
+          0.0, (own > 0.0f ? static_cast<double>(own) : -config_.others_a_min_mps2) -  // |a_min|
+                   config_.courtesy_margin_mps2);
       const double excess = decel - comfort;
       if (excess > 0.0) {
         courtesy += excess * excess;

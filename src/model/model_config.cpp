@@ -60,6 +60,7 @@ constexpr DoubleKey kDoubleKeys[] = {
     {"r_vel", &ModelConfig::r_vel, 0.0, kMaxWeight},
     {"r_crash", &ModelConfig::r_crash, 0.0, 1e9},
     {"r_courtesy", &ModelConfig::r_courtesy, 0.0, kMaxWeight},
+    {"courtesy_margin_mps2", &ModelConfig::courtesy_margin_mps2, 0.0, kMaxAccelMps2},
     {"a_lat_max_mps2", &ModelConfig::a_lat_max_mps2, 0.01, kMaxAccelMps2},
     {"curvature_window_m", &ModelConfig::curvature_window_m, 0.0, 100.0},
     {"v_des_accel_mps2", &ModelConfig::v_des_accel_mps2, 0.0, kMaxAccelMps2},

@@ -106,17 +106,21 @@ TEST(MergeGap, CommittedItGoesOnRatherThanCreepIn) {
   EXPECT_EQ(legal(model, s), kAll);
 }
 
-// The planner's first action when 2 of 3 root particles have the ring car coming (20 m out) and
-// in the third it has left (it took an exit before the merge).
-double first_accel_with_the_car_maybe_coming(int commit_to_merges) {
-  const IntersectionModel model(entry_paths(), 1, merging(commit_to_merges));
+// The planner's first action when `coming` of every `of` root particles have the ring car coming
+// (20 m out unless told) and in the others it has left (it took an exit before the merge).
+double first_accel_with_the_car_maybe_coming(int commit_to_merges,
+                                             double courtesy_margin_mps2 = 0.0, int coming = 2,
+                                             int of = 3, double ring_front_to_merge_m = 20.0) {
+  ModelConfig model_config = merging(commit_to_merges);
+  model_config.courtesy_margin_mps2 = courtesy_margin_mps2;
+  const IntersectionModel model(entry_paths(), 1, model_config);
   pomdp::SolverConfig config;
   config.episodes_per_step = 500;
   config.seed = 5;
   std::vector<State> particles;
   for (int k = 0; k < config.particles; ++k) {
-    State s = approaching(20.0);
-    s.others[0].active = k % 3 != 0;
+    State s = approaching(ring_front_to_merge_m);
+    s.others[0].active = (k + 1) * coming / of > k * coming / of;
     particles.push_back(s);
   }
   pomdp::AbtSolver<IntersectionModel> solver(model, config);
@@ -128,6 +132,18 @@ TEST(MergeGap, PlannerBrakesForAPriorityCarThatMayStillCome) {
   EXPECT_EQ(first_accel_with_the_car_maybe_coming(1), -2.0);
   // The old rule: it goes (the model has the ring car brake at up to -9 m/s² behind it).
   EXPECT_GE(first_accel_with_the_car_maybe_coming(0), 0.0);
+}
+
+// model.courtesy_margin_mps2 without the gap acceptance: the ring car 40 m out at 8 m/s in 3 of 10
+// root particles (generated roundabout3 net 2 seed 2: P 0.28 on the staying paths) reaches the
+// merge just after an ego that goes, and the model has it brake at -9 m/s² for one step. Counted
+// from its decel (4.5), that emergency brake costs 100 x 4.5² ~ 2000, x 0.3 less than waiting:
+// the ego goes. Counted from 3 m/s² below decel (100 x 7.5² ~ 5600), it waits. With the car 5 m
+// farther out it still goes with the margin: not every follower makes it wait.
+TEST(MergeGap, CourtesyMarginWaitsForAPriorityCarThatMayBeForcedToEmergencyBrake) {
+  EXPECT_GE(first_accel_with_the_car_maybe_coming(0, 0.0, 3, 10, 40.0), 0.0);
+  EXPECT_EQ(first_accel_with_the_car_maybe_coming(0, 3.0, 3, 10, 40.0), -2.0);
+  EXPECT_GE(first_accel_with_the_car_maybe_coming(0, 3.0, 3, 10, 45.0), 0.0);
 }
 
 }  // namespace

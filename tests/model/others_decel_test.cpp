@@ -44,6 +44,33 @@ TEST(OthersDecel, CourtesyCountsTheBrakingBeyondTheDriversOwnDecel) {
               1e-9);
 }
 
+// model.courtesy_margin_mps2: the cost counts from that much below the driver's decel (clamped at
+// 0), so a brake predicted just below decel, which SUMO's Krauss driver may take just beyond it,
+// costs too; 0 (default) counts from decel itself.
+TEST(OthersDecel, CourtesyMarginCountsFromBelowTheDecel) {
+  ModelConfig config = testing::noise_free_config();
+  config.others_follow_krauss = 0;  // the IDM's -9 m/s² floor gives the closed forms below
+  config.courtesy_margin_mps2 = 2.0;
+  const IntersectionModel model(testing::ring_entry_paths(), 0, config);
+  ASSERT_EQ(model.other_mean_accel_mps2(closing_follower(8.0f), 0), -9.0);
+  core::Rng rng(1);
+  // decel 8: 1 beyond it, 3 beyond decel - margin.
+  EXPECT_NEAR(model.step(closing_follower(8.0f), 3, rng).next_state.courtesy_excess2, 3.0 * 3.0,
+              1e-9);
+  // Unknown decel: from |others_a_min| - margin = 2.5.
+  EXPECT_NEAR(model.step(closing_follower(0.0f), 3, rng).next_state.courtesy_excess2, 6.5 * 6.5,
+              1e-9);
+  // A margin beyond the decel counts from 0.
+  config.courtesy_margin_mps2 = 5.0;
+  const IntersectionModel wide(testing::ring_entry_paths(), 0, config);
+  EXPECT_NEAR(wide.step(closing_follower(2.5f), 3, rng).next_state.courtesy_excess2, 9.0 * 9.0,
+              1e-9);
+  // The default rule: from decel.
+  config.courtesy_margin_mps2 = 0.0;
+  const IntersectionModel plain(testing::ring_entry_paths(), 0, config);
+  EXPECT_NEAR(plain.step(closing_follower(8.0f), 3, rng).next_state.courtesy_excess2, 1.0, 1e-9);
+}
+
 // Feeds the filter an entry car of decel 2.5 m/s²; checks that every particle carries `expected`.
 void expect_carried_decel(int others_decel_from_sumo, float expected) {
   ModelConfig config = testing::noise_free_config();

@@ -117,6 +117,14 @@ struct ModelConfig {
   // predicted deceleration exceeds its comfortable |others_a_min_mps2| costs r_courtesy per
   // (m/s²)² of the excess per step (0 = off, the paper's reward).
   double r_courtesy = 100.0;
+  // The courtesy cost counts from this much below the comfortable deceleration below (m/s²,
+  // clamped at 0): SUMO's vType decel is its drivers' normal maximum, braking beyond it is
+  // SUMO's emergency braking, and the model's follower brakes a little softer than SUMO's Krauss
+  // (generated roundabout3 net 1 seed 1: predicted 3.0-4.1 m/s², SUMO's car 4.59), so a brake
+  // predicted just below decel costs nothing. 0 = from the comfortable deceleration itself (the
+  // default). Opt-in: 1-2 left the generated runs' emergency brakes, 3 lost 7 of 100 goals
+  // (docs/results.md § 5j).
+  double courtesy_margin_mps2 = 0.0;
   // 1 = a vehicle's comfortable deceleration in the courtesy cost is its driver's own, SUMO's
   // vType decel read through the World (VehicleMeasurement::decel_mps2; braking harder is SUMO's
   // emergency braking, foe_emergency_brakes), where known; |others_a_min_mps2| for the rest.
