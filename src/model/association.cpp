@@ -56,7 +56,8 @@ IntersectionModel::Association IntersectionModel::associate(const VehicleMeasure
   const std::size_t m = paths_.paths.size();
   Association out;
   out.p_m.assign(m, 0.0);
-  std::vector<double> distance(m);
+  out.distance_m.assign(m, 0.0);
+  std::vector<double>& distance = out.distance_m;
   std::vector<double> alpha(m);
   std::vector<double> q(m, 0.0);
   std::vector<char> on_lane;

@@ -19,6 +19,9 @@ constexpr double kStep_s = 0.05;          // time step of the ego's interval
 // of the ego path's there (cos 45°). A car standing at its own stop line whose path merges into
 // the ego's, e.g. a U-turn, is projected ahead but is across the ego's lane, not on it.
 constexpr double kMinAlignment = 0.7071;
+// A measured vehicle is on a lane while it is within the bodies' half widths of its centreline,
+// plus this many standard deviations of the position noise (model.r_position_m2).
+constexpr double kLateralNoiseSigmas = 3.0;
 
 // p and v after t at accel a (>= 0 up to v_max, or braking down to a stop).
 void advance(double& p_m, double& v_mps, double accel_mps2, double t_s) {
@@ -119,8 +122,12 @@ std::vector<Shield::Leader> Shield::possible_leaders(
     o.v_mps = z.velocity_mps.norm();
     o.length_m = static_cast<float>(z.length_m > 0.0 ? z.length_m : c.default_length_m);
     o.width_m = static_cast<float>(z.width_m > 0.0 ? z.width_m : c.default_width_m);
+    // On a path's lane only when its body would overlap the ego's there: a car standing in the
+    // next lane (3.2 m off, within the association's 3.5 m) is beside the ego, not ahead of it.
+    const double beside_m =
+        0.5 * (c.ego_width_m + o.width_m) + kLateralNoiseSigmas * std::sqrt(c.r_position_m2);
     for (std::size_t path = 0; path < a.intention.size(); ++path) {
-      if (a.intention[path] <= 0.0) {
+      if (a.intention[path] <= 0.0 || a.distance_m[path] > beside_m) {
         continue;
       }
       o.path = static_cast<std::int32_t>(path);

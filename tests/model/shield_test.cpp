@@ -141,6 +141,27 @@ TEST(Shield, LeaderRuleIgnoresACarAcrossTheEgosLane) {
       ShieldRule::kLeader);
 }
 
+// A car standing in the next lane (3.2 m beside the ego's, within the association's 3.5 m, as
+// on a two-lane Bologna approach) 1.5 m ahead of the ego's front (less than leader_min_gap_m) is
+// beside the ego, not ahead of it: it never holds the ego. The same car half a metre off the
+// ego's centreline is ahead of it.
+TEST(Shield, LeaderRuleIgnoresACarInTheNextLane) {
+  const IntersectionModel model(testing::crossing_paths(), 0, testing::noise_free_config());
+  const Shield shield(model, {});
+  const double ego_p = 40.0;
+  const double car_p = ego_p + 2.0 * kHalf_m + 1.5;
+  const auto beside = [&](double offset_m) {
+    const geometry::Path lane(testing::straight({-100.0, offset_m}, {100.0, offset_m}));
+    return testing::measured_on_line(lane, "car", car_p, 0.0);
+  };
+  const VehicleMeasurement next_lane = beside(testing::kLaneWidth_m);
+  ASSERT_GT(model.associate(next_lane).intention[0], 0.0);  // the association takes it
+  const ShieldAction a = shield.supervise(ego_p, 0.0, 1.0, 3, {}, {next_lane});
+  EXPECT_EQ(a.rule, ShieldRule::kNone);
+  EXPECT_DOUBLE_EQ(a.accel_mps2, 1.0);
+  EXPECT_EQ(shield.supervise(ego_p, 0.0, 1.0, 3, {}, {beside(0.5)}).rule, ShieldRule::kLeader);
+}
+
 // --- yield rule ---
 
 struct Crossing {

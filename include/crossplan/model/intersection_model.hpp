@@ -266,6 +266,9 @@ class IntersectionModel {
     // projection; with ModelConfig::sumo_bodies half the length behind the measured front's
     // projection (PathTable::body_pose).
     std::vector<double> p_m;
+    // Per path, how far the measured front (the centre without sumo_bodies) is from the path's
+    // centreline: the lateral offset beside the path.
+    std::vector<double> distance_m;
   };
   Association associate(const VehicleMeasurement& z) const;
 

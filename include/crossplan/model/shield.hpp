@@ -10,9 +10,11 @@
 // Leader rule: after one period with the acceleration the ego can still stop behind every vehicle
 // that may be its leader (IntersectionModel::ego_leader) in ANY particle or on ANY path a
 // measurement is associated with (the association gates, model/association.hpp; not only the
-// belief's majority), that vehicle braking at |others_a_min_mps2| and the ego at ego_decel_mps2,
-// leader_min_gap_m kept (Gipps' / Krauss' safe speed). Otherwise: the highest acceleration that
-// can (braking at most at ego_decel_mps2, and no more than stops the ego within the period).
+// belief's majority; a measurement counts on a path's lane only while its body would overlap the
+// ego's there, Association::distance_m), that vehicle braking at |others_a_min_mps2| and the ego at
+// ego_decel_mps2, leader_min_gap_m kept (Gipps' / Krauss' safe speed). Otherwise: the highest
+// acceleration that can (braking at most at ego_decel_mps2, and no more than stops the ego within
+// the period).
 //
 // Yield rule: the ego's yield zones are its crossing zones with priority foes
 // (IntersectionModel::commit_zones) and its merge zones (merge_zones). For the first one whose
