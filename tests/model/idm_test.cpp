@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "crossplan/model/intersection_model.hpp"
+#include "model/support/noise_free_config.hpp"
 #include "model/support/synthetic_paths.hpp"
 
 namespace crossplan::model {
@@ -36,12 +37,6 @@ TEST(Idm, InteractionTerm) {
   EXPECT_NEAR(idm_rho(0.0, 10.0, -1.0, 0.0, kIdm), 1.0 - std::pow(1.0 / kMinGap_m, 2), 1e-9);
 }
 
-ModelConfig quiet_config() {
-  ModelConfig c;
-  c.sigma_omega_mps2 = 0.0;
-  return c;
-}
-
 OtherVehicle other(int path, double p, double v) {
   OtherVehicle o;
   o.path = path;
@@ -51,9 +46,7 @@ OtherVehicle other(int path, double p, double v) {
 }
 
 TEST(LeadSearch, SamePathAndFreeRoad) {
-  ModelConfig idm_following = quiet_config();
-  idm_following.others_follow_krauss = 0;  // the oracle is the IDM's interaction term (Table 1)
-  const IntersectionModel model(testing::crossing_paths(), 0, idm_following);
+  const IntersectionModel model(testing::crossing_paths(), 0, testing::idm_noise_free_config());
   State s;
   s.ego_p_m = 10.0;  // far from the crossing
   s.num_others = 2;
@@ -73,7 +66,7 @@ TEST(LeadSearch, EgoIsNoLeadBeforeItEntersTheZone) {
   // The occupancy rule itself, seen from a vehicle with priority over the ego: under the old
   // rule (priority_ignores_ego = 0; right_of_way_test.cpp has the default) it yields to an ego
   // inside the zone.
-  ModelConfig config = quiet_config();
+  ModelConfig config = testing::noise_free_config();
   config.priority_ignores_ego = 0;
   const IntersectionModel model(testing::crossing_paths(), 0, config);
   State s;
@@ -104,7 +97,7 @@ TEST(LeadSearch, PriorityVehicleJustBeforeTheZoneIsWaitedFor) {
   s.others[0] = other(0, 80.0, 5.0);  // on the yielding path, front at 82.5
   // The margin alone, without the gap acceptance towards an approaching priority vehicle
   // (ring_standoff_test.cpp), which would also wait for this standing ego.
-  ModelConfig margin_only = quiet_config();
+  ModelConfig margin_only = testing::noise_free_config();
   margin_only.others_yield_to_approaching = 0;
   const IntersectionModel with_margin(testing::crossing_paths(), 1, margin_only);
   const auto lead = with_margin.find_lead(s, 0);
@@ -120,13 +113,13 @@ TEST(LeadSearch, PriorityVehicleJustBeforeTheZoneIsWaitedFor) {
   s.ego_p_m = 94.4;
   EXPECT_EQ(occupancy.find_lead(s, 0).vehicle, IntersectionModel::kNone);
   // Without priority (the ego on path 0, the other on priority path 1) there is no margin.
-  const IntersectionModel no_priority(testing::crossing_paths(), 0, quiet_config());
+  const IntersectionModel no_priority(testing::crossing_paths(), 0, testing::noise_free_config());
   s.others[0] = other(1, 80.0, 5.0);
   EXPECT_EQ(no_priority.find_lead(s, 0).vehicle, IntersectionModel::kNone);
 }
 
 TEST(LeadSearch, SharedPartProjects) {
-  const IntersectionModel model(testing::fork_paths(), 2, quiet_config());
+  const IntersectionModel model(testing::fork_paths(), 2, testing::noise_free_config());
   State s;
   s.num_others = 2;
   s.others[0] = other(0, 40.0, 8.0);
@@ -142,7 +135,7 @@ TEST(LeadSearch, SharedPartProjects) {
 
 TEST(LeadSearch, MergeProjectsFromTheEnd) {
   const auto paths = testing::merge_paths();
-  const IntersectionModel model(paths, 0, quiet_config());
+  const IntersectionModel model(paths, 0, testing::noise_free_config());
   const double length1 = paths.paths[1].centreline.length();
   State s;
   s.ego_p_m = 0.0;
@@ -158,7 +151,7 @@ TEST(LeadSearch, MergeProjectsFromTheEnd) {
 }
 
 TEST(Dynamics, PointMassAndStopping) {
-  ModelConfig c = quiet_config();
+  ModelConfig c = testing::noise_free_config();
   const IntersectionModel model(testing::crossing_paths(), 0, c);
   core::Rng rng(1);
   State s;

@@ -30,45 +30,42 @@ State closing_follower(float decel_mps2) {
   return s;
 }
 
+// The courtesy cost, (m/s²)², of one step of the closing follower of vType decel `decel_mps2`.
+double courtesy_excess2(const IntersectionModel& model, float decel_mps2, core::Rng& rng) {
+  return model.step(closing_follower(decel_mps2), 3, rng).next_state.courtesy_excess2;
+}
+
 TEST(OthersDecel, CourtesyCountsTheBrakingBeyondTheDriversOwnDecel) {
-  ModelConfig idm_following = testing::noise_free_config();
-  idm_following.others_follow_krauss = 0;  // the IDM's -9 m/s² floor gives the closed forms below
-  const IntersectionModel model(testing::ring_entry_paths(), 0, idm_following);
+  const IntersectionModel model(testing::ring_entry_paths(), 0, testing::idm_noise_free_config());
   ASSERT_EQ(model.other_mean_accel_mps2(closing_follower(0.0f), 0), -9.0);
   core::Rng rng(1);
   // Unknown: |others_a_min| = 4.5 is its comfort, 4.5 m/s² beyond it.
-  EXPECT_NEAR(model.step(closing_follower(0.0f), 3, rng).next_state.courtesy_excess2, 4.5 * 4.5,
-              1e-9);
+  EXPECT_NEAR(courtesy_excess2(model, 0.0f, rng), 4.5 * 4.5, 1e-9);
   // A driver with decel 2.5 m/s²: 6.5 beyond it.
-  EXPECT_NEAR(model.step(closing_follower(2.5f), 3, rng).next_state.courtesy_excess2, 6.5 * 6.5,
-              1e-9);
+  EXPECT_NEAR(courtesy_excess2(model, 2.5f, rng), 6.5 * 6.5, 1e-9);
 }
 
 // model.courtesy_margin_mps2: the cost counts from that much below the driver's decel (clamped at
 // 0), so a brake predicted just below decel, which SUMO's Krauss driver may take just beyond it,
 // costs too; 0 (default) counts from decel itself.
 TEST(OthersDecel, CourtesyMarginCountsFromBelowTheDecel) {
-  ModelConfig config = testing::noise_free_config();
-  config.others_follow_krauss = 0;  // the IDM's -9 m/s² floor gives the closed forms below
+  ModelConfig config = testing::idm_noise_free_config();
   config.courtesy_margin_mps2 = 2.0;
   const IntersectionModel model(testing::ring_entry_paths(), 0, config);
   ASSERT_EQ(model.other_mean_accel_mps2(closing_follower(8.0f), 0), -9.0);
   core::Rng rng(1);
   // decel 8: 1 beyond it, 3 beyond decel - margin.
-  EXPECT_NEAR(model.step(closing_follower(8.0f), 3, rng).next_state.courtesy_excess2, 3.0 * 3.0,
-              1e-9);
+  EXPECT_NEAR(courtesy_excess2(model, 8.0f, rng), 3.0 * 3.0, 1e-9);
   // Unknown decel: from |others_a_min| - margin = 2.5.
-  EXPECT_NEAR(model.step(closing_follower(0.0f), 3, rng).next_state.courtesy_excess2, 6.5 * 6.5,
-              1e-9);
+  EXPECT_NEAR(courtesy_excess2(model, 0.0f, rng), 6.5 * 6.5, 1e-9);
   // A margin beyond the decel counts from 0.
   config.courtesy_margin_mps2 = 5.0;
   const IntersectionModel wide(testing::ring_entry_paths(), 0, config);
-  EXPECT_NEAR(wide.step(closing_follower(2.5f), 3, rng).next_state.courtesy_excess2, 9.0 * 9.0,
-              1e-9);
+  EXPECT_NEAR(courtesy_excess2(wide, 2.5f, rng), 9.0 * 9.0, 1e-9);
   // The default rule: from decel.
   config.courtesy_margin_mps2 = 0.0;
   const IntersectionModel plain(testing::ring_entry_paths(), 0, config);
-  EXPECT_NEAR(plain.step(closing_follower(8.0f), 3, rng).next_state.courtesy_excess2, 1.0, 1e-9);
+  EXPECT_NEAR(courtesy_excess2(plain, 8.0f, rng), 1.0, 1e-9);
 }
 
 // Feeds the filter an entry car of decel 2.5 m/s²; checks that every particle carries `expected`.

@@ -31,8 +31,7 @@ State platoon(float follower_tau_s) {
 }
 
 TEST(OthersHeadway, AFollowerUsesItsOwnTimeHeadway) {
-  ModelConfig config = testing::noise_free_config();
-  config.others_follow_krauss = 0;  // the oracle is the IDM's closed form (Table 1's following)
+  const ModelConfig config = testing::idm_noise_free_config();
   const IntersectionModel model(testing::crossing_paths(), 0, config);
   const double gap = kSpeed_mps * kHeadway_s;
   const double v_des = model.others_v_des(1, 40.0 - 5.0 - gap);

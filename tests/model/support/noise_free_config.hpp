@@ -12,4 +12,12 @@ inline ModelConfig noise_free_config() {
   return c;
 }
 
+// The same with Table 1's IDM following for the others (model.others_follow_krauss = 0), for
+// tests whose oracle is the IDM's closed form (its interaction term, its -9 m/s² floor).
+inline ModelConfig idm_noise_free_config() {
+  ModelConfig c = noise_free_config();
+  c.others_follow_krauss = 0;
+  return c;
+}
+
 }  // namespace crossplan::model::testing
